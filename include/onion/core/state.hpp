@@ -1,0 +1,39 @@
+#pragma once
+#include <cstddef>
+#include <vector>
+
+namespace onion {
+
+// Gas shells as a structure of arrays. Edges i = 0..N carry r, v and the interior mass;
+// zones i+1/2 = 0..N-1 (stored at index i) carry dm, rho, u, p, q. Edge 0 is the inner wall.
+struct GasState {
+  // Edge-centred.
+  std::vector<double> r;        // radius at t^n
+  std::vector<double> v;        // velocity at t^{n-1/2} before a step, t^{n+1/2} after it
+  std::vector<double> m;        // total (gas + dark + core) mass interior to the edge, t^n
+  std::vector<double> dm_edge;  // eq (13): half of each neighbouring zone's mass
+  std::vector<double> accel;    // dv/dt at t^n from pressure and gravity, eq (9)
+  // Zone-centred.
+  std::vector<double> dm;   // zone mass (fixed: Lagrangian)
+  std::vector<double> rho;  // density at t^n
+  std::vector<double> u;    // specific internal energy at t^n
+  std::vector<double> p;    // thermal pressure at t^n, eq (4)
+  std::vector<double> q;    // artificial viscous pressure, eq (15), from the last step
+
+  [[nodiscard]] std::size_t zones() const { return dm.size(); }
+  [[nodiscard]] std::size_t edges() const { return r.size(); }
+
+  // Allocates every array for n zones, zero-filled.
+  void resize(std::size_t n_zones);
+};
+
+// The complete evolving state of a run.
+struct State {
+  double t = 0.0;        // code time at t^n
+  long step = 0;         // steps taken
+  double dt_prev = 0.0;  // dt^{n-1/2}; zero before the first step, which makes it a half kick
+  double core_mass = 0.0;  // mass inside the inner wall that still gravitates
+  GasState gas;
+};
+
+}  // namespace onion
