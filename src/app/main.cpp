@@ -1,2 +1,76 @@
+// The onion command-line program: parses the command line and hands over to the library.
 #include <cstdio>
-int main() { std::puts("onion " ONION_VERSION); return 0; }
+#include <exception>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "onion/core/error.hpp"
+#include "onion/setup/config.hpp"
+#include "onion/sim/simulation.hpp"
+
+namespace {
+
+// Exit codes: 0 success, 1 numerical failure of a run, 2 bad input or command line.
+constexpr int exit_numerical = 1;
+constexpr int exit_input = 2;
+
+int run_command(const std::string& input, const std::string& out, const std::vector<std::string>& sets,
+                bool quiet) {
+  onion::Options opts = onion::load_options(input, sets);
+  if (quiet) opts.output.progress = false;
+  const std::filesystem::path dir = out.empty() ? opts.output.dir : out;
+  onion::Simulation sim(std::move(opts));
+  const onion::RunSummary s = sim.run(dir);
+  if (!quiet)
+    fmt::print(stderr, "onion: {} steps to t = {:.6g} in {:.2f} s; energy error {:.3g}; outputs in {}\n",
+               s.steps, s.t, s.wall_seconds, s.energy_error, dir.string());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"onion: spherical collapse of gas and dark matter, shell by shell "
+               "(Thoul & Weinberg 1995 and beyond)"};
+  app.set_version_flag("--version", std::string("onion ") + ONION_VERSION);
+  app.require_subcommand(1);
+
+  std::string input, out;
+  std::vector<std::string> sets;
+  bool quiet = false;
+  CLI::App* run = app.add_subcommand("run", "run one simulation from an input file");
+  run->add_option("input", input, "input file (TOML)")->required();
+  run->add_option("--out", out, "output directory (default: [output] dir)");
+  run->add_option("--set", sets, "override a key: --set section.key=value (repeatable)");
+  run->add_flag("--quiet", quiet, "no progress line");
+
+  CLI::App* keys = app.add_subcommand("keys", "print every input key as a markdown table");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : exit_input;
+  }
+  try {
+    if (*run) return run_command(input, out, sets, quiet);
+    if (*keys) {
+      fmt::print("{}", onion::key_table_markdown());
+      return 0;
+    }
+  } catch (const onion::InputError& e) {
+    fmt::print(stderr, "onion: error: {}\n", e.what());
+    return exit_input;
+  } catch (const onion::NumericalError& e) {
+    fmt::print(stderr, "onion: run failed: {}\n", e.what());
+    return exit_numerical;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "onion: error: {}\n", e.what());
+    return exit_numerical;
+  }
+  return 0;
+}

@@ -20,6 +20,7 @@ struct UnitOptions {
 
 struct GasOptions {
   double gamma = 5.0 / 3.0;
+  double mu = 0.59;  // mean molecular weight for T = (gamma - 1) mu m_p u / k_B without cooling
 };
 
 // The safety constants of the paper's scheme (§2.3, §2.4).

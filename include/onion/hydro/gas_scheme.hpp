@@ -1,0 +1,47 @@
+#pragma once
+#include <span>
+
+#include "onion/core/state.hpp"
+
+// The Lagrangian finite-difference scheme of §2.3 (Bowers & Wilson 1991): velocities at the
+// edges and at half steps, density, energy and pressures at the zone centres.
+namespace onion::hydro {
+
+struct SchemeParams {
+  double gamma = 5.0 / 3.0;
+  double c_q = 4.0;       // eq (15)
+  double p_ext = 0.0;     // pressure outside the outermost edge; 0 is a free surface
+  bool gravity = true;
+  double t_relax = 0.0;   // > 0 adds the damping -v/t_relax to eq (9) (polytrope relaxation)
+};
+
+// eq (13): each edge carries half of each neighbouring zone's mass.
+void edge_masses(std::span<const double> dm, std::span<double> dm_edge);
+
+// eq (4).
+void equation_of_state(double gamma, std::span<const double> rho, std::span<const double> u,
+                       std::span<double> p);
+
+// The bracket of eq (9), -4 pi r^2 dP/dm - m/r^2 with P = p + q, at every edge; zero at the
+// inner wall (edge 0), and P = p_ext beyond the outermost edge.
+void edge_acceleration(const GasState& gas, const SchemeParams& params, std::span<double> accel);
+
+// Density, viscosity, energy and pressure of every zone after the edges have moved:
+// eqs (11), (15), (14) without its cooling term, and (4), in that order. rho, u, p enter at
+// t^n and leave at t^{n+1}; q leaves at t^{n+1} (centred on the step through v^{n+1/2}).
+void update_zones(GasState& gas, const SchemeParams& params);
+
+// One step of the gas from t^n to t^{n+1} = t^n + dt_next: kick (eq 9, with the acceleration
+// left in gas.accel by the previous step), drift (eq 10), update_zones, then the interior masses
+// (supplied by the caller through `interior_mass`, so that dark matter can add its own) and the
+// acceleration at t^{n+1} for the next kick.
+template <class InteriorMass>
+void advance(State& state, const SchemeParams& params, double dt_next, InteriorMass&& interior_mass);
+
+// The pieces of advance(), exposed for tests and benchmarks.
+void kick(GasState& gas, double dt_n, double t_relax);    // eq (9)
+void drift(GasState& gas, double dt_next);                 // eq (10)
+
+}  // namespace onion::hydro
+
+#include "onion/hydro/gas_scheme_inl.hpp"

@@ -1,0 +1,46 @@
+#pragma once
+#include <array>
+#include <cstddef>
+#include <limits>
+#include <span>
+#include <string_view>
+
+#include "onion/core/state.hpp"
+
+// The global timestep of §2.4, eqs (18)-(22).
+namespace onion::hydro {
+
+enum class Limiter : int { dynamical = 0, courant = 1, cooling = 2, velocity = 3, maximum = 4 };
+inline constexpr std::array<std::string_view, 5> limiter_names = {"dyn", "courant", "cool", "vel",
+                                                                   "max"};
+
+struct TimestepParams {
+  double c_dyn = 0.01;     // c_d, eq (19)
+  double c_courant = 0.2;  // c_C, eq (20)
+  double c_cool = 0.1;     // c_c, eq (21)
+  double c_vel = 0.05;     // c_v, eq (22)
+  double gamma = 5.0 / 3.0;
+  double dt_max = std::numeric_limits<double>::infinity();
+  bool gravity = true;
+};
+
+struct Timestep {
+  double dt = std::numeric_limits<double>::infinity();
+  Limiter limiter = Limiter::maximum;
+  std::size_t index = 0;  // the edge (dyn) or zone (courant, cool, vel) that set it
+};
+
+// Each criterion alone, over all gas edges or zones; infinity where it does not bind.
+Timestep dynamical_timestep(const GasState& gas, double c_dyn);                // eq (19)
+Timestep courant_timestep(const GasState& gas, double c_courant, double gamma);  // eq (20)
+Timestep velocity_timestep(const GasState& gas, double c_vel);                 // eq (22)
+// eq (21) from the net heating rate (Gamma - Lambda) per unit volume of each zone.
+Timestep cooling_timestep(const GasState& gas, std::span<const double> net_heating, double c_cool);
+
+// eq (18) without the cooling criterion, which the energy integrator adds when it needs it.
+Timestep gas_timestep(const GasState& gas, const TimestepParams& params);
+
+// The smaller of two candidates, keeping the limiter of the one that binds.
+inline Timestep min(const Timestep& a, const Timestep& b) { return b.dt < a.dt ? b : a; }
+
+}  // namespace onion::hydro

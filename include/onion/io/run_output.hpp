@@ -1,0 +1,66 @@
+#pragma once
+#include <cstddef>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace onion {
+
+// One named 1-D dataset to write, with the text of its "units" attribute (see unit_label).
+struct Field {
+  std::string name;
+  std::span<const double> data;
+  std::string units;
+};
+
+// The datasets of one snapshot group ("gas", "dark").
+using FieldGroup = std::pair<std::string, std::vector<Field>>;
+
+// DIR/run.h5 (layout in design.md §3). Every write ends with a flush of the whole file, so
+// what has been written stays readable if the process is killed later. All strings are
+// variable-length UTF-8. Failures throw std::runtime_error naming the file and the object.
+class RunOutput {
+ public:
+  // Creates DIR and its parents, creates or truncates DIR/run.h5, writes /config (the
+  // resolved input as TOML text) and the root attributes onion_version and created (UTC,
+  // ISO 8601).
+  RunOutput(const std::filesystem::path& dir, const std::string& config_toml, std::string version);
+  RunOutput(RunOutput&&) noexcept;
+  RunOutput& operator=(RunOutput&&) noexcept;
+  // Flushes pending history rows; errors there are swallowed, so call flush_history() first
+  // where they matter.
+  ~RunOutput();
+
+  // /snapshots/NNNNNN/<group>/<field>, NNNNNN counting from 000000, with attribute t and,
+  // if given, z on the snapshot group.
+  void write_snapshot(double t, std::optional<double> z, const std::vector<FieldGroup>& groups);
+
+  // History columns, declared before the first row; each becomes the extendible dataset
+  // /history/<name>. Declarations add columns in call order, which is the order of a row.
+  void declare_history(
+      const std::vector<std::pair<std::string, std::string>>& columns);  // name, units
+  // An integer code column (e.g. the timestep limiter), stored as int32 with the attribute
+  // codes = "0:labels[0] 1:labels[1] ...". Its value in a row is the code as a double.
+  // Throws std::logic_error (both declarations) once a row has been appended.
+  void declare_history_code(const std::string& name, const std::vector<std::string>& labels);
+  // One row, one value per declared column (else std::invalid_argument); kept in memory
+  // until flush_history(), which appends all pending rows.
+  void append_history(std::span<const double> row);
+  void flush_history();
+
+  // /shells/<name> for each field, replacing what an earlier call wrote.
+  void write_shells(const std::vector<Field>& fields);
+
+  [[nodiscard]] std::size_t snapshots_written() const;
+  [[nodiscard]] const std::filesystem::path& file() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace onion

@@ -1,0 +1,69 @@
+#pragma once
+#include <array>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "onion/analysis/energies.hpp"
+#include "onion/core/state.hpp"
+#include "onion/core/units.hpp"
+#include "onion/hydro/gas_scheme.hpp"
+#include "onion/hydro/timestep.hpp"
+#include "onion/setup/options.hpp"
+
+namespace onion {
+
+class RunOutput;
+
+// What a finished (or failed) run reports; also the content of summary.json.
+struct RunSummary {
+  std::string status = "ok";  // "ok" or "failed"
+  std::string failure;        // the message of a numerical failure
+  long steps = 0;
+  double t = 0.0;
+  double wall_seconds = 0.0;
+  double energy_error = 0.0;   // max |E_tot - E_tot(0)| / (K + U + |W|)(0) over the history
+  double entropy_change = 0.0; // (S - S(0)) / M_gas at the end
+  std::array<long, hydro::limiter_names.size()> limiter_steps{};
+};
+
+// Owns the options, the state and the outputs of one run, and runs the step loop of
+// design.md §2: timestep -> gas step -> invariants -> diagnostics -> output on cadence.
+class Simulation {
+ public:
+  // Builds the initial state from `opts`; writes nothing until run().
+  explicit Simulation(Options opts);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // Runs to [run] t_end (or max_steps), writing out_dir/run.h5 and out_dir/summary.json.
+  // A numerical failure writes a last snapshot and the summary first, then is rethrown.
+  RunSummary run(const std::filesystem::path& out_dir);
+
+  // One step of the loop, without output: for tests and benchmarks.
+  hydro::Timestep step();
+
+  [[nodiscard]] const State& state() const { return state_; }
+  [[nodiscard]] const Options& options() const { return opts_; }
+
+ private:
+  void write_snapshot();
+  void record_history(const hydro::Timestep& dt);
+  void check_invariants() const;
+  void write_summary(const std::filesystem::path& out_dir) const;
+
+  Options opts_;
+  Units units_;
+  hydro::SchemeParams scheme_;
+  hydro::TimestepParams dt_params_;
+  State state_;
+  analysis::Energies e0_;
+  double s0_ = 0.0;
+  double energy_scale_ = 1.0;
+  RunSummary summary_;
+  std::unique_ptr<RunOutput> out_;
+  std::vector<double> scratch_;
+};
+
+}  // namespace onion

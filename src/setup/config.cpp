@@ -1,0 +1,675 @@
+#include "onion/setup/config.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <numeric>
+#include <sstream>
+#include <system_error>
+#include <type_traits>
+#include <utility>
+
+#include <fmt/format.h>
+#include <toml.hpp>
+
+#include "onion/core/error.hpp"
+
+namespace onion {
+namespace fs = std::filesystem;
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// Building the registry
+
+constexpr Bound incl(double x) {
+  return {x, true};
+}
+constexpr Bound excl(double x) {
+  return {x, false};
+}
+
+Allowed anything() {
+  return {};
+}
+Allowed above(double x) {
+  return {excl(x), std::nullopt, {}};
+}
+Allowed at_least(double x) {
+  return {incl(x), std::nullopt, {}};
+}
+Allowed between(Bound lower, Bound upper) {
+  return {lower, upper, {}};
+}
+Allowed one_of(std::initializer_list<std::string_view> choices) {
+  return {std::nullopt, std::nullopt, choices};
+}
+
+template <class T>
+KeyKind kind_of(const Allowed& allowed) {
+  if constexpr (std::is_same_v<T, double>) {
+    return KeyKind::real;
+  } else if constexpr (std::is_same_v<T, long>) {
+    return KeyKind::integer;
+  } else if constexpr (std::is_same_v<T, bool>) {
+    return KeyKind::boolean;
+  } else {
+    static_assert(std::is_same_v<T, std::string>, "a key is a double, long, bool or string");
+    return allowed.choices.empty() ? KeyKind::string : KeyKind::choice;
+  }
+}
+
+// The keys of one TOML section, bound to one group of Options.
+template <class Group>
+struct Section {
+  std::string_view name;
+  Group Options::*group;
+
+  template <class T>
+  KeySpec key(T Group::*field, std::string_view key_name, Allowed allowed, std::string_view unit,
+              std::string_view symbol, std::string_view meaning) const {
+    const KeyKind kind = kind_of<T>(allowed);
+    return {name,
+            key_name,
+            kind,
+            std::move(allowed),
+            unit,
+            symbol,
+            meaning,
+            [g = group, field](const Options& o) { return KeyValue{o.*g.*field}; },
+            [g = group, field](Options& o, const KeyValue& v) { o.*g.*field = std::get<T>(v); }};
+  }
+
+  KeySpec path(std::string Group::*field, std::string_view key_name,
+               std::string_view meaning) const {
+    KeySpec spec = key(field, key_name, anything(), "-", "", meaning);
+    spec.kind = KeyKind::path;
+    return spec;
+  }
+};
+
+// clang-format off
+std::vector<KeySpec> make_registry() {
+  const Section run{"run", &Options::run};
+  const Section units{"units", &Options::units};
+  const Section gas{"gas", &Options::gas};
+  const Section scheme{"scheme", &Options::scheme};
+  const Section boundary{"boundary", &Options::boundary};
+  const Section initial{"initial", &Options::initial};
+  const Section polytrope{"polytrope", &Options::polytrope};
+  const Section table{"table", &Options::table};
+  const Section output{"output", &Options::output};
+  using R = RunOptions; using U = UnitOptions; using G = GasOptions; using S = SchemeOptions;
+  using B = BoundaryOptions; using I = InitialOptions; using P = PolytropeOptions;
+  using T = TableOptions; using O = OutputOptions;
+  return {
+    run.key(&R::name, "name", anything(), "-", "", "name of the run, recorded in its outputs"),
+    run.key(&R::t_end, "t_end", above(0), "code time", "", "time at which the run stops"),
+    run.key(&R::max_steps, "max_steps", at_least(0), "steps", "", "largest number of steps; 0: no limit"),
+    run.key(&R::gravity, "gravity", anything(), "-", "", "self-gravity on or off"),
+
+    units.key(&U::length_cm, "length_cm", above(0), "cm", "", "code length unit; the time unit follows from G = 1"),
+    units.key(&U::mass_g, "mass_g", above(0), "g", "", "code mass unit"),
+
+    gas.key(&G::gamma, "gamma", above(1), "-", "gamma", "adiabatic index of the gas"),
+    gas.key(&G::mu, "mu", above(0), "-", "mu", "mean molecular weight, for T from u when there is no cooling"),
+
+    scheme.key(&S::c_q, "c_q", at_least(0), "-", "c_q, eq 15", "artificial viscosity coefficient"),
+    scheme.key(&S::c_dyn, "c_dyn", above(0), "-", "c_d, eq 19", "timestep factor of the dynamical time"),
+    scheme.key(&S::c_courant, "c_courant", between(excl(0), incl(1)), "-", "c_C, eq 20", "Courant factor"),
+    scheme.key(&S::c_cool, "c_cool", above(0), "-", "c_c, eq 21", "timestep factor of the cooling time"),
+    scheme.key(&S::c_vel, "c_vel", above(0), "-", "c_v, eq 22", "timestep factor of the time for neighbouring edges to meet"),
+    scheme.key(&S::dt_max, "dt_max", at_least(0), "code time", "", "upper bound on the timestep; 0: none"),
+
+    boundary.key(&B::r_min, "r_min", at_least(0), "code length", "", "radius of the rigid inner wall"),
+    boundary.key(&B::outer, "outer", one_of({"free", "pressure"}), "-", "", "outer boundary: free surface (p = 0 outside) or external pressure p_ext"),
+    boundary.key(&B::p_ext, "p_ext", at_least(0), "code pressure", "", "external pressure when outer = \"pressure\""),
+
+    initial.key(&I::profile, "profile", one_of({"polytrope", "table"}), "-", "", "initial profile: a relaxed polytrope, or a table file"),
+    initial.key(&I::n_shells, "n_shells", between(incl(2), incl(1e8)), "-", "N_g", "number of gas shells"),
+
+    polytrope.key(&P::index, "index", between(incl(0), excl(5)), "-", "n_p", "polytropic index"),
+    polytrope.key(&P::mass, "mass", above(0), "code mass", "", "total mass"),
+    polytrope.key(&P::radius, "radius", above(0), "code length", "", "outer radius"),
+    polytrope.key(&P::mode, "mode", between(incl(0), incl(20)), "-", "", "radial mode to excite: 0 none, 1 fundamental, 2 first overtone, ..."),
+    polytrope.key(&P::amplitude, "amplitude", between(incl(0), incl(0.5)), "-", "", "displacement of the surface by the mode, as a fraction of the radius"),
+    polytrope.key(&P::t_relax, "t_relax", above(0), "code time", "", "damping time of the -v/t_relax term that relaxes the polytrope"),
+    polytrope.key(&P::relax_time, "relax_time", at_least(0), "code time", "", "how long to relax before the run starts; 0: no relaxation"),
+
+    table.path(&T::file, "file", "profile table, one row of r, rho, v, u or T per edge; relative to the input file"),
+    table.key(&T::energy, "energy", one_of({"u", "T"}), "-", "", "fourth table column: specific energy u (code units) or temperature T (K)"),
+    table.key(&T::mu, "mu", above(0), "-", "mu", "mean molecular weight, used when energy = \"T\""),
+
+    output.key(&O::dir, "dir", anything(), "-", "", "output directory"),
+    output.key(&O::snapshot_every, "snapshot_every", at_least(0), "code time", "", "time between snapshots; 0: first and last only"),
+    output.key(&O::history_every, "history_every", at_least(1), "steps", "", "steps between history rows"),
+    output.key(&O::progress, "progress", anything(), "-", "", "progress line on stderr"),
+  };
+}
+// clang-format on
+
+// ---------------------------------------------------------------------------------------------
+// Text
+
+// Every message goes through here, so that it is one line whatever the user typed.
+[[noreturn]] void fail(std::string message) {
+  std::replace_if(
+      message.begin(), message.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
+  throw InputError(message);
+}
+
+std::string trim(std::string_view text) {
+  const auto begin = text.find_first_not_of(" \t");
+  if (begin == std::string_view::npos) return "";
+  const auto end = text.find_last_not_of(" \t");
+  return std::string(text.substr(begin, end - begin + 1));
+}
+
+template <class Range>
+std::string join(const Range& items, std::string_view separator = ", ") {
+  std::string out;
+  for (const auto& item : items) {
+    if (!out.empty()) out += separator;
+    out += item;
+  }
+  return out;
+}
+
+std::string quote(std::string_view text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      default:
+        if (std::iscntrl(static_cast<unsigned char>(c)))
+          out += fmt::format("\\u{:04X}", static_cast<unsigned>(static_cast<unsigned char>(c)));
+        else
+          out += c;
+    }
+  }
+  return out + '"';
+}
+
+std::string format_real(double x) {
+  // Shortest text that reads back to the same double; TOML reads "1" as an integer, so a
+  // real without a fraction or an exponent gets ".0" ("inf" and "nan" need none).
+  std::string text = fmt::format("{}", x);
+  if (text.find_first_of(".en") == std::string::npos) text += ".0";
+  return text;
+}
+
+std::string format_bound(const KeySpec& key, double value) {
+  return key.kind == KeyKind::integer ? fmt::format("{}", static_cast<long>(value))
+                                      : fmt::format("{}", value);
+}
+
+std::string meaning_with_symbol(const KeySpec& key) {
+  if (key.symbol.empty()) return std::string(key.meaning);
+  return fmt::format("{} ({})", key.meaning, key.symbol);
+}
+
+std::string full_name(const KeySpec& key) {
+  return fmt::format("[{}] {}", key.section, key.name);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Nearest names, for "did you mean"
+
+char lower(char c) {
+  return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+}
+
+// Levenshtein distance, ignoring case.
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  std::iota(row.begin(), row.end(), std::size_t{0});
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t substitution = diagonal + (lower(a[i - 1]) == lower(b[j - 1]) ? 0u : 1u);
+      diagonal = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, substitution});
+    }
+  }
+  return row[b.size()];
+}
+
+// Far enough and the suggestion is noise: "xy" is not a typo of "mu".
+bool close_enough(std::string_view typo, std::size_t distance) {
+  return distance < typo.size() && distance <= std::max<std::size_t>(2, typo.size() / 2);
+}
+
+std::vector<std::string_view> section_names() {
+  std::vector<std::string_view> names;
+  for (const KeySpec& key : key_registry())
+    if (names.empty() || names.back() != key.section) names.push_back(key.section);
+  return names;
+}
+
+bool is_section(std::string_view name) {
+  const auto names = section_names();
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+std::vector<std::string_view> key_names(std::string_view section) {
+  std::vector<std::string_view> names;
+  for (const KeySpec& key : key_registry())
+    if (key.section == section) names.push_back(key.name);
+  return names;
+}
+
+const KeySpec* nearest_key(std::string_view section, std::string_view name) {
+  const KeySpec* best = nullptr;
+  std::size_t best_score = std::numeric_limits<std::size_t>::max();
+  for (const KeySpec& key : key_registry()) {
+    // A key of the same section wins a tie: a typo is likelier than a misplaced key.
+    const std::size_t score = 2 * edit_distance(name, key.name) + (key.section == section ? 0 : 1);
+    if (score < best_score) {
+      best = &key;
+      best_score = score;
+    }
+  }
+  return best && close_enough(name, best_score / 2) ? best : nullptr;
+}
+
+std::string section_hint(std::string_view section) {
+  const std::string_view* best = nullptr;
+  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
+  const auto names = section_names();
+  for (const auto& candidate : names) {
+    const std::size_t distance = edit_distance(section, candidate);
+    if (distance < best_distance) {
+      best = &candidate;
+      best_distance = distance;
+    }
+  }
+  if (best && close_enough(section, best_distance))
+    return fmt::format("; did you mean [{}]?", *best);
+  return fmt::format("; sections are {}", join(names));
+}
+
+std::string unknown_key(std::string_view section, std::string_view name) {
+  std::string message = fmt::format("unknown key [{}] {}", section, name);
+  if (const KeySpec* near = nearest_key(section, name))
+    return message + (near->section == section
+                          ? fmt::format("; did you mean {}?", near->name)
+                          : fmt::format("; did you mean {}?", full_name(*near)));
+  return message + fmt::format("; [{}] has {}", section, join(key_names(section)));
+}
+
+std::string key_outside_sections(std::string_view name) {
+  std::string message = fmt::format("key {} is outside any section", name);
+  if (const KeySpec* near = nearest_key("", name))
+    return message + fmt::format("; did you mean {}?", full_name(*near));
+  return message + fmt::format("; sections are {}", join(section_names()));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Values
+
+bool is_text(KeyKind kind) {
+  return kind == KeyKind::string || kind == KeyKind::choice || kind == KeyKind::path;
+}
+
+std::string expected(const KeySpec& key) {
+  switch (key.kind) {
+    case KeyKind::real:
+      return "expected a real number";
+    case KeyKind::integer:
+      return "expected an integer";
+    case KeyKind::boolean:
+      return "expected true or false";
+    case KeyKind::choice:
+      return "expected a string, " + describe_allowed(key);
+    case KeyKind::string:
+    case KeyKind::path:
+      break;
+  }
+  return "expected a string";
+}
+
+std::optional<KeyValue> from_toml(const toml::value& value, KeyKind kind) {
+  switch (kind) {
+    case KeyKind::real:
+      if (value.is_floating()) return value.as_floating();
+      if (value.is_integer()) return static_cast<double>(value.as_integer());
+      break;
+    case KeyKind::integer:
+      if (value.is_integer()) return static_cast<long>(value.as_integer());
+      break;
+    case KeyKind::boolean:
+      if (value.is_boolean()) return value.as_boolean();
+      break;
+    case KeyKind::string:
+    case KeyKind::choice:
+    case KeyKind::path:
+      if (value.is_string()) return value.as_string().str;
+      break;
+  }
+  return std::nullopt;
+}
+
+bool satisfies(const Allowed& allowed, double x) {
+  const auto& lo = allowed.lower;
+  const auto& hi = allowed.upper;
+  return (!lo || x > lo->value || (lo->inclusive && x == lo->value)) &&
+         (!hi || x < hi->value || (hi->inclusive && x == hi->value));
+}
+
+// What is wrong with a value of the right kind, or nothing.
+std::optional<std::string> violation(const KeySpec& key, const KeyValue& value) {
+  const std::string must = "must be " + describe_allowed(key);
+  if (key.kind == KeyKind::choice) {
+    const auto& choices = key.allowed.choices;
+    if (std::find(choices.begin(), choices.end(), std::get<std::string>(value)) == choices.end())
+      return must;
+  }
+  if (key.kind == KeyKind::real) {
+    const double x = std::get<double>(value);
+    if (!std::isfinite(x)) return "must be finite";
+    if (!satisfies(key.allowed, x)) return must;
+  }
+  if (key.kind == KeyKind::integer &&
+      !satisfies(key.allowed, static_cast<double>(std::get<long>(value))))
+    return must;
+  return std::nullopt;
+}
+
+// Relative to `base`, absolute in the result so that to_toml reads back the same from anywhere.
+std::string resolve_path(const fs::path& base, const std::string& path) {
+  if (path.empty()) return path;
+  return fs::absolute(base / path).lexically_normal().string();
+}
+
+// `label` names the value in a message: "input.toml:3: [gas] gamma = 0.5" or
+// "--set gas.gamma=0.5".
+void apply(Options& options, const KeySpec& key, KeyValue value, const std::string& label,
+           const fs::path& base) {
+  if (const auto problem = violation(key, value)) fail(label + ": " + *problem);
+  if (key.kind == KeyKind::path) value = resolve_path(base, std::get<std::string>(value));
+  key.set(options, value);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The input file
+
+// toml11 explains a syntax error over several lines, drawing the offending line with a marker
+// and a note under it; keep its headline, the line number and the note.
+std::string condense_toml_error(const std::string& file, const toml::exception& error) {
+  std::istringstream lines(error.what());
+  std::string headline;
+  std::getline(lines, headline);
+  for (const std::string_view prefix : {"[error] ", "toml::"}) {
+    if (headline.starts_with(prefix)) headline.erase(0, prefix.size());
+  }
+  if (const auto colon = headline.find(": ");
+      colon != std::string::npos && colon < headline.find(' '))
+    headline.erase(0, colon + 2);  // the name of toml11's parsing function
+  headline = trim(headline);
+  while (headline.ends_with('.')) headline.pop_back();
+
+  std::string note;
+  for (std::string line; std::getline(lines, line);) {
+    const auto bar = line.find('|');
+    if (bar == std::string::npos || line.find_first_not_of(' ') != bar) continue;
+    const std::string marked = trim(std::string_view(line).substr(bar + 1));
+    if (marked.empty() || (marked[0] != '^' && marked[0] != '~')) continue;
+    const auto text = marked.find_first_not_of("^~-");
+    note = text == std::string::npos ? "" : trim(std::string_view(marked).substr(text));
+  }
+  while (note.ends_with('.')) note.pop_back();
+
+  std::string message = headline.empty() ? note : headline;
+  if (!headline.empty() && !note.empty() && note != "here") message += " (" + note + ")";
+  const auto& where = error.location();
+  const std::string at =
+      where.file_name() == file ? fmt::format("{}:{}", file, where.line()) : file;
+  return fmt::format("{}: TOML syntax error: {}", at, message);
+}
+
+toml::value parse_file(const fs::path& file) {
+  const std::string name = file.string();
+  std::error_code ignored;
+  if (!fs::exists(file, ignored))
+    fail(fmt::format("cannot open input file '{}': {}", name,
+                     std::make_error_code(std::errc::no_such_file_or_directory).message()));
+  if (fs::is_directory(file, ignored))
+    fail(fmt::format("cannot open input file '{}': {}", name,
+                     std::make_error_code(std::errc::is_a_directory).message()));
+  std::ifstream in(file, std::ios::binary);
+  if (!in)
+    fail(fmt::format("cannot open input file '{}': {}", name,
+                     std::generic_category().message(errno)));
+  try {
+    return toml::parse(in, name);
+  } catch (const toml::exception& error) {
+    fail(condense_toml_error(name, error));
+  }
+}
+
+// So that the first error reported is the first in the file.
+std::vector<std::pair<std::string, const toml::value*>> in_file_order(const toml::table& table) {
+  std::vector<std::pair<std::string, const toml::value*>> entries;
+  for (const auto& [name, value] : table) entries.emplace_back(name, &value);
+  std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
+    const auto la = a.second->location();
+    const auto lb = b.second->location();
+    return std::pair(la.line(), la.column()) < std::pair(lb.line(), lb.column());
+  });
+  return entries;
+}
+
+// The value as written in the file, so that the message quotes the user's own text.
+std::string source_text(const toml::value& value) {
+  const toml::source_location where = value.location();
+  const std::string& line = where.line_str();
+  const std::size_t begin = where.column() - 1;
+  if (begin >= line.size()) return "...";
+  std::string text = line.substr(begin, where.region());
+  if (text.size() < where.region()) text += " ...";  // a value spanning lines
+  return text;
+}
+
+std::string line_of(const std::string& file, const toml::value& value) {
+  return fmt::format("{}:{}", file, value.location().line());
+}
+
+void apply_section(Options& options, const std::string& section, const toml::value& body,
+                   const std::string& file, const fs::path& base) {
+  for (const auto& [name, value] : in_file_order(body.as_table())) {
+    const std::string at = line_of(file, *value);
+    const KeySpec* key = find_key(section, name);
+    if (!key) fail(at + ": " + unknown_key(section, name));
+    const std::string label = fmt::format("{}: {} = {}", at, full_name(*key), source_text(*value));
+    const auto converted = from_toml(*value, key->kind);
+    if (!converted) fail(label + ": " + expected(*key));
+    apply(options, *key, *converted, label, base);
+  }
+}
+
+void apply_file(Options& options, const toml::value& root, const std::string& file,
+                const fs::path& base) {
+  for (const auto& [section, body] : in_file_order(root.as_table())) {
+    const std::string at = line_of(file, *body);
+    if (!is_section(section))
+      fail(at + ": " +
+           (body->is_table() ? "unknown section [" + section + "]" + section_hint(section)
+                             : key_outside_sections(section)));
+    if (!body->is_table()) fail(fmt::format("{}: [{}] must be one table of keys", at, section));
+    apply_section(options, section, *body, file, base);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Overrides from the command line
+
+std::optional<toml::value> parse_toml_value(const std::string& text) {
+  if (text.find('\n') != std::string::npos) return std::nullopt;  // one value, not a document
+  std::istringstream in("value = " + text);
+  try {
+    const toml::value document = toml::parse(in, "--set");
+    return document.at("value");
+  } catch (const toml::exception&) {
+    return std::nullopt;
+  }
+}
+
+// TOML syntax, except that a string key also takes a bare word: the shell has already eaten
+// the quotes of --set run.name="x".
+KeyValue override_value(const KeySpec& key, const std::string& text, const std::string& label) {
+  if (is_text(key.kind) && !text.starts_with('"') && !text.starts_with('\'')) return text;
+  if (const auto parsed = parse_toml_value(text))
+    if (auto value = from_toml(*parsed, key.kind)) return *value;
+  fail(label + ": " + expected(key));
+}
+
+void apply_override(Options& options, const std::string& text) {
+  const std::string label = "--set " + text;
+  const auto equals = text.find('=');
+  const auto dot = text.find('.');
+  if (equals == std::string::npos || dot == std::string::npos || dot > equals)
+    fail(label + ": malformed override; expected --set section.key=value");
+  const std::string section = trim(std::string_view(text).substr(0, dot));
+  const std::string name = trim(std::string_view(text).substr(dot + 1, equals - dot - 1));
+  if (section.empty() || name.empty())
+    fail(label + ": malformed override; expected --set section.key=value");
+  if (!is_section(section))
+    fail(label + ": unknown section [" + section + "]" + section_hint(section));
+  const KeySpec* key = find_key(section, name);
+  if (!key) fail(label + ": " + unknown_key(section, name));
+  const std::string value = trim(std::string_view(text).substr(equals + 1));
+  // A path typed on the command line is relative to where the command runs.
+  apply(options, *key, override_value(*key, value, label), label, fs::current_path());
+}
+
+// ---------------------------------------------------------------------------------------------
+// Consistency between keys
+
+void check_consistency(const Options& options, const std::string& origin) {
+  const auto& boundary = options.boundary;
+  if (boundary.outer == "free" && boundary.p_ext != 0.0)
+    fail(
+        fmt::format("{}: [boundary] p_ext = {} needs [boundary] outer = \"pressure\", not \"free\"",
+                    origin, format_real(boundary.p_ext)));
+  if (options.initial.profile == "table" && options.table.file.empty())
+    fail(origin + ": [initial] profile = \"table\" needs [table] file, the table to read");
+  if (options.initial.profile == "polytrope" && boundary.r_min >= options.polytrope.radius)
+    fail(fmt::format("{}: [boundary] r_min = {} must be < [polytrope] radius = {}", origin,
+                     format_real(boundary.r_min), format_real(options.polytrope.radius)));
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Public interface
+
+const std::vector<KeySpec>& key_registry() {
+  static const std::vector<KeySpec> registry = make_registry();
+  return registry;
+}
+
+const KeySpec* find_key(std::string_view section, std::string_view name) {
+  for (const KeySpec& key : key_registry())
+    if (key.section == section && key.name == name) return &key;
+  return nullptr;
+}
+
+std::string format_key_value(const KeyValue& value) {
+  return std::visit(
+      [](const auto& x) -> std::string {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, bool>) {
+          return x ? "true" : "false";
+        } else if constexpr (std::is_same_v<T, long>) {
+          return fmt::format("{}", x);
+        } else if constexpr (std::is_same_v<T, double>) {
+          return format_real(x);
+        } else {
+          return quote(x);
+        }
+      },
+      value);
+}
+
+std::string describe_allowed(const KeySpec& key) {
+  const Allowed& a = key.allowed;
+  if (!a.choices.empty()) return "one of " + join(a.choices);
+  if (a.lower && a.upper)
+    return fmt::format("in {}{}, {}{}", a.lower->inclusive ? '[' : '(',
+                       format_bound(key, a.lower->value), format_bound(key, a.upper->value),
+                       a.upper->inclusive ? ']' : ')');
+  if (a.lower)
+    return fmt::format("{} {}", a.lower->inclusive ? ">=" : ">", format_bound(key, a.lower->value));
+  if (a.upper)
+    return fmt::format("{} {}", a.upper->inclusive ? "<=" : "<", format_bound(key, a.upper->value));
+  return key.kind == KeyKind::boolean ? "true or false" : "any";
+}
+
+Options load_options(const fs::path& file, const std::vector<std::string>& overrides) {
+  const std::string name = file.string();
+  const toml::value root = parse_file(file);
+  Options options;
+  options.source_file = name;
+  apply_file(options, root, name, file.parent_path());
+  for (const std::string& text : overrides) apply_override(options, text);
+  validate_options(options);
+  return options;
+}
+
+void validate_options(const Options& options) {
+  const std::string origin = options.source_file.empty() ? "options" : options.source_file;
+  for (const KeySpec& key : key_registry()) {
+    const KeyValue value = key.get(options);
+    if (const auto problem = violation(key, value))
+      fail(fmt::format("{}: {} = {}: {}", origin, full_name(key), format_key_value(value),
+                       *problem));
+  }
+  check_consistency(options, origin);
+}
+
+std::string to_toml(const Options& options) {
+  std::string out;
+  std::string_view section;
+  for (const KeySpec& key : key_registry()) {
+    if (key.section != section) {
+      section = key.section;
+      out += fmt::format("{}[{}]\n", out.empty() ? "" : "\n", section);
+    }
+    const std::string assignment =
+        fmt::format("{} = {}", key.name, format_key_value(key.get(options)));
+    out += fmt::format("{:<30}  # [{}] {}\n", assignment, key.unit, meaning_with_symbol(key));
+  }
+  return out;
+}
+
+std::string key_table_markdown() {
+  std::string out =
+      "| section | key | meaning | unit | default | allowed |\n"
+      "|---|---|---|---|---|---|\n";
+  for (const KeySpec& key : key_registry()) {
+    out += fmt::format("| {} | `{}` | {} | {} | `{}` | {} |\n", key.section, key.name,
+                       meaning_with_symbol(key), key.unit, format_key_value(key.default_value()),
+                       describe_allowed(key));
+  }
+  return out;
+}
+
+}  // namespace onion

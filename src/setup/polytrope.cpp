@@ -1,0 +1,210 @@
+#include "onion/setup/polytrope.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/Eigenvalues>
+
+#include "onion/core/constants.hpp"
+
+namespace onion::setup {
+
+namespace {
+
+// theta and its derivative; the right-hand side of the Lane-Emden equation as a first-order
+// system. theta can dip below zero inside the last RK stage near xi_1: the power uses |theta|.
+struct LaneEmdenPoint {
+  double theta, dtheta;
+};
+LaneEmdenPoint lane_emden_rhs(double n, double xi, const LaneEmdenPoint& y) {
+  const double source = std::pow(std::abs(y.theta), n);
+  return {y.dtheta, -source - 2.0 * y.dtheta / xi};
+}
+
+LaneEmdenPoint rk4_step(double n, double xi, const LaneEmdenPoint& y, double h) {
+  auto add = [](const LaneEmdenPoint& a, const LaneEmdenPoint& k, double s) {
+    return LaneEmdenPoint{a.theta + s * k.theta, a.dtheta + s * k.dtheta};
+  };
+  const LaneEmdenPoint k1 = lane_emden_rhs(n, xi, y);
+  const LaneEmdenPoint k2 = lane_emden_rhs(n, xi + 0.5 * h, add(y, k1, 0.5 * h));
+  const LaneEmdenPoint k3 = lane_emden_rhs(n, xi + 0.5 * h, add(y, k2, 0.5 * h));
+  const LaneEmdenPoint k4 = lane_emden_rhs(n, xi + h, add(y, k3, h));
+  return {y.theta + h / 6.0 * (k1.theta + 2.0 * k2.theta + 2.0 * k3.theta + k4.theta),
+          y.dtheta + h / 6.0 * (k1.dtheta + 2.0 * k2.dtheta + 2.0 * k3.dtheta + k4.dtheta)};
+}
+
+// The series theta = 1 - xi^2/6 + n xi^4/120 starts the integration off the singular centre.
+constexpr double xi_start = 1e-4;
+LaneEmdenPoint series_start(double n) {
+  const double x = xi_start;
+  return {1.0 - x * x / 6.0 + n * x * x * x * x / 120.0, -x / 3.0 + n * x * x * x / 30.0};
+}
+constexpr double xi_step = 1e-4;  // RK4 error ~ step^4: far below double rounding of the masses
+
+}  // namespace
+
+LaneEmden::LaneEmden(double n) : n_(n) {
+  if (!(n >= 0.0 && n < 5.0)) throw std::invalid_argument("Lane-Emden index must be in [0, 5)");
+  double xi = xi_start;
+  LaneEmdenPoint y = series_start(n);
+  while (true) {
+    const LaneEmdenPoint next = rk4_step(n, xi, y, xi_step);
+    if (next.theta <= 0.0) {
+      // The zero lies within this step: Newton iterations on the step length, each from the
+      // start of the step, converge quadratically to it.
+      double h = xi_step * y.theta / (y.theta - next.theta);
+      for (int it = 0; it < 50; ++it) {
+        const LaneEmdenPoint at = rk4_step(n, xi, y, h);
+        const double dh = at.theta / at.dtheta;
+        h -= dh;
+        if (std::abs(dh) < 1e-15 * (xi + h)) break;
+      }
+      const LaneEmdenPoint edge = rk4_step(n, xi, y, h);
+      xi1_ = xi + h;
+      mass_coefficient_ = -xi1_ * xi1_ * edge.dtheta;
+      return;
+    }
+    y = next;
+    xi += xi_step;
+  }
+}
+
+void LaneEmden::evaluate(const std::vector<double>& xi_out, std::vector<double>& theta,
+                         std::vector<double>& mass) const {
+  theta.resize(xi_out.size());
+  mass.resize(xi_out.size());
+  double xi = xi_start;
+  LaneEmdenPoint y = series_start(n_);
+  for (std::size_t k = 0; k < xi_out.size(); ++k) {
+    const double target = std::min(xi_out[k], xi1_);
+    if (target <= xi_start) {  // inside the series' range
+      const double x = target;
+      theta[k] = 1.0 - x * x / 6.0 + n_ * x * x * x * x / 120.0;
+      mass[k] = x * x * x / 3.0 - n_ * x * x * x * x * x / 30.0;
+      continue;
+    }
+    while (xi < target) {
+      const double h = std::min(xi_step, target - xi);
+      y = rk4_step(n_, xi, y, h);
+      xi += h;
+    }
+    theta[k] = std::max(y.theta, 0.0);
+    mass[k] = -xi * xi * y.dtheta;
+  }
+}
+
+void sample_polytrope(const LaneEmden& le, double mass, double radius, std::size_t n_shells,
+                      GasState& gas) {
+  const double n = le.index();
+  const double gamma = 1.0 + 1.0 / n;
+  const double alpha = radius / le.xi1();
+  const double rho_c = mass / (4.0 * pi * alpha * alpha * alpha * le.mass_coefficient());
+  // alpha^2 = (n + 1) K rho_c^(1/n - 1) / (4 pi G), with G = 1.
+  const double K = 4.0 * pi * alpha * alpha * std::pow(rho_c, 1.0 - 1.0 / n) / (n + 1.0);
+
+  std::vector<double> xi(n_shells + 1), theta, m_dimless;
+  for (std::size_t i = 0; i <= n_shells; ++i)
+    xi[i] = le.xi1() * static_cast<double>(i) / static_cast<double>(n_shells);
+  le.evaluate(xi, theta, m_dimless);
+
+  gas.resize(n_shells);
+  const double mass_unit = 4.0 * pi * rho_c * alpha * alpha * alpha;
+  for (std::size_t i = 0; i <= n_shells; ++i) gas.r[i] = alpha * xi[i];
+  gas.r[n_shells] = radius;
+  for (std::size_t i = 0; i < n_shells; ++i) {
+    const double r0 = gas.r[i], r1 = gas.r[i + 1];
+    const double dm = mass_unit * (m_dimless[i + 1] - m_dimless[i]);
+    gas.dm[i] = dm;
+    gas.rho[i] = dm / (4.0 * pi / 3.0 * (r1 * r1 * r1 - r0 * r0 * r0));
+    gas.u[i] = K * std::pow(gas.rho[i], gamma - 1.0) / (gamma - 1.0);
+  }
+}
+
+namespace {
+
+// Edge accelerations of a displaced configuration in which every zone keeps its entropy.
+void adiabatic_acceleration(const GasState& equilibrium, const hydro::SchemeParams& params,
+                            const std::vector<double>& r, GasState& work) {
+  const double gamma = params.gamma;
+  work.r = r;
+  for (std::size_t i = 0; i < work.zones(); ++i) {
+    const double vol = 4.0 * pi / 3.0 * (r[i + 1] * r[i + 1] * r[i + 1] - r[i] * r[i] * r[i]);
+    const double rho = work.dm[i] / vol;
+    work.p[i] = equilibrium.p[i] * std::pow(rho / equilibrium.rho[i], gamma);
+  }
+  hydro::edge_acceleration(work, params, work.accel);
+}
+
+}  // namespace
+
+std::vector<RadialMode> radial_modes(const GasState& equilibrium, const hydro::SchemeParams& params,
+                                     std::size_t count) {
+  const std::size_t n = equilibrium.zones();  // unknowns: edges 1..n
+  hydro::SchemeParams linear = params;
+  linear.t_relax = 0.0;
+  GasState work = equilibrium;
+  std::fill(work.q.begin(), work.q.end(), 0.0);
+
+  // Central differences of the accelerations, one edge at a time: a perturbation of edge j
+  // changes a_{j-1}, a_j, a_{j+1} only, so M J is tridiagonal.
+  Eigen::VectorXd diag(n), off(n > 1 ? n - 1 : 0), mass(n);
+  std::vector<double> r = equilibrium.r;
+  std::vector<double> a_plus(n + 1), a_minus(n + 1);
+  for (std::size_t j = 1; j <= n; ++j) {
+    const double h = 1e-6 * (equilibrium.r[j] - equilibrium.r[j - 1]);
+    r[j] = equilibrium.r[j] + h;
+    adiabatic_acceleration(equilibrium, linear, r, work);
+    a_plus = work.accel;
+    r[j] = equilibrium.r[j] - h;
+    adiabatic_acceleration(equilibrium, linear, r, work);
+    a_minus = work.accel;
+    r[j] = equilibrium.r[j];
+    const auto k = static_cast<Eigen::Index>(j - 1);
+    mass(k) = equilibrium.dm_edge[j];
+    // H = -M J, symmetric: average the two finite-difference estimates of each off-diagonal.
+    diag(k) = -mass(k) * (a_plus[j] - a_minus[j]) / (2.0 * h);
+    if (j > 1) {
+      const double below = -equilibrium.dm_edge[j - 1] * (a_plus[j - 1] - a_minus[j - 1]) / (2.0 * h);
+      off(k - 1) = 0.5 * (off(k - 1) + below);
+    }
+    if (j < n) off(k) = -equilibrium.dm_edge[j + 1] * (a_plus[j + 1] - a_minus[j + 1]) / (2.0 * h);
+  }
+  // With y = M^{1/2} x the problem is the standard symmetric tridiagonal one
+  // M^{-1/2} H M^{-1/2} y = omega^2 y.
+  const Eigen::VectorXd s = mass.cwiseSqrt().cwiseInverse();
+  Eigen::VectorXd d = diag.cwiseProduct(s).cwiseProduct(s);
+  Eigen::VectorXd e(off.size());
+  for (Eigen::Index k = 0; k < off.size(); ++k) e(k) = off(k) * s(k) * s(k + 1);
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver;
+  solver.computeFromTridiagonal(d, e, Eigen::ComputeEigenvectors);
+  if (solver.info() != Eigen::Success) throw std::runtime_error("radial_modes: eigensolver failed");
+
+  std::vector<RadialMode> modes;
+  for (std::size_t k = 0; k < std::min(count, n); ++k) {
+    const auto col = static_cast<Eigen::Index>(k);
+    const double omega2 = solver.eigenvalues()(col);
+    if (!(omega2 > 0.0)) throw std::runtime_error("radial_modes: the equilibrium is not stable");
+    RadialMode mode;
+    mode.omega = std::sqrt(omega2);
+    mode.displacement.assign(n + 1, 0.0);
+    const Eigen::VectorXd x = solver.eigenvectors().col(col).cwiseProduct(s);
+    const double surface = x(static_cast<Eigen::Index>(n - 1));
+    for (std::size_t j = 1; j <= n; ++j)
+      mode.displacement[j] = x(static_cast<Eigen::Index>(j - 1)) / surface;
+    modes.push_back(std::move(mode));
+  }
+  return modes;
+}
+
+void apply_mode(const RadialMode& mode, double amplitude, double gamma, GasState& gas) {
+  for (std::size_t i = 0; i < gas.edges(); ++i) gas.r[i] += amplitude * mode.displacement[i];
+  for (std::size_t i = 0; i < gas.zones(); ++i) {
+    const double r0 = gas.r[i], r1 = gas.r[i + 1];
+    const double rho = gas.dm[i] / (4.0 * pi / 3.0 * (r1 * r1 * r1 - r0 * r0 * r0));
+    gas.u[i] *= std::pow(rho / gas.rho[i], gamma - 1.0);
+    gas.rho[i] = rho;
+  }
+}
+
+}  // namespace onion::setup

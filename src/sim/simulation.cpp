@@ -1,0 +1,194 @@
+#include "onion/sim/simulation.hpp"
+
+#include <cmath>
+#include <numeric>
+
+#include <fmt/format.h>
+
+#include "onion/core/constants.hpp"
+#include "onion/core/error.hpp"
+#include "onion/gravity/interior_mass.hpp"
+#include "onion/io/json.hpp"
+#include "onion/io/run_output.hpp"
+#include "onion/setup/config.hpp"
+#include "onion/setup/initial_conditions.hpp"
+#include "onion/sim/progress.hpp"
+
+namespace onion {
+
+namespace {
+
+std::string limiter_name(hydro::Limiter l) {
+  return std::string(hydro::limiter_names[static_cast<std::size_t>(l)]);
+}
+
+double total_mass(const GasState& gas) { return std::accumulate(gas.dm.begin(), gas.dm.end(), 0.0); }
+
+}  // namespace
+
+Simulation::Simulation(Options opts)
+    : opts_(std::move(opts)),
+      units_(Units::from_cgs(opts_.units.length_cm, opts_.units.mass_g)),
+      scheme_(setup::scheme_params(opts_)),
+      dt_params_(setup::timestep_params(opts_)),
+      state_(setup::initial_state(opts_)) {
+  e0_ = analysis::energies(state_, scheme_.gravity);
+  s0_ = analysis::entropy(state_.gas, scheme_.gamma);
+  const double scale = e0_.kinetic + e0_.thermal + std::abs(e0_.potential);
+  energy_scale_ = scale > 0.0 ? scale : 1.0;
+}
+
+Simulation::~Simulation() = default;
+
+hydro::Timestep Simulation::step() {
+  const hydro::Timestep dt = hydro::gas_timestep(state_.gas, dt_params_);
+  if (!(dt.dt > 0.0) || !std::isfinite(dt.dt))
+    throw NumericalError(fmt::format(
+        "step {}, t = {:.10g}: no finite timestep (limiter {}, shell {}, dt = {}); set [scheme] "
+        "dt_max for a run in which no criterion of eqs (19)-(22) binds",
+        state_.step, state_.t, limiter_name(dt.limiter), dt.index, dt.dt));
+  hydro::advance(state_, scheme_, dt.dt, gravity::interior_mass_gas_only);
+  ++summary_.limiter_steps[static_cast<std::size_t>(dt.limiter)];
+  return dt;
+}
+
+void Simulation::check_invariants() const {
+  const GasState& gas = state_.gas;
+  auto fail = [&](const std::string& what) {
+    throw NumericalError(fmt::format("step {}, t = {:.10g}: {}", state_.step, state_.t, what));
+  };
+  for (std::size_t i = 0; i < gas.edges(); ++i) {
+    if (!std::isfinite(gas.r[i]) || !std::isfinite(gas.v[i]))
+      fail(fmt::format("edge {}: r = {}, v = {} (must be finite)", i, gas.r[i], gas.v[i]));
+  }
+  for (std::size_t i = 0; i < gas.zones(); ++i) {
+    if (!(gas.r[i + 1] > gas.r[i]))
+      fail(fmt::format("gas shells {} and {} crossed: r = {:.10g} and {:.10g}", i, i + 1, gas.r[i],
+                       gas.r[i + 1]));
+    if (!(gas.rho[i] > 0.0) || !std::isfinite(gas.rho[i]))
+      fail(fmt::format("zone {}: rho = {} (must be positive and finite)", i, gas.rho[i]));
+    if (!(gas.u[i] >= 0.0) || !std::isfinite(gas.u[i]))
+      fail(fmt::format("zone {}: u = {} (must be non-negative and finite)", i, gas.u[i]));
+  }
+}
+
+void Simulation::write_snapshot() {
+  const GasState& gas = state_.gas;
+  // Velocities brought to t^n, as the energies are (analysis/energies.hpp).
+  std::vector<double> v(gas.edges());
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = gas.v[i] + 0.5 * state_.dt_prev * gas.accel[i];
+  std::vector<double> T(gas.zones());
+  const double u_to_T =
+      (scheme_.gamma - 1.0) * opts_.gas.mu * cgs::m_p * units_.specific_energy_cgs() / cgs::k_B;
+  for (std::size_t i = 0; i < T.size(); ++i) T[i] = u_to_T * gas.u[i];
+
+  const std::string L = unit_label("length", units_.length_cm, "cm");
+  const std::string V = unit_label("velocity", units_.velocity_cm_s(), "cm/s");
+  const std::string M = unit_label("mass", units_.mass_g, "g");
+  const std::string D = unit_label("density", units_.density_g_cm3(), "g/cm^3");
+  const std::string E = unit_label("specific energy", units_.specific_energy_cgs(), "erg/g");
+  const std::string P = unit_label("pressure", units_.pressure_cgs(), "erg/cm^3");
+  std::vector<Field> fields = {
+      {"r", gas.r, L},         {"v", v, V},           {"m", gas.m, M},
+      {"dm", gas.dm, M},       {"rho", gas.rho, D},   {"u", gas.u, E},
+      {"p", gas.p, P},         {"q", gas.q, P},       {"T", T, "K"},
+  };
+  out_->write_snapshot(state_.t, std::nullopt, {{"gas", fields}});
+}
+
+void Simulation::record_history(const hydro::Timestep& dt) {
+  const analysis::Energies e = analysis::energies(state_, scheme_.gravity);
+  const double s = analysis::entropy(state_.gas, scheme_.gamma);
+  const double error = std::abs(e.total() - e0_.total()) / energy_scale_;
+  summary_.energy_error = std::max(summary_.energy_error, error);
+  const std::array<double, 11> row = {state_.t,     static_cast<double>(state_.step),
+                                      dt.dt,        static_cast<double>(dt.limiter),
+                                      e.kinetic,    e.thermal,
+                                      e.potential,  0.0,
+                                      e.total(),    s,
+                                      static_cast<double>(dt.index)};
+  out_->append_history(row);
+}
+
+RunSummary Simulation::run(const std::filesystem::path& out_dir) {
+  out_ = std::make_unique<RunOutput>(out_dir, to_toml(opts_), ONION_VERSION);
+  const std::string T = unit_label("time", units_.time_s(), "s");
+  const std::string E = unit_label("energy", units_.energy_erg(), "erg");
+  out_->declare_history({{"t", T}, {"step", "-"}, {"dt", T}});
+  std::vector<std::string> names(hydro::limiter_names.begin(), hydro::limiter_names.end());
+  out_->declare_history_code("limiter", names);
+  out_->declare_history({{"E_kin", E},
+                         {"E_th", E},
+                         {"E_pot", E},
+                         {"E_rad", E},
+                         {"E_tot", E},
+                         {"S", unit_label("mass", units_.mass_g, "g") + " times k_B/(mu m_H)"},
+                         {"limiter_shell", "-"}});
+
+  Progress progress(opts_.output.progress, opts_.run.t_end);
+  const double every = opts_.output.snapshot_every;
+  double next_snapshot = every > 0.0 ? every : std::numeric_limits<double>::infinity();
+  hydro::Timestep last{0.0, hydro::Limiter::maximum, 0};
+  write_snapshot();
+  record_history(last);
+  auto more_steps = [&] {
+    return state_.t < opts_.run.t_end &&
+           (opts_.run.max_steps == 0 || state_.step < opts_.run.max_steps);
+  };
+  try {
+    while (more_steps()) {
+      last = step();
+      check_invariants();
+      if (state_.step % opts_.output.history_every == 0) record_history(last);
+      if (state_.t >= next_snapshot && more_steps()) {
+        write_snapshot();
+        while (next_snapshot <= state_.t) next_snapshot += every;
+      }
+      progress.update(state_.t, state_.step, last.dt, limiter_name(last.limiter));
+    }
+  } catch (const NumericalError& e) {
+    summary_.status = "failed";
+    summary_.failure = e.what();
+  }
+  progress.finish();
+  if (state_.step % opts_.output.history_every != 0) record_history(last);
+  write_snapshot();
+  out_->write_shells({{"m", std::span<const double>(state_.gas.m).subspan(1),
+                       unit_label("mass", units_.mass_g, "g")}});
+  out_->flush_history();
+  summary_.steps = state_.step;
+  summary_.t = state_.t;
+  summary_.wall_seconds = progress.wall_seconds();
+  summary_.entropy_change = (analysis::entropy(state_.gas, scheme_.gamma) - s0_) / total_mass(state_.gas);
+  write_summary(out_dir);
+  if (summary_.status != "ok") throw NumericalError(summary_.failure);
+  return summary_;
+}
+
+void Simulation::write_summary(const std::filesystem::path& out_dir) const {
+  JsonObject limiters;
+  for (std::size_t k = 0; k < hydro::limiter_names.size(); ++k)
+    limiters.set(std::string(hydro::limiter_names[k]), summary_.limiter_steps[k]);
+  JsonObject inputs;
+  inputs.set("profile", opts_.initial.profile);
+  inputs.set("n_shells", opts_.initial.n_shells);
+  inputs.set("gamma", opts_.gas.gamma);
+  inputs.set("t_end", opts_.run.t_end);
+  inputs.set("input_file", opts_.source_file);
+  JsonObject s;
+  s.set("name", opts_.run.name);
+  s.set("onion_version", std::string(ONION_VERSION));
+  s.set("status", summary_.status);
+  if (!summary_.failure.empty()) s.set("failure", summary_.failure);
+  s.set("inputs", inputs);
+  s.set("integrator", std::string("explicit"));
+  s.set("steps", summary_.steps);
+  s.set("t", summary_.t);
+  s.set("wall_seconds", summary_.wall_seconds);
+  s.set("energy_error", summary_.energy_error);
+  s.set("entropy_change_per_mass", summary_.entropy_change);
+  s.set("limiter_steps", limiters);
+  write_text_atomic(out_dir / "summary.json", s.dump());
+}
+
+}  // namespace onion
