@@ -8,7 +8,10 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "onion/core/constants.hpp"
 #include "onion/core/error.hpp"
+#include "onion/io/json.hpp"
+#include "onion/setup/initial_conditions.hpp"
 #include "onion/setup/config.hpp"
 #include "onion/sim/simulation.hpp"
 
@@ -31,6 +34,23 @@ int run_command(const std::string& input, const std::string& out, const std::vec
   return 0;
 }
 
+// The radial modes of the relaxed polytrope of an input file, as JSON on stdout.
+int modes_command(const std::string& input, const std::vector<std::string>& sets, long count) {
+  const onion::Options opts = onion::load_options(input, sets);
+  const auto modes = onion::setup::polytrope_modes(opts, static_cast<std::size_t>(count));
+  std::vector<double> omega, period;
+  for (const auto& m : modes) {
+    omega.push_back(m.omega);
+    period.push_back(2.0 * onion::pi / m.omega);
+  }
+  onion::JsonObject out;
+  out.set("n_shells", opts.initial.n_shells);
+  out.set("omega", omega);
+  out.set("period", period);
+  fmt::print("{}\n", out.dump());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -48,6 +68,12 @@ int main(int argc, char** argv) {
   run->add_option("--set", sets, "override a key: --set section.key=value (repeatable)");
   run->add_flag("--quiet", quiet, "no progress line");
 
+  long count = 2;
+  CLI::App* modes = app.add_subcommand("modes", "radial modes of the relaxed polytrope of an input file (JSON)");
+  modes->add_option("input", input, "input file (TOML)")->required();
+  modes->add_option("--set", sets, "override a key: --set section.key=value (repeatable)");
+  modes->add_option("--count", count, "number of modes")->check(CLI::Range(1, 50));
+
   CLI::App* keys = app.add_subcommand("keys", "print every input key as a markdown table");
 
   try {
@@ -58,6 +84,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run) return run_command(input, out, sets, quiet);
+    if (*modes) return modes_command(input, sets, count);
     if (*keys) {
       fmt::print("{}", onion::key_table_markdown());
       return 0;

@@ -115,7 +115,7 @@ std::vector<KeySpec> make_registry() {
     units.key(&U::mass_g, "mass_g", above(0), "g", "", "code mass unit"),
 
     gas.key(&G::gamma, "gamma", above(1), "-", "gamma", "adiabatic index of the gas"),
-    gas.key(&G::mu, "mu", above(0), "-", "mu", "mean molecular weight, for T from u when there is no cooling"),
+    gas.key(&G::mu, "mu", above(0), "-", "mu", "mean molecular weight relating T and u (T columns of tables, snapshots) until cooling sets it"),
 
     scheme.key(&S::c_q, "c_q", at_least(0), "-", "c_q, eq 15", "artificial viscosity coefficient"),
     scheme.key(&S::c_dyn, "c_dyn", above(0), "-", "c_d, eq 19", "timestep factor of the dynamical time"),
@@ -141,7 +141,6 @@ std::vector<KeySpec> make_registry() {
 
     table.path(&T::file, "file", "profile table, one row of r, rho, v, u or T per edge; relative to the input file"),
     table.key(&T::energy, "energy", one_of({"u", "T"}), "-", "", "fourth table column: specific energy u (code units) or temperature T (K)"),
-    table.key(&T::mu, "mu", above(0), "-", "mu", "mean molecular weight, used when energy = \"T\""),
 
     output.key(&O::dir, "dir", anything(), "-", "", "output directory"),
     output.key(&O::snapshot_every, "snapshot_every", at_least(0), "code time", "", "time between snapshots; 0: first and last only"),

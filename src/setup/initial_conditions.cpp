@@ -88,7 +88,7 @@ void table_profile(const Options& opts, State& state) {
         "{}: [boundary] r_min = {}: must equal the innermost radius of the profile table {}, r = {}",
         opts.source_file, opts.boundary.r_min, opts.table.file, table.r.front()));
   shells_from_table(table, static_cast<std::size_t>(opts.initial.n_shells), temperature,
-                    opts.table.mu, opts.gas.gamma,
+                    opts.gas.mu, opts.gas.gamma,
                     Units::from_cgs(opts.units.length_cm, opts.units.mass_g), state.gas);
   state.core_mass = 0.0;
 }
@@ -113,6 +113,14 @@ State initial_state(const Options& opts) {
   it->second(opts, state);
   complete_state(state, scheme_params(opts));
   return state;
+}
+
+std::vector<RadialMode> polytrope_modes(const Options& opts, std::size_t count) {
+  Options equilibrium = opts;
+  equilibrium.initial.profile = "polytrope";
+  equilibrium.polytrope.mode = 0;
+  const State state = initial_state(equilibrium);
+  return radial_modes(state.gas, scheme_params(equilibrium), count);
 }
 
 }  // namespace onion::setup

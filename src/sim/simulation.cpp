@@ -101,12 +101,12 @@ void Simulation::record_history(const hydro::Timestep& dt) {
   const double s = analysis::entropy(state_.gas, scheme_.gamma);
   const double error = std::abs(e.total() - e0_.total()) / energy_scale_;
   summary_.energy_error = std::max(summary_.energy_error, error);
-  const std::array<double, 11> row = {state_.t,     static_cast<double>(state_.step),
+  const std::array<double, 12> row = {state_.t,     static_cast<double>(state_.step),
                                       dt.dt,        static_cast<double>(dt.limiter),
                                       e.kinetic,    e.thermal,
                                       e.potential,  0.0,
                                       e.total(),    s,
-                                      static_cast<double>(dt.index)};
+                                      static_cast<double>(dt.index), state_.gas.r.back()};
   out_->append_history(row);
 }
 
@@ -123,7 +123,8 @@ RunSummary Simulation::run(const std::filesystem::path& out_dir) {
                          {"E_rad", E},
                          {"E_tot", E},
                          {"S", unit_label("mass", units_.mass_g, "g") + " times k_B/(mu m_H)"},
-                         {"limiter_shell", "-"}});
+                         {"limiter_shell", "-"},
+                         {"r_out", unit_label("length", units_.length_cm, "cm")}});
 
   Progress progress(opts_.output.progress, opts_.run.t_end);
   const double every = opts_.output.snapshot_every;

@@ -6,6 +6,7 @@
 #include "onion/core/state.hpp"
 #include "onion/hydro/gas_scheme.hpp"
 #include "onion/hydro/timestep.hpp"
+#include "onion/setup/polytrope.hpp"
 #include "onion/setup/options.hpp"
 
 namespace onion::setup {
@@ -28,5 +29,9 @@ void relax(State& state, const Options& opts, double t_relax, double duration);
 
 // The state at t = 0 for `opts`: the chosen profile, completed.
 State initial_state(const Options& opts);
+
+// The first `count` radial modes of the relaxed polytrope that `opts` describes (its
+// [polytrope] mode ignored): the eigenvalues that a pulsating run must reproduce.
+std::vector<RadialMode> polytrope_modes(const Options& opts, std::size_t count);
 
 }  // namespace onion::setup

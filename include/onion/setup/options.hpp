@@ -57,7 +57,6 @@ struct PolytropeOptions {
 struct TableOptions {
   std::string file;            // path, relative to the input file
   std::string energy = "u";    // fourth column: "u" (code specific energy) or "T" (kelvin)
-  double mu = 0.59;            // mean molecular weight used when energy = "T"
 };
 
 struct OutputOptions {
