@@ -1,1 +1,26 @@
-# Validations: each runs onion on a paper test, compares with its reference and writes a PNG.
+# Validations: each script runs onion on a paper test, computes its error against the
+# reference (analytic, or the paper's number), writes a PNG figure into its folder under
+# build/<preset>/validation/ and fails if a check fails. Label `validation`; the slow
+# full-resolution ones also carry `long` and stay out of the default suite.
+if(NOT ONION_PYTHON)
+  message(STATUS "onion: validations skipped (no python3 with numpy, scipy, matplotlib, h5py)")
+  return()
+endif()
+
+function(onion_validation name script)
+  cmake_parse_arguments(V "LONG" "" "" ${ARGN})
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  add_test(NAME validation.${name}
+           COMMAND ${ONION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${script}
+                   --onion $<TARGET_FILE:onion> --out ${out})
+  set(labels validation)
+  if(V_LONG)
+    list(APPEND labels long)
+  endif()
+  set_tests_properties(validation.${name} PROPERTIES LABELS "${labels}")
+endfunction()
+
+onion_validation(polytrope_equilibrium polytrope/equilibrium.py)
+onion_validation(polytrope_modes polytrope/modes.py)
+onion_validation(polytrope_shock polytrope/shock.py)
+onion_validation(polytrope_resolution polytrope/resolution.py)

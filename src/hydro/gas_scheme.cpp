@@ -75,7 +75,12 @@ void update_zones(GasState& gas, const SchemeParams& params) {
     const double vol_new = volume / dm[i];  // eq (11)
     const double dv = v[i + 1] - v[i];
     // eq (15): 2 / (1/rho^{n+1} + 1/rho^n) is the harmonic mean density over the step.
-    const double q_new = dv < 0.0 ? c_q * 2.0 / (vol_new + vol_old) * dv * dv : 0.0;
+    // Departure from the paper: eq (15) switches q on whenever v_{i+1} < v_i, but in spherical
+    // geometry a zone with v_{i+1} < v_i can still expand (r^2 v grows outwards), and there q
+    // would do negative work in eq (14) and drive u below zero (seen in the outer shells of
+    // the 15% polytrope mode). q is therefore also required to act on a shrinking zone only.
+    const bool compressing = dv < 0.0 && vol_new < vol_old;
+    const double q_new = compressing ? c_q * 2.0 / (vol_new + vol_old) * dv * dv : 0.0;
     // eq (14) with P = p^n + q^{n+1}: the viscous pressure is the one centred on this step
     // (computed from v^{n+1/2}), so that a zone entering a shock is heated on the step it is
     // compressed; the thermal pressure is p^n, as printed (first order in time).

@@ -12,6 +12,7 @@
 #include "onion/io/run_output.hpp"
 #include "onion/setup/config.hpp"
 #include "onion/setup/initial_conditions.hpp"
+#include "onion/sim/invariants.hpp"
 #include "onion/sim/progress.hpp"
 
 namespace onion {
@@ -52,25 +53,7 @@ hydro::Timestep Simulation::step() {
   return dt;
 }
 
-void Simulation::check_invariants() const {
-  const GasState& gas = state_.gas;
-  auto fail = [&](const std::string& what) {
-    throw NumericalError(fmt::format("step {}, t = {:.10g}: {}", state_.step, state_.t, what));
-  };
-  for (std::size_t i = 0; i < gas.edges(); ++i) {
-    if (!std::isfinite(gas.r[i]) || !std::isfinite(gas.v[i]))
-      fail(fmt::format("edge {}: r = {}, v = {} (must be finite)", i, gas.r[i], gas.v[i]));
-  }
-  for (std::size_t i = 0; i < gas.zones(); ++i) {
-    if (!(gas.r[i + 1] > gas.r[i]))
-      fail(fmt::format("gas shells {} and {} crossed: r = {:.10g} and {:.10g}", i, i + 1, gas.r[i],
-                       gas.r[i + 1]));
-    if (!(gas.rho[i] > 0.0) || !std::isfinite(gas.rho[i]))
-      fail(fmt::format("zone {}: rho = {} (must be positive and finite)", i, gas.rho[i]));
-    if (!(gas.u[i] >= 0.0) || !std::isfinite(gas.u[i]))
-      fail(fmt::format("zone {}: u = {} (must be non-negative and finite)", i, gas.u[i]));
-  }
-}
+void Simulation::check_invariants() const { check_gas_invariants(state_); }
 
 void Simulation::write_snapshot() {
   const GasState& gas = state_.gas;
