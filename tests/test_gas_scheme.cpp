@@ -1,0 +1,125 @@
+#include <cmath>
+
+#include <doctest/doctest.h>
+
+#include "onion/core/constants.hpp"
+#include "onion/gravity/interior_mass.hpp"
+#include "onion/hydro/gas_scheme.hpp"
+
+using namespace onion;
+
+namespace {
+
+// Two zones between edges at r = 1, 2, 3 with masses 4 and 6 and a core of mass 0.5 inside
+// the wall; the edges move inwards at 0, -1, -2 (the wall at r = 1 stays).
+State two_zones() {
+  State s;
+  s.gas.resize(2);
+  s.gas.r = {1.0, 2.0, 3.0};
+  s.gas.v = {0.0, -1.0, -2.0};
+  s.gas.dm = {4.0, 6.0};
+  s.gas.u = {1.0, 0.5};
+  s.gas.rho = {4.0 / (4.0 * pi / 3.0 * 7.0), 6.0 / (4.0 * pi / 3.0 * 19.0)};
+  s.core_mass = 0.5;
+  hydro::edge_masses(s.gas.dm, s.gas.dm_edge);
+  hydro::equation_of_state(5.0 / 3.0, s.gas.rho, s.gas.u, s.gas.p);
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("edge masses, eq (13)") {
+  const State s = two_zones();
+  CHECK(s.gas.dm_edge[0] == 2.0);
+  CHECK(s.gas.dm_edge[1] == 5.0);
+  CHECK(s.gas.dm_edge[2] == 3.0);
+}
+
+TEST_CASE("interior masses include the core") {
+  State s = two_zones();
+  gravity::interior_mass_gas_only(s);
+  CHECK(s.gas.m[0] == 0.5);
+  CHECK(s.gas.m[1] == 4.5);
+  CHECK(s.gas.m[2] == 10.5);
+}
+
+TEST_CASE("drift, density, viscosity, energy and pressure against hand-computed values") {
+  // Values computed by hand (in Python, from eqs 10, 11, 15, 14 and 4 as written in the paper
+  // with P = p^n + q^{n+1}) for dt = 0.1 and zero acceleration.
+  State s = two_zones();
+  hydro::SchemeParams params;
+  hydro::drift(s.gas, 0.1);
+  CHECK(s.gas.r[1] == doctest::Approx(1.9).epsilon(1e-15));
+  CHECK(s.gas.r[2] == doctest::Approx(2.8).epsilon(1e-15));
+  hydro::update_zones(s.gas, params);
+  const double expected[2][4] = {
+      {0.16298509277203829, 0.59409264082828972, 1.8185196878969339, 0.19759440002643996},
+      {0.09490455759802946, 0.33611462477976323, 1.4853302967476485, 0.093976409799856941}};
+  for (std::size_t i = 0; i < 2; ++i) {
+    CHECK(s.gas.rho[i] == doctest::Approx(expected[i][0]).epsilon(1e-13));
+    CHECK(s.gas.q[i] == doctest::Approx(expected[i][1]).epsilon(1e-13));
+    CHECK(s.gas.u[i] == doctest::Approx(expected[i][2]).epsilon(1e-13));
+    CHECK(s.gas.p[i] == doctest::Approx(expected[i][3]).epsilon(1e-13));
+  }
+  // eq (9): the bracket at each edge, free surface outside, the wall at edge 0.
+  gravity::interior_mass_gas_only(s);
+  hydro::edge_acceleration(s.gas, params, s.gas.accel);
+  CHECK(s.gas.accel[0] == 0.0);
+  CHECK(s.gas.accel[1] == doctest::Approx(2.0341940905512894).epsilon(1e-13));
+  CHECK(s.gas.accel[2] == doctest::Approx(12.784953410172577).epsilon(1e-13));
+}
+
+TEST_CASE("no viscosity in expanding zones") {
+  State s = two_zones();
+  s.gas.v = {0.0, 1.0, 3.0};  // v grows outwards
+  hydro::drift(s.gas, 0.01);
+  hydro::update_zones(s.gas, hydro::SchemeParams{});
+  CHECK(s.gas.q[0] == 0.0);
+  CHECK(s.gas.q[1] == 0.0);
+  // v_{i+1} < v_i but r^2 v grows outwards: the zone expands, so q stays off too.
+  State t = two_zones();
+  t.gas.v = {0.0, 1.0, 0.9};
+  hydro::drift(t.gas, 0.01);
+  hydro::update_zones(t.gas, hydro::SchemeParams{});
+  CHECK(t.gas.q[1] == 0.0);
+}
+
+TEST_CASE("kick: eq (9) with the wall fixed, and the damping of the relaxation") {
+  State s = two_zones();
+  s.gas.accel = {5.0, 2.0, -1.0};
+  hydro::kick(s.gas, 0.5, 0.0);
+  CHECK(s.gas.v[0] == 0.0);
+  CHECK(s.gas.v[1] == doctest::Approx(0.0));
+  CHECK(s.gas.v[2] == doctest::Approx(-2.5));
+  // With -v/t_relax taken time-centred: v' = (v (1 - h) + a dt) / (1 + h), h = dt / (2 t_relax).
+  State d = two_zones();
+  d.gas.accel = {0.0, 0.0, 0.0};
+  hydro::kick(d.gas, 0.5, 1.0);
+  CHECK(d.gas.v[2] == doctest::Approx(-2.0 * 0.75 / 1.25));
+}
+
+TEST_CASE("uniform gas held by an equal external pressure stays at rest without gravity") {
+  State s;
+  s.gas.resize(20);
+  for (std::size_t i = 0; i <= 20; ++i) s.gas.r[i] = 1.0 + 0.1 * static_cast<double>(i);
+  for (std::size_t i = 0; i < 20; ++i) {
+    const double vol = 4.0 * pi / 3.0 * (std::pow(s.gas.r[i + 1], 3) - std::pow(s.gas.r[i], 3));
+    s.gas.rho[i] = 2.0;
+    s.gas.dm[i] = 2.0 * vol;
+    s.gas.u[i] = 3.0;
+  }
+  hydro::SchemeParams params;
+  params.gravity = false;
+  params.p_ext = (params.gamma - 1.0) * 2.0 * 3.0;
+  hydro::edge_masses(s.gas.dm, s.gas.dm_edge);
+  hydro::equation_of_state(params.gamma, s.gas.rho, s.gas.u, s.gas.p);
+  gravity::interior_mass_gas_only(s);
+  hydro::edge_acceleration(s.gas, params, s.gas.accel);
+  for (int n = 0; n < 100; ++n) hydro::advance(s, params, 1e-3, gravity::interior_mass_gas_only);
+  for (std::size_t i = 0; i <= 20; ++i) CHECK(std::abs(s.gas.v[i]) < 1e-12);
+  // With a free surface instead, the outer edge is pushed outwards.
+  params.p_ext = 0.0;
+  hydro::edge_acceleration(s.gas, params, s.gas.accel);
+  hydro::advance(s, params, 1e-3, gravity::interior_mass_gas_only);
+  CHECK(s.gas.v[20] > 0.0);
+}
