@@ -21,6 +21,7 @@
 
 #include "onion/core/constants.hpp"
 #include "onion/core/error.hpp"
+#include "onion/core/multiversion.hpp"
 #include "onion/core/state.hpp"
 #include "onion/gravity/interior_mass.hpp"
 #include "onion/hydro/gas_scheme.hpp"
@@ -69,8 +70,15 @@ void full_step(State& state, const hydro::SchemeParams& scheme, const hydro::Tim
   check_gas_invariants(state);
 }
 
-enum Part : std::size_t { timestep, kick_drift, update_zones, interior_mass, acceleration,
-                          invariants, n_parts };
+enum Part : std::size_t {
+  timestep,
+  kick_drift,
+  update_zones,
+  interior_mass,
+  acceleration,
+  invariants,
+  n_parts
+};
 constexpr std::array<const char*, n_parts> part_names = {
     "timestep", "kick_drift", "update_zones", "interior_mass", "acceleration", "invariants"};
 
@@ -174,6 +182,12 @@ int main(int argc, char** argv) {
   build.set("compiler", onion::bench::cxx_compiler);
   build.set("CMAKE_CXX_FLAGS", onion::bench::cxx_flags);
   build.set(onion::bench::cxx_flags_config_name, onion::bench::cxx_flags_config);
+  // Which variant of the hot loops this machine runs (core/multiversion.hpp).
+#if defined(ONION_MULTIVERSION_X86)
+  build.set("hot_loops", __builtin_cpu_supports("avx2") ? "avx2" : "baseline");
+#else
+  build.set("hot_loops", "baseline (no multiversioning)");
+#endif
   JsonObject results;
   for (const long n : {1000L, 10000L, 100000L, 1000000L})
     results.set(std::to_string(n), measure(n, opts, seconds, repetitions));

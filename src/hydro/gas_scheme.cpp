@@ -3,6 +3,7 @@
 #include <cstddef>
 
 #include "onion/core/constants.hpp"
+#include "onion/core/multiversion.hpp"
 
 namespace onion::hydro {
 
@@ -18,14 +19,17 @@ void equation_of_state(double gamma, std::span<const double> rho, std::span<cons
   for (std::size_t i = 0; i < rho.size(); ++i) p[i] = (gamma - 1.0) * rho[i] * u[i];
 }
 
-void edge_acceleration(const GasState& gas, const SchemeParams& params, std::span<double> accel) {
-  const std::size_t n = gas.zones();
-  const double* r = gas.r.data();
-  const double* m = gas.m.data();
-  const double* dm_edge = gas.dm_edge.data();
-  const double* p = gas.p.data();
-  const double* q = gas.q.data();
-  const double gravity = params.gravity ? 1.0 : 0.0;
+// The loops of a step take their arrays as __restrict pointers (the vectors of a GasState never
+// overlap): without that promise gcc either tests every pair of arrays for overlap before each
+// loop or, with as many arrays as update_zones has, does not vectorise at all. They are
+// compiled for SSE2 and AVX2 (core/multiversion.hpp).
+namespace {
+
+ONION_MULTIVERSION
+void edge_acceleration_loop(const double* __restrict r, const double* __restrict m,
+                            const double* __restrict dm_edge, const double* __restrict p,
+                            const double* __restrict q, double* __restrict accel, std::size_t n,
+                            double gravity, double p_ext) {
   accel[0] = 0.0;  // the rigid inner wall
   for (std::size_t i = 1; i < n; ++i) {
     const double r2 = r[i] * r[i];
@@ -33,14 +37,13 @@ void edge_acceleration(const GasState& gas, const SchemeParams& params, std::spa
     accel[i] = -4.0 * pi * r2 * dP / dm_edge[i] - gravity * m[i] / r2;  // eq (9)
   }
   const double r2 = r[n] * r[n];
-  const double dP = params.p_ext - (p[n - 1] + q[n - 1]);
+  const double dP = p_ext - (p[n - 1] + q[n - 1]);
   accel[n] = -4.0 * pi * r2 * dP / dm_edge[n] - gravity * m[n] / r2;
 }
 
-void kick(GasState& gas, double dt_n, double t_relax) {
-  double* v = gas.v.data();
-  const double* a = gas.accel.data();
-  const std::size_t edges = gas.edges();
+ONION_MULTIVERSION
+void kick_loop(double* __restrict v, const double* __restrict a, std::size_t edges, double dt_n,
+               double t_relax) {
   if (t_relax > 0.0) {
     // -v/t_relax taken time-centred, (v^{n+1/2} + v^{n-1/2})/2, so the damping is stable for
     // any dt.
@@ -51,27 +54,21 @@ void kick(GasState& gas, double dt_n, double t_relax) {
   }
 }
 
-void drift(GasState& gas, double dt_next) {
-  double* r = gas.r.data();
-  const double* v = gas.v.data();
-  for (std::size_t i = 0; i < gas.edges(); ++i) r[i] += v[i] * dt_next;  // eq (10)
+ONION_MULTIVERSION
+void drift_loop(double* __restrict r, const double* __restrict v, std::size_t edges,
+                double dt_next) {
+  for (std::size_t i = 0; i < edges; ++i) r[i] += v[i] * dt_next;  // eq (10)
 }
 
-void update_zones(GasState& gas, const SchemeParams& params) {
-  const std::size_t n = gas.zones();
-  const double* r = gas.r.data();
-  const double* v = gas.v.data();
-  const double* dm = gas.dm.data();
-  double* rho = gas.rho.data();
-  double* u = gas.u.data();
-  double* p = gas.p.data();
-  double* q = gas.q.data();
-  const double gm1 = params.gamma - 1.0;
-  const double c_q = params.c_q;
+ONION_MULTIVERSION
+void update_zones_loop(const double* __restrict r, const double* __restrict v,
+                       const double* __restrict dm, double* __restrict rho, double* __restrict u,
+                       double* __restrict p, double* __restrict q, std::size_t n, double gm1,
+                       double c_q) {
   constexpr double four_thirds_pi = 4.0 * pi / 3.0;
   for (std::size_t i = 0; i < n; ++i) {
     const double volume = four_thirds_pi * (r[i + 1] * r[i + 1] * r[i + 1] - r[i] * r[i] * r[i]);
-    const double vol_old = 1.0 / rho[i];   // specific volumes, 1/rho
+    const double vol_old = 1.0 / rho[i];    // specific volumes, 1/rho
     const double vol_new = volume / dm[i];  // eq (11)
     const double dv = v[i + 1] - v[i];
     // eq (15): 2 / (1/rho^{n+1} + 1/rho^n) is the harmonic mean density over the step.
@@ -79,8 +76,15 @@ void update_zones(GasState& gas, const SchemeParams& params) {
     // geometry a zone with v_{i+1} < v_i can still expand (r^2 v grows outwards), and there q
     // would do negative work in eq (14) and drive u below zero (seen in the outer shells of
     // the 15% polytrope mode). q is therefore also required to act on a shrinking zone only.
-    const bool compressing = dv < 0.0 && vol_new < vol_old;
-    const double q_new = compressing ? c_q * 2.0 / (vol_new + vol_old) * dv * dv : 0.0;
+    // q is written as C dv_q^2, dv_q = dv where q acts and 0 elsewhere, so that the loop has no
+    // branch and vectorises: with `acts ? C dv^2 : 0` gcc moves the division into the branch and
+    // then, a division being able to trap, cannot make the branch a select (nor can it for
+    // `&&`, whose second comparison is conditional). C = 2 c_q / (1/rho^{n+1} + 1/rho^n) is
+    // finite and >= 0 wherever the state is valid (c_q >= 0, rho > 0, shells not crossed), so
+    // the result is the same bits: C 0 0 = +0.
+    const bool compressing = (dv < 0.0) & (vol_new < vol_old);
+    const double dv_q = compressing ? dv : 0.0;
+    const double q_new = c_q * 2.0 / (vol_new + vol_old) * dv_q * dv_q;
     // eq (14) with P = p^n + q^{n+1}: the viscous pressure is the one centred on this step
     // (computed from v^{n+1/2}), so that a zone entering a shock is heated on the step it is
     // compressed; the thermal pressure is p^n, as printed (first order in time).
@@ -89,6 +93,27 @@ void update_zones(GasState& gas, const SchemeParams& params) {
     q[i] = q_new;
     p[i] = gm1 * rho[i] * u[i];  // eq (4)
   }
+}
+
+}  // namespace
+
+// `accel` must not overlap the arrays read (the loop's __restrict): every caller passes gas.accel.
+void edge_acceleration(const GasState& gas, const SchemeParams& params, std::span<double> accel) {
+  edge_acceleration_loop(gas.r.data(), gas.m.data(), gas.dm_edge.data(), gas.p.data(), gas.q.data(),
+                         accel.data(), gas.zones(), params.gravity ? 1.0 : 0.0, params.p_ext);
+}
+
+void kick(GasState& gas, double dt_n, double t_relax) {
+  kick_loop(gas.v.data(), gas.accel.data(), gas.edges(), dt_n, t_relax);
+}
+
+void drift(GasState& gas, double dt_next) {
+  drift_loop(gas.r.data(), gas.v.data(), gas.edges(), dt_next);
+}
+
+void update_zones(GasState& gas, const SchemeParams& params) {
+  update_zones_loop(gas.r.data(), gas.v.data(), gas.dm.data(), gas.rho.data(), gas.u.data(),
+                    gas.p.data(), gas.q.data(), gas.zones(), params.gamma - 1.0, params.c_q);
 }
 
 }  // namespace onion::hydro

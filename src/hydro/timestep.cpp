@@ -1,62 +1,186 @@
 #include "onion/hydro/timestep.hpp"
 
 #include <cmath>
+#include <cstring>
 
 #include "onion/core/constants.hpp"
+#include "onion/core/multiversion.hpp"
+
+// The vector helpers below return GCC vectors by value, which GCC warns about (-Wpsabi)
+// because a 32-byte vector is returned differently with and without AVX. They are always
+// inlined, so no such call exists.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
 
 namespace onion::hydro {
 
 namespace {
-// The loops below keep the smallest squared candidate and take one sqrt at the end.
-Timestep from_squared(double dt2, double c, Limiter limiter, std::size_t index) {
-  return {c * std::sqrt(dt2), limiter, index};
-}
+
 constexpr double inf = std::numeric_limits<double>::infinity();
+
+// The criteria of eqs (19), (20) and (22), squared so that the loop needs no sqrt: the
+// smallest squared value is found and one sqrt taken at the end. Each is written once, for a
+// double and for a vector of doubles. always_inline (here and below): a helper that takes or
+// returns a vector must never be called out of line, since the AVX2 variant of the scan and a
+// baseline copy of the helper would pass 32-byte vectors differently (-Wpsabi, above).
+
+// eq (19); meaningful only where m > 0.
+template <class T>
+[[gnu::always_inline]] inline T dynamical_t2(const T& r, const T& m) {
+  return pi * pi * r * r * r / (4.0 * m);
+}
+// eq (20), g = gamma (gamma - 1); cold gas gives infinity.
+template <class T>
+[[gnu::always_inline]] inline T courant_t2(const T& dr, const T& u, double g) {
+  return dr * dr / (g * u);
+}
+// eq (22).
+template <class T>
+[[gnu::always_inline]] inline T velocity_t2(const T& dr, const T& dv) {
+  return dr * dr / (dv * dv);
+}
+
+// The smallest squared candidate and the first index that attains it: a scan that replaces
+// the best only when `t2 < best`, so that NaN never wins and of equal values the first stays.
+struct Squared {
+  double t2 = inf;
+  std::size_t at = 0;
+};
+void keep(Squared& best, double t2, std::size_t i) {
+  if (t2 < best.t2) best = {t2, i};
+}
+
+struct SquaredCriteria {
+  Squared dynamical;  // over edges 0..zones
+  Squared courant;    // over zones
+  Squared velocity;   // over zones
+};
+
+// The same scan in W interleaved lanes, lane l seeing the elements l, l + W, ...: gcc does not
+// vectorise a minimum-with-index reduction by itself (not without -ffast-math), and one element
+// at a time the scan waits on its divisions. The lanes are GCC vectors of W doubles: W = 2
+// fills an SSE2 register, W = 4 an AVX2 one (4-wide vectors on SSE2 spill and fall apart into
+// scalar instructions, which is why this is not a target_clones function).
+template <std::size_t W>
+struct Lanes {
+  typedef double vec __attribute__((vector_size(W * sizeof(double))));
+  vec t2;
+  vec at;  // indices as doubles (exact below 2^53), so that one mask selects both
+};
+
+template <class V>
+[[gnu::always_inline]] inline V load(const double* p) {
+  V x;
+  std::memcpy(&x, p, sizeof x);  // an unaligned load
+  return x;
+}
+
+template <std::size_t W>
+[[gnu::always_inline]] inline void keep(Lanes<W>& best, const typename Lanes<W>::vec& t2,
+                                        const typename Lanes<W>::vec& at) {
+  const auto less = t2 < best.t2;
+  best.t2 = less ? t2 : best.t2;
+  best.at = less ? at : best.at;
+}
+
+// What one scan over all the lanes' elements, in index order, would have kept: the smallest
+// value and, of equal values, the smallest index.
+template <std::size_t W>
+[[gnu::always_inline]] inline Squared merge(const Lanes<W>& lanes) {
+  Squared best;
+  for (std::size_t l = 0; l < W; ++l) {
+    const double t2 = lanes.t2[l];
+    const auto at = static_cast<std::size_t>(lanes.at[l]);
+    if (t2 < best.t2 || (t2 == best.t2 && at < best.at)) best = {t2, at};
+  }
+  return best;
+}
+
+// All three criteria in one pass over r, v, m and u.
+template <std::size_t W>
+[[gnu::always_inline]] inline SquaredCriteria scan(const double* __restrict r,
+                                                   const double* __restrict v,
+                                                   const double* __restrict m,
+                                                   const double* __restrict u, std::size_t zones,
+                                                   double g) {
+  using vec = typename Lanes<W>::vec;
+  const vec none = vec{} + inf;
+  Lanes<W> dyn{none, vec{}}, cou{none, vec{}}, vel{none, vec{}};
+  vec at;
+  for (std::size_t l = 0; l < W; ++l) at[l] = static_cast<double>(l);
+  std::size_t i = 0;
+  for (; i + W <= zones; i += W, at += static_cast<double>(W)) {
+    const vec r0 = load<vec>(r + i);
+    const vec dr = load<vec>(r + i + 1) - r0;
+    const vec mi = load<vec>(m + i);
+    // An edge with nothing inside feels no gravity: such a lane offers infinity, which never
+    // replaces a best value (the scalar scan skips it).
+    keep(dyn, mi > 0.0 ? dynamical_t2(r0, mi) : none, at);
+    keep(cou, courant_t2(dr, load<vec>(u + i), g), at);
+    keep(vel, velocity_t2(dr, load<vec>(v + i + 1) - load<vec>(v + i)), at);
+  }
+  // The remaining elements have larger indices than any the lanes saw, so they continue the
+  // merged scan.
+  SquaredCriteria best{merge(dyn), merge(cou), merge(vel)};
+  for (; i < zones; ++i) {
+    const double dr = r[i + 1] - r[i];
+    if (m[i] > 0.0) keep(best.dynamical, dynamical_t2(r[i], m[i]), i);
+    keep(best.courant, courant_t2(dr, u[i], g), i);
+    keep(best.velocity, velocity_t2(dr, v[i + 1] - v[i]), i);
+  }
+  if (m[zones] > 0.0) keep(best.dynamical, dynamical_t2(r[zones], m[zones]), zones);
+  return best;
+}
+
+// Both widths find the same minimum and the same index, so the choice is invisible in results.
+#if defined(ONION_MULTIVERSION_X86)
+ONION_TARGET_AVX2
+SquaredCriteria scan_avx2(const double* r, const double* v, const double* m, const double* u,
+                          std::size_t zones, double g) {
+  return scan<4>(r, v, m, u, zones, g);
+}
+SquaredCriteria scan_baseline(const double* r, const double* v, const double* m, const double* u,
+                              std::size_t zones, double g) {
+  return scan<2>(r, v, m, u, zones, g);
+}
+SquaredCriteria squared_criteria(const double* r, const double* v, const double* m, const double* u,
+                                 std::size_t zones, double g) {
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  return avx2 ? scan_avx2(r, v, m, u, zones, g) : scan_baseline(r, v, m, u, zones, g);
+}
+#else
+SquaredCriteria squared_criteria(const double* r, const double* v, const double* m, const double* u,
+                                 std::size_t zones, double g) {
+  return scan<2>(r, v, m, u, zones, g);
+}
+#endif
+
+// g = gamma (gamma - 1) enters the Courant criterion only.
+SquaredCriteria squared_criteria(const GasState& gas, double g) {
+  if (gas.edges() == 0) return {};
+  return squared_criteria(gas.r.data(), gas.v.data(), gas.m.data(), gas.u.data(), gas.zones(), g);
+}
+
+Timestep from_squared(const Squared& best, double c, Limiter limiter) {
+  return {c * std::sqrt(best.t2), limiter, best.at};
+}
+
 }  // namespace
 
+// Each criterion alone costs one pass computing all three: they are not on the hot path, which
+// is gas_timestep.
 Timestep dynamical_timestep(const GasState& gas, double c_dyn) {
-  double best = inf;
-  std::size_t at = 0;
-  for (std::size_t i = 0; i < gas.edges(); ++i) {
-    if (!(gas.m[i] > 0.0)) continue;  // an edge with nothing inside feels no gravity
-    const double r = gas.r[i];
-    const double t2 = pi * pi * r * r * r / (4.0 * gas.m[i]);  // eq (19), squared
-    if (t2 < best) {
-      best = t2;
-      at = i;
-    }
-  }
-  return from_squared(best, c_dyn, Limiter::dynamical, at);
+  return from_squared(squared_criteria(gas, 1.0).dynamical, c_dyn, Limiter::dynamical);
 }
 
 Timestep courant_timestep(const GasState& gas, double c_courant, double gamma) {
-  double best = inf;
-  std::size_t at = 0;
-  const double g = gamma * (gamma - 1.0);
-  for (std::size_t i = 0; i < gas.zones(); ++i) {
-    const double dr = gas.r[i + 1] - gas.r[i];
-    const double t2 = dr * dr / (g * gas.u[i]);  // eq (20), squared; cold gas gives infinity
-    if (t2 < best) {
-      best = t2;
-      at = i;
-    }
-  }
-  return from_squared(best, c_courant, Limiter::courant, at);
+  return from_squared(squared_criteria(gas, gamma * (gamma - 1.0)).courant, c_courant,
+                      Limiter::courant);
 }
 
 Timestep velocity_timestep(const GasState& gas, double c_vel) {
-  double best = inf;
-  std::size_t at = 0;
-  for (std::size_t i = 0; i < gas.zones(); ++i) {
-    const double dr = gas.r[i + 1] - gas.r[i];
-    const double dv = gas.v[i + 1] - gas.v[i];
-    const double t2 = dr * dr / (dv * dv);  // eq (22), squared
-    if (t2 < best) {
-      best = t2;
-      at = i;
-    }
-  }
-  return from_squared(best, c_vel, Limiter::velocity, at);
+  return from_squared(squared_criteria(gas, 1.0).velocity, c_vel, Limiter::velocity);
 }
 
 Timestep cooling_timestep(const GasState& gas, std::span<const double> net_heating, double c_cool) {
@@ -69,10 +193,11 @@ Timestep cooling_timestep(const GasState& gas, std::span<const double> net_heati
 }
 
 Timestep gas_timestep(const GasState& gas, const TimestepParams& params) {
+  const SquaredCriteria s = squared_criteria(gas, params.gamma * (params.gamma - 1.0));
   Timestep dt{params.dt_max, Limiter::maximum, 0};
-  if (params.gravity) dt = min(dt, dynamical_timestep(gas, params.c_dyn));
-  dt = min(dt, courant_timestep(gas, params.c_courant, params.gamma));
-  dt = min(dt, velocity_timestep(gas, params.c_vel));
+  if (params.gravity) dt = min(dt, from_squared(s.dynamical, params.c_dyn, Limiter::dynamical));
+  dt = min(dt, from_squared(s.courant, params.c_courant, Limiter::courant));
+  dt = min(dt, from_squared(s.velocity, params.c_vel, Limiter::velocity));
   return dt;
 }
 

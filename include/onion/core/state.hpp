@@ -2,6 +2,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "onion/gravity/dark_shells.hpp"
+
 namespace onion {
 
 // Gas shells as a structure of arrays. Edges i = 0..N carry r, v and the interior mass;
@@ -34,6 +36,7 @@ struct State {
   double dt_prev = 0.0;  // dt^{n-1/2}; zero before the first step, which makes it a half kick
   double core_mass = 0.0;  // mass inside the inner wall that still gravitates
   GasState gas;
+  DarkShells dark;
 };
 
 }  // namespace onion

@@ -1,0 +1,38 @@
+#pragma once
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "onion/core/state.hpp"
+
+// Gravity of the whole shell system: gas edges and dark shells together.
+//
+// Convention (the one that makes the potential energy exact for the forces used): every mass
+// is a thin shell — a gas edge carries its edge mass dm_edge (eq 13), a dark shell its mass.
+// A thin shell feels all the mass strictly inside it plus half of its own mass (the mean of
+// the field just inside and just outside a thin shell). For gas edges the gas part of the
+// interior mass stays the paper's m_i (every gas zone inside the edge); what is added is the
+// core and every dark shell inside. A dark shell feels the core, the edge masses of every gas
+// edge inside it, every dark shell inside it and half of itself. Each pair of shells then
+// interacts through -m_a m_b / max(r_a, r_b), and the total potential energy is
+// W = -sum over all shells of (mass x interior mass / r), the same sum for both components.
+namespace onion::gravity {
+
+// Restores `order` to increasing radius by insertion sort from the previous order: O(N + k)
+// for k inversions, which is what one step of smooth motion produces.
+void sort_incrementally(std::span<const double> r, std::vector<std::uint32_t>& order);
+
+// eqs (16)-(17): kick with the accelerations of t^n over dt_n (eq 16 misses its dt), drift over
+// dt_next; a shell that would pass inside r_c is reflected off the hard sphere there with its
+// speed kept (§2.4).
+void dark_kick_drift(DarkShells& dark, double dt_n, double dt_next, double r_c);
+
+// Interior masses of every gas edge (gas.m) and every dark shell (dark.m_int) by one merge of
+// the sorted gas edges with the sorted dark shells, then the dark accelerations. Sorts the
+// dark shells first.
+void interior_masses(State& state);
+
+// The potential energy of the whole system, consistent with the forces (see above).
+double potential_energy(const State& state);
+
+}  // namespace onion::gravity

@@ -1,0 +1,73 @@
+#include "onion/gravity/shells.hpp"
+
+namespace onion::gravity {
+
+void sort_incrementally(std::span<const double> r, std::vector<std::uint32_t>& order) {
+  const std::size_t n = order.size();
+  for (std::size_t k = 1; k < n; ++k) {
+    const std::uint32_t j = order[k];
+    const double rj = r[j];
+    std::size_t at = k;
+    while (at > 0 && r[order[at - 1]] > rj) {
+      order[at] = order[at - 1];
+      --at;
+    }
+    order[at] = j;
+  }
+}
+
+void dark_kick_drift(DarkShells& dark, double dt_n, double dt_next, double r_c) {
+  double* r = dark.r.data();
+  double* v = dark.v.data();
+  const double* a = dark.accel.data();
+  for (std::size_t j = 0; j < dark.size(); ++j) {
+    v[j] += a[j] * dt_n;  // eq (16), with its dt
+    double rj = r[j] + v[j] * dt_next;  // eq (17)
+    if (rj < r_c) {
+      // Elastic reflection off the hard sphere: the path folded back at r_c, speed kept.
+      rj = 2.0 * r_c - rj;
+      v[j] = -v[j];
+    }
+    r[j] = rj;
+  }
+}
+
+void interior_masses(State& state) {
+  GasState& gas = state.gas;
+  DarkShells& dark = state.dark;
+  sort_incrementally(dark.r, dark.order);
+  const std::size_t edges = gas.edges();
+  const std::size_t nd = dark.size();
+  double zones_inside = 0.0;      // gas zones inside the current gas edge: the paper's m_i
+  double gas_edges_inside = 0.0;  // edge masses of gas edges inside the current dark shell
+  double dark_inside = 0.0;
+  std::size_t i = 0, k = 0;
+  // One merge of the two sorted sequences. At equal radii the gas edge counts as inside the
+  // dark shell, not the reverse, so every pair is counted once.
+  while (i < edges || k < nd) {
+    if (k == nd || (i < edges && gas.r[i] <= dark.r[dark.order[k]])) {
+      gas.m[i] = state.core_mass + zones_inside + dark_inside;
+      gas_edges_inside += gas.dm_edge[i];
+      if (i < gas.zones()) zones_inside += gas.dm[i];
+      ++i;
+    } else {
+      const std::uint32_t j = dark.order[k];
+      dark.m_int[j] = state.core_mass + gas_edges_inside + dark_inside + 0.5 * dark.m[j];
+      dark_inside += dark.m[j];
+      ++k;
+    }
+  }
+  for (std::size_t j = 0; j < nd; ++j) dark.accel[j] = -dark.m_int[j] / (dark.r[j] * dark.r[j]);
+}
+
+double potential_energy(const State& state) {
+  const GasState& gas = state.gas;
+  const DarkShells& dark = state.dark;
+  double w = 0.0;
+  for (std::size_t i = 0; i < gas.edges(); ++i)
+    if (gas.r[i] > 0.0) w -= gas.dm_edge[i] * gas.m[i] / gas.r[i];
+  for (std::size_t j = 0; j < dark.size(); ++j) w -= dark.m[j] * dark.m_int[j] / dark.r[j];
+  return w;
+}
+
+}  // namespace onion::gravity
