@@ -90,6 +90,9 @@ struct Section {
     return spec;
   }
 };
+// clang 14 (the fuzz build) lacks deduction for aggregates.
+template <class Group>
+Section(std::string_view, Group Options::*) -> Section<Group>;
 
 // clang-format off
 std::vector<KeySpec> make_registry() {
