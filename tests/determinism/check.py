@@ -1,0 +1,64 @@
+"""Determinism: the same input run twice gives bit-identical outputs.
+
+Compares every dataset and attribute of the two run.h5 files bit for bit, except the root
+attribute `created` (a wall-clock date), and summary.json except `wall_seconds`.
+usage: check.py --onion ONION --input FILE.toml --out DIR [--set ...]
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+p = argparse.ArgumentParser()
+p.add_argument("--onion", required=True)
+p.add_argument("--input", required=True)
+p.add_argument("--out", required=True)
+p.add_argument("--set", action="append", default=[])
+args = p.parse_args()
+
+runs = []
+for k in ("a", "b"):
+    out = os.path.join(args.out, k)
+    cmd = [args.onion, "run", args.input, "--out", out, "--quiet"]
+    for s in args.set:
+        cmd += ["--set", s]
+    subprocess.run(cmd, check=True)
+    runs.append(out)
+
+differences = []
+
+
+def compare(name, a, b):
+    for key in sorted(set(a.attrs) | set(b.attrs)):
+        if name == "/" and key == "created":
+            continue
+        va, vb = a.attrs.get(key), b.attrs.get(key)
+        if not np.array_equal(np.asarray(va), np.asarray(vb)):
+            differences.append(f"attribute {name}@{key}")
+    if isinstance(a, h5py.Dataset):
+        x, y = a[()], b[()]
+        same = (x.tobytes() == y.tobytes()) if isinstance(x, np.ndarray) else (x == y)
+        if not same:
+            differences.append(f"dataset {name}")
+        return
+    if set(a.keys()) != set(b.keys()):
+        differences.append(f"members of {name}")
+    for key in sorted(set(a.keys()) & set(b.keys())):
+        compare(f"{name.rstrip('/')}/{key}", a[key], b[key])
+
+
+with h5py.File(os.path.join(runs[0], "run.h5")) as fa, h5py.File(os.path.join(runs[1], "run.h5")) as fb:
+    compare("/", fa, fb)
+sa, sb = (json.load(open(os.path.join(r, "summary.json"))) for r in runs)
+for s in (sa, sb):
+    s.pop("wall_seconds", None)
+if sa != sb:
+    differences.append("summary.json")
+for d in differences:
+    print("differs:", d)
+print("bit-identical" if not differences else f"{len(differences)} differences")
+sys.exit(1 if differences else 0)
