@@ -70,7 +70,11 @@ class Reader {
   }
 
   std::string string_attribute(const std::string& object, const char* name) const {
-    const hid_t attr = H5Aopen_by_name(file_, object.c_str(), name, H5P_DEFAULT, H5P_DEFAULT);
+    // Open the object first, as h5py does: through an external link, H5Aopen_by_name alone
+    // leaves the snapshot file closed, and a variable-length string cannot be read from it.
+    const hid_t holder = H5Oopen(file_, object.c_str(), H5P_DEFAULT);
+    REQUIRE(holder >= 0);
+    const hid_t attr = H5Aopen(holder, name, H5P_DEFAULT);
     REQUIRE(attr >= 0);
     const hid_t type = H5Aget_type(attr);
     CHECK(H5Tis_variable_str(type) > 0);
@@ -81,6 +85,7 @@ class Reader {
     H5free_memory(text);
     H5Tclose(type);
     H5Aclose(attr);
+    H5Oclose(holder);
     return result;
   }
 

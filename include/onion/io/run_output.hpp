@@ -20,9 +20,12 @@ struct Field {
 // The datasets of one snapshot group ("gas", "dark").
 using FieldGroup = std::pair<std::string, std::vector<Field>>;
 
-// DIR/run.h5 (layout in design.md §3). Every write ends with a flush of the whole file, so
-// what has been written stays readable if the process is killed later. All strings are
-// variable-length UTF-8. Failures throw std::runtime_error naming the file and the object.
+// DIR/run.h5 (layout in design.md §3), an index over one file per snapshot
+// (DIR/snapshots/NNNNNN.h5) and one per flush of history rows (DIR/history/NNNNNN.h5); each
+// file is written once under a temporary name and renamed into place, and the index is
+// rewritten the same way, so a process killed at any moment leaves a readable run.h5 with
+// everything up to the last snapshot or history flush. A snapshot also flushes the history.
+// All strings are variable-length UTF-8. Failures throw std::runtime_error naming the file.
 class RunOutput {
  public:
   // Creates DIR and its parents, creates or truncates DIR/run.h5, writes /config (the
@@ -56,9 +59,10 @@ class RunOutput {
   void write_shells(const std::vector<Field>& fields);
 
   [[nodiscard]] std::size_t snapshots_written() const;
-  [[nodiscard]] const std::filesystem::path& file() const;
+  [[nodiscard]] std::filesystem::path file() const;  // DIR/run.h5
 
  private:
+  void declare_column(const std::string& name, const std::string& units, const std::string& codes);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
