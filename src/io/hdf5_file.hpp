@@ -1,0 +1,166 @@
+#pragma once
+// HDF5 plumbing shared by the output files of onion (run folder, checkpoints): RAII handles,
+// HDF5's own error reason, atomic whole-file writes and small typed writers.
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <utility>
+
+#include <fmt/format.h>
+#include <hdf5.h>
+
+namespace onion::io_detail {
+
+namespace fs = std::filesystem;
+
+// Owns one HDF5 identifier and closes it with the matching H5?close.
+class Handle {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  Handle(hid_t id, Closer close) : id_(id), close_(close) {}
+  Handle(Handle&& other) noexcept
+      : id_(std::exchange(other.id_, H5I_INVALID_HID)), close_(other.close_) {}
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  Handle& operator=(Handle&&) = delete;
+  ~Handle() {
+    if (id_ >= 0) close_(id_);
+  }
+  [[nodiscard]] hid_t get() const { return id_; }
+
+ private:
+  hid_t id_;
+  Closer close_;
+};
+
+// The innermost entry of the HDF5 error stack is the most specific one (it carries the errno
+// text when a file cannot be created, for instance).
+inline std::string hdf5_reason() {
+  std::string reason;
+  const H5E_walk2_t take_innermost = [](unsigned n, const H5E_error2_t* err, void* out) -> herr_t {
+    if (n == 0 && err->desc != nullptr) *static_cast<std::string*>(out) = err->desc;
+    return 0;
+  };
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, take_innermost, &reason);
+  return reason;
+}
+
+// Writes one HDF5 file so that a kill at any moment leaves either the previous version or the
+// new one, never a torn file: the file is built under a temporary name, closed, fsync'ed and
+// renamed over the final name (rename is atomic within a directory), then the directory is
+// fsync'ed so the rename itself survives a crash.
+template <class Fill>
+void write_file_atomically(const fs::path& path, Fill&& fill) {
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    const hid_t id = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (id < 0)
+      throw std::runtime_error(fmt::format("cannot create '{}': {}", tmp.string(), hdf5_reason()));
+    const Handle file(id, H5Fclose);
+    fill(file.get(), tmp);
+  }
+  auto sync = [&](const fs::path& what, int flags) {
+    const int fd = ::open(what.c_str(), flags);
+    if (fd < 0 || ::fsync(fd) != 0) {
+      const int err = errno;
+      if (fd >= 0) ::close(fd);
+      throw std::runtime_error(fmt::format("cannot sync '{}': {}", what.string(), std::strerror(err)));
+    }
+    ::close(fd);
+  };
+  sync(tmp, O_RDONLY);
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec)
+    throw std::runtime_error(fmt::format("cannot rename '{}': {}", tmp.string(), ec.message()));
+  sync(path.parent_path().empty() ? fs::path(".") : path.parent_path(), O_RDONLY | O_DIRECTORY);
+}
+
+
+[[noreturn]] inline void fail(const fs::path& path, std::string_view what) {
+  const std::string reason = hdf5_reason();
+  throw std::runtime_error(
+      fmt::format("{} in '{}'{}{}", what, path.string(), reason.empty() ? "" : ": ", reason));
+}
+// The checks and small writers of one file being written; failures name the file.
+struct H5Writer {
+  const fs::path& path;
+  Handle check(hid_t id, Handle::Closer close, std::string_view what) const {
+    if (id < 0) fail(path, what);
+    return Handle(id, close);
+  }
+  void check(herr_t status, std::string_view what) const {
+    if (status < 0) fail(path, what);
+  }
+  Handle create_group(hid_t parent, const std::string& name) const {
+    return check(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                 H5Gclose, fmt::format("cannot create group {}", name));
+  }
+  Handle string_type() const {
+    Handle type = check(H5Tcopy(H5T_C_S1), H5Tclose, "cannot create the string type");
+    check(H5Tset_size(type.get(), H5T_VARIABLE), "cannot create the string type");
+    check(H5Tset_cset(type.get(), H5T_CSET_UTF8), "cannot create the string type");
+    return type;
+  }
+  Handle scalar_space() const {
+    return check(H5Screate(H5S_SCALAR), H5Sclose, "cannot create a dataspace");
+  }
+  void string_attribute(hid_t object, const char* name, const std::string& value) const {
+    const std::string what = fmt::format("cannot write attribute {}", name);
+    const Handle type = string_type();
+    const Handle space = scalar_space();
+    const Handle attr = check(
+        H5Acreate2(object, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose, what);
+    const char* text = value.c_str();
+    check(H5Awrite(attr.get(), type.get(), &text), what);
+  }
+  void double_attribute(hid_t object, const char* name, double value) const {
+    const std::string what = fmt::format("cannot write attribute {}", name);
+    const Handle space = scalar_space();
+    const Handle attr = check(
+        H5Acreate2(object, name, H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+        what);
+    check(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value), what);
+  }
+  void string_dataset(hid_t parent, const char* name, const std::string& value) const {
+    const std::string what = fmt::format("cannot write dataset {}", name);
+    const Handle type = string_type();
+    const Handle space = scalar_space();
+    const Handle set = check(
+        H5Dcreate2(parent, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+        H5Dclose, what);
+    const char* text = value.c_str();
+    check(H5Dwrite(set.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &text), what);
+  }
+  // A 1-D dataset of `values` stored as `file_type` (HDF5 converts from double).
+  Handle vector_dataset(hid_t parent, const std::string& name, std::span<const double> values,
+                        hid_t file_type) const {
+    const std::string what = fmt::format("cannot write dataset {}", name);
+    const hsize_t n = values.size();
+    const Handle space = check(H5Screate_simple(1, &n, nullptr), H5Sclose, what);
+    Handle set = check(H5Dcreate2(parent, name.c_str(), file_type, space.get(), H5P_DEFAULT,
+                                  H5P_DEFAULT, H5P_DEFAULT),
+                       H5Dclose, what);
+    // An empty span may have no storage, and H5Dwrite rejects a null buffer.
+    if (n > 0)
+      check(H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
+            what);
+    return set;
+  }
+  void field(hid_t parent, const std::string& name, std::span<const double> data,
+             const std::string& units) const {
+    const Handle set = vector_dataset(parent, name, data, H5T_IEEE_F64LE);
+    string_attribute(set.get(), "units", units);
+  }
+};
+
+
+}  // namespace onion::io_detail
