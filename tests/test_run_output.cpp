@@ -215,3 +215,37 @@ TEST_CASE("a file that cannot be created is reported with its path") {
     CHECK(std::string(e.what()).find((dir / "run.h5").string()) != std::string::npos);
   }
 }
+
+TEST_CASE("a resumed output keeps what was written up to the checkpoint and drops the rest") {
+  const fs::path dir = fresh_dir("resume");
+  const std::vector<double> r{1.0, 2.0};
+  RunOutput::Position at;
+  {
+    RunOutput out(dir, config, "test");
+    out.declare_history({{"t", "code time"}});
+    for (int k = 0; k < 3; ++k) {
+      const double t = k;
+      out.append_history(std::span<const double>(&t, 1));
+      out.write_snapshot(t, std::nullopt, {{"gas", {{"r", r, "code length"}}}});
+      if (k == 1) at = out.checkpoint_position();
+    }
+    const double late = 9.0;
+    out.append_history(std::span<const double>(&late, 1));  // lost with the killed run
+  }
+  CHECK(at.snapshots == 2);
+  RunOutput resumed = RunOutput::resume(dir, config, "test", at);
+  resumed.declare_history({{"t", "code time"}});
+  {
+    const Reader file(dir / "run.h5");
+    CHECK(file.doubles("/history/t") == std::vector<double>{0.0, 1.0});
+    CHECK(file.exists("/snapshots/000001"));
+    CHECK_FALSE(file.exists("/snapshots/000002"));
+  }
+  CHECK_FALSE(fs::exists(dir / "snapshots" / "000002.h5"));
+  const double t = 2.5;
+  resumed.append_history(std::span<const double>(&t, 1));
+  resumed.write_snapshot(t, std::nullopt, {{"gas", {{"r", r, "code length"}}}});
+  const Reader file(dir / "run.h5");
+  CHECK(file.doubles("/history/t") == std::vector<double>{0.0, 1.0, 2.5});
+  CHECK(file.double_attribute("/snapshots/000002", "t") == 2.5);
+}

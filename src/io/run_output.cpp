@@ -10,7 +10,11 @@
 #include <fmt/format.h>
 #include <hdf5.h>
 
+#include <algorithm>
+#include <cctype>
+
 #include "hdf5_file.hpp"
+#include "onion/core/error.hpp"
 
 namespace onion {
 namespace {
@@ -206,6 +210,8 @@ void RunOutput::declare_column(const std::string& name, const std::string& units
     throw std::logic_error(fmt::format("history column {} declared after the first row", name));
   impl_->columns.push_back({name, units, codes});
   impl_->pending_rows.emplace_back();
+  // A resumed output already has segments on disk: the index shows the column at once.
+  if (!impl_->segment_rows.empty()) impl_->write_index();
 }
 
 void RunOutput::append_history(std::span<const double> row) {
@@ -229,6 +235,46 @@ void RunOutput::write_shells(const std::vector<Field>& fields) {
     impl_->shells.push_back({f.name, std::vector<double>(f.data.begin(), f.data.end()), f.units});
   }
   impl_->write_index();
+}
+
+RunOutput::Position RunOutput::checkpoint_position() {
+  impl_->write_segment();
+  impl_->write_index();
+  Position at;
+  at.snapshots = impl_->snapshots;
+  at.segment_rows.assign(impl_->segment_rows.begin(), impl_->segment_rows.end());
+  return at;
+}
+
+RunOutput RunOutput::resume(const fs::path& dir, const std::string& config_toml, std::string version,
+                            const Position& position) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  RunOutput out;
+  out.impl_ = std::make_unique<Impl>(dir, config_toml, std::move(version));
+  Impl& impl = *out.impl_;
+  impl.snapshots = position.snapshots;
+  for (const double rows : position.segment_rows) impl.segment_rows.push_back(static_cast<hsize_t>(rows));
+  auto require = [&](const std::string& part) {
+    if (!fs::exists(dir / part))
+      throw InputError(fmt::format("cannot restart in '{}': {} is missing", dir.string(), part));
+  };
+  for (std::size_t i = 0; i < impl.snapshots; ++i) require(Impl::snapshot_file(i));
+  for (std::size_t k = 0; k < impl.segment_rows.size(); ++k) require(Impl::segment_file(k));
+  // What the killed run wrote after its checkpoint is written again by the restarted run.
+  auto remove_from = [&](const char* sub, std::size_t keep) {
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(dir / sub)) {
+      const std::string stem = entry.path().stem().string();
+      const bool numbered = entry.path().extension() == ".h5" && !stem.empty() &&
+                            std::all_of(stem.begin(), stem.end(), ::isdigit);
+      if (entry.path().extension() == ".tmp" || (numbered && std::stoul(stem) >= keep))
+        fs::remove(entry.path(), ec);
+    }
+  };
+  remove_from("snapshots", impl.snapshots);
+  remove_from("history", impl.segment_rows.size());
+  impl.write_index();
+  return out;
 }
 
 std::size_t RunOutput::snapshots_written() const {

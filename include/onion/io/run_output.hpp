@@ -59,9 +59,23 @@ class RunOutput {
   void write_shells(const std::vector<Field>& fields);
 
   [[nodiscard]] std::size_t snapshots_written() const;
+
+  // Where the output stands, for a checkpoint: pending history rows are flushed first, so
+  // that everything recorded so far is on disk.
+  struct Position {
+    std::size_t snapshots = 0;
+    std::vector<double> segment_rows;  // rows in each history segment
+  };
+  Position checkpoint_position();
+  // Reopens DIR for a run restarted from a checkpoint taken at `position`: keeps the
+  // snapshots and history segments written up to it, removes any written after it (by the
+  // run that was killed) and rewrites the index. Throws InputError if a kept file is missing.
+  static RunOutput resume(const std::filesystem::path& dir, const std::string& config_toml,
+                          std::string version, const Position& position);
   [[nodiscard]] std::filesystem::path file() const;  // DIR/run.h5
 
  private:
+  RunOutput() = default;
   void declare_column(const std::string& name, const std::string& units, const std::string& codes);
   struct Impl;
   std::unique_ptr<Impl> impl_;
