@@ -9,3 +9,8 @@ configure_file(bench_config.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/onion_ben
 add_executable(bench_gas_step bench_gas_step.cpp)
 target_include_directories(bench_gas_step PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_link_libraries(bench_gas_step PRIVATE onion::core onion_warnings)
+
+add_executable(bench_cooling bench_cooling.cpp)
+target_include_directories(bench_cooling PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
+target_link_libraries(bench_cooling PRIVATE onion::core onion_warnings)
+

@@ -85,7 +85,7 @@ TEST_CASE("the registry is consistent with Options") {
     CHECK_FALSE(key.unit.empty());
     CHECK_FALSE(key.meaning.empty());
   }
-  CHECK(names.size() == 32);
+  CHECK(names.size() == 61);
   CHECK(find_key("scheme", "c_qq") == nullptr);
   // The defaults satisfy their own ranges and each other.
   CHECK_NOTHROW(validate_options(Options{}));
@@ -102,8 +102,8 @@ TEST_CASE("every key can be set and read back through its binding") {
   CHECK(find_key("table", "file")->kind == KeyKind::path);
   CHECK(describe_allowed(*find_key("polytrope", "index")) == "in [0, 5)");
   CHECK(describe_allowed(*find_key("gas", "gamma")) == "> 1");
-  CHECK(describe_allowed(*find_key("initial", "n_shells")) == "in [2, 100000000]");
-  CHECK(describe_allowed(*find_key("initial", "profile")) == "one of polytrope, table");
+  CHECK(describe_allowed(*find_key("initial", "n_shells")) == "in [0, 100000000]");
+  CHECK(describe_allowed(*find_key("initial", "profile")) == "one of polytrope, table, tophat");
 }
 
 TEST_CASE("an empty file gives the defaults") {
@@ -175,7 +175,7 @@ TEST_CASE("a value of the wrong kind names the key, the value and the kind expec
   check_message(error_for("[run]\ngravity = 1\n"),
                 {"input.toml:2: [run] gravity = 1: expected true or false"});
   check_message(error_for("[initial]\nprofile = 3\n"),
-                {"[initial] profile = 3: expected a string, one of polytrope, table"});
+                {"[initial] profile = 3: expected a string, one of polytrope, table, tophat"});
 }
 
 TEST_CASE("a value out of range names what is allowed") {
@@ -186,11 +186,11 @@ TEST_CASE("a value out of range names what is allowed") {
   check_message(error_for("[polytrope]\namplitude = 0.6\n"),
                 {"[polytrope] amplitude = 0.6: must be in [0, 0.5]"});
   check_message(error_for("[initial]\nn_shells = 1\n"),
-                {"[initial] n_shells = 1: must be in [2, 100000000]"});
+                {"[initial] n_shells = 1: must be 0 (no gas) or at least 2"});
   check_message(error_for("[scheme]\nc_q = -1\n"), {"[scheme] c_q = -1: must be >= 0"});
   check_message(error_for("[run]\nt_end = inf\n"), {"[run] t_end = inf: must be finite"});
-  check_message(error_for("[initial]\nprofile = \"tophat\"\n"),
-                {"input.toml:2: [initial] profile = \"tophat\": must be one of polytrope, table"});
+  check_message(error_for("[initial]\nprofile = \"gaussian\"\n"),
+                {"input.toml:2: [initial] profile = \"gaussian\": must be one of polytrope, table, tophat"});
 }
 
 TEST_CASE("a TOML syntax error is one line with the file and line number") {
@@ -241,8 +241,8 @@ TEST_CASE("bad overrides are named as typed") {
   check_message(load_error(file, {"gas.gamma=0.5"}), {"--set gas.gamma=0.5: must be > 1"});
   check_message(load_error(file, {"initial.n_shells=2.5"}),
                 {"--set initial.n_shells=2.5: expected an integer"});
-  check_message(load_error(file, {"initial.profile=tophat"}),
-                {"--set initial.profile=tophat: must be one of polytrope, table"});
+  check_message(load_error(file, {"initial.profile=gaussian"}),
+                {"--set initial.profile=gaussian: must be one of polytrope, table, tophat"});
   check_message(load_error(file, {"scheme.c_q=1\n2"}),
                 {"--set scheme.c_q=1 2: expected a real number"});
 }
@@ -254,6 +254,25 @@ TEST_CASE("keys that contradict each other") {
                 {"input.toml:", "[initial] profile = \"table\" needs [table] file"});
   check_message(error_for("[boundary]\nr_min = 2\n"),
                 {"input.toml:", "[boundary] r_min = 2.0 must be < [polytrope] radius = 1.0"});
+  // Gas and dark shells against their mass shares, the profile and the central sphere.
+  check_message(error_for("[initial]\nprofile = \"tophat\"\n[dark]\nn_shells = 100\nr_c = 0.1\n"),
+                {"input.toml:", "[dark] n_shells = 100 needs [cosmology] omega_b < 1"});
+  check_message(error_for("[initial]\nprofile = \"tophat\"\n[cosmology]\nomega_b = 0.5\n"),
+                {"input.toml:", "[cosmology] omega_b = 0.5 needs [dark] n_shells > 0"});
+  check_message(error_for("[initial]\nprofile = \"tophat\"\nn_shells = 0\n[dark]\nn_shells = 10\n"
+                          "r_c = 0.1\n[cosmology]\nomega_b = 0.2\n"),
+                {"input.toml:", "[initial] n_shells = 0 (no gas) needs [cosmology] omega_b = 0"});
+  check_message(error_for("[initial]\nprofile = \"tophat\"\n[dark]\nn_shells = 10\nr_c = 0.1\n"
+                          "[cosmology]\nomega_b = 0\n"),
+                {"input.toml:", "[cosmology] omega_b = 0 (no gas) needs [initial] n_shells = 0"});
+  check_message(error_for("[dark]\nn_shells = 10\nr_c = 0.1\n[cosmology]\nomega_b = 0.5\n"),
+                {"input.toml:", "[initial] profile = \"polytrope\" is gas only"});
+  check_message(error_for("[initial]\nprofile = \"tophat\"\n[dark]\nn_shells = 10\n"
+                          "[cosmology]\nomega_b = 0.5\n"),
+                {"input.toml:", "[dark] r_c = 0.0 (from [boundary] r_min): dark shells need"});
+  check_message(error_for("[initial]\nprofile = \"tophat\"\n[tophat]\nr_outer = 0.5\n"
+                          "[boundary]\nr_min = 0.5\n"),
+                {"input.toml:", "[tophat] r_outer = 0.5 must be > [boundary] r_min = 0.5"});
   // An override can settle what the file left contradictory.
   const TempDir dir;
   CHECK(load_error(dir.write("[boundary]\np_ext = 0.5\n"), {"boundary.outer=pressure"}).empty());

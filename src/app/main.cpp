@@ -2,12 +2,16 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "onion/cooling/cooling_curve.hpp"
 #include "onion/core/constants.hpp"
 #include "onion/core/error.hpp"
 #include "onion/io/json.hpp"
@@ -51,6 +55,33 @@ int modes_command(const std::string& input, const std::vector<std::string>& sets
   return 0;
 }
 
+// The cooling curve of the [cooling] keys of an input file (or the defaults), as CSV.
+int cooling_curve_command(const std::string& input, const std::vector<std::string>& sets,
+                          const std::string& uvb_file, const std::string& out,
+                          onion::cooling::CoolingCurveRequest request) {
+  std::vector<std::string> overrides = sets;
+  if (!uvb_file.empty()) {
+    overrides.push_back("cooling.uvb=table");
+    overrides.push_back("cooling.uvb_file=" + uvb_file);
+  }
+  const onion::Options opts =
+      input.empty() ? onion::default_options(overrides) : onion::load_options(input, overrides);
+  request.cooling = opts.cooling;
+  request.gamma = opts.gas.gamma;
+  std::ostringstream csv;  // all of it first: a bad request leaves no half-written file
+  onion::cooling::write_cooling_curve(csv, request);
+  if (out.empty()) {
+    std::cout << csv.str();
+    return 0;
+  }
+  try {
+    onion::write_text_atomic(out, csv.str());
+  } catch (const std::runtime_error& e) {
+    throw onion::InputError(fmt::format("--out {}: {}", out, e.what()));
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -76,6 +107,20 @@ int main(int argc, char** argv) {
 
   CLI::App* keys = app.add_subcommand("keys", "print every input key as a markdown table");
 
+  onion::cooling::CoolingCurveRequest curve;
+  std::string uvb_file, config;
+  CLI::App* cooling_curve = app.add_subcommand(
+      "cooling-curve", "cooling and heating rates, abundances and mu against T (CSV; Fig 1)");
+  cooling_curve->add_option("--nH", curve.n_H, "hydrogen density, cm^-3 (default 1)");
+  cooling_curve->add_option("--z", curve.z, "redshift (default 0)");
+  cooling_curve->add_option("--uvb", uvb_file, "UV background table (TREECOOL layout); sets [cooling] uvb = \"table\"");
+  cooling_curve->add_option("--t-min", curve.t_min, "lowest temperature, K (default 1e3)");
+  cooling_curve->add_option("--t-max", curve.t_max, "highest temperature, K (default 1e9)");
+  cooling_curve->add_option("--points-per-dex", curve.points_per_dex, "temperatures per decade (default 100)");
+  cooling_curve->add_option("--config", config, "input file whose [cooling] and [gas] keys to use");
+  cooling_curve->add_option("--set", sets, "override a key: --set cooling.key=value (repeatable)");
+  cooling_curve->add_option("--out", out, "CSV file (default: stdout)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -85,6 +130,7 @@ int main(int argc, char** argv) {
   try {
     if (*run) return run_command(input, out, sets, quiet);
     if (*modes) return modes_command(input, sets, count);
+    if (*cooling_curve) return cooling_curve_command(config, sets, uvb_file, out, curve);
     if (*keys) {
       fmt::print("{}", onion::key_table_markdown());
       return 0;

@@ -104,10 +104,16 @@ std::vector<KeySpec> make_registry() {
   const Section initial{"initial", &Options::initial};
   const Section polytrope{"polytrope", &Options::polytrope};
   const Section table{"table", &Options::table};
+  const Section tophat{"tophat", &Options::tophat};
+  const Section dark{"dark", &Options::dark};
+  const Section cosmology{"cosmology", &Options::cosmology};
   const Section output{"output", &Options::output};
+  const Section cooling{"cooling", &Options::cooling};
+  using C = CoolingOptions;
   using R = RunOptions; using U = UnitOptions; using G = GasOptions; using S = SchemeOptions;
   using B = BoundaryOptions; using I = InitialOptions; using P = PolytropeOptions;
   using T = TableOptions; using O = OutputOptions;
+  using TH = TophatOptions; using D = DarkOptions; using CO = CosmologyOptions;
   return {
     run.key(&R::name, "name", anything(), "-", "", "name of the run, recorded in its outputs"),
     run.key(&R::t_end, "t_end", above(0), "code time", "", "time at which the run stops"),
@@ -131,8 +137,8 @@ std::vector<KeySpec> make_registry() {
     boundary.key(&B::outer, "outer", one_of({"free", "pressure"}), "-", "", "outer boundary: free surface (p = 0 outside) or external pressure p_ext"),
     boundary.key(&B::p_ext, "p_ext", at_least(0), "code pressure", "", "external pressure when outer = \"pressure\""),
 
-    initial.key(&I::profile, "profile", one_of({"polytrope", "table"}), "-", "", "initial profile: a relaxed polytrope, or a table file"),
-    initial.key(&I::n_shells, "n_shells", between(incl(2), incl(1e8)), "-", "N_g", "number of gas shells"),
+    initial.key(&I::profile, "profile", one_of({"polytrope", "table", "tophat"}), "-", "", "initial profile: a relaxed polytrope, a table file, or the top hat of eq 35 (gas, dark matter or both)"),
+    initial.key(&I::n_shells, "n_shells", between(incl(0), incl(1e8)), "-", "N_g", "number of gas shells; 0: no gas (a pure dark-matter top hat), else at least 2"),
 
     polytrope.key(&P::index, "index", between(incl(0), excl(5)), "-", "n_p", "polytropic index"),
     polytrope.key(&P::mass, "mass", above(0), "code mass", "", "total mass"),
@@ -145,10 +151,43 @@ std::vector<KeySpec> make_registry() {
     table.path(&T::file, "file", "profile table, one row of r, rho, v, u or T per edge; relative to the input file"),
     table.key(&T::energy, "energy", one_of({"u", "T"}), "-", "", "fourth table column: specific energy u (code units) or temperature T (K)"),
 
+    tophat.key(&TH::delta_i, "delta_i", above(-1), "-", "delta_i, eq 35", "initial density contrast inside R_i"),
+    tophat.key(&TH::radius, "radius", above(0), "code length", "R_i, eq 35", "radius of the top hat"),
+    tophat.key(&TH::r_outer, "r_outer", above(0), "code length", "", "outer radius of the sphere simulated (unperturbed density rho_H beyond R_i)"),
+    tophat.key(&TH::t_i, "t_i", above(0), "code time", "t_i, eq 26", "initial time: rho_H = 1/(6 pi t_i^2), H_i = 2/(3 t_i) (G = 1)"),
+    tophat.key(&TH::velocity, "velocity", one_of({"hubble", "growing"}), "-", "", "initial velocities: Hubble flow v = H_i r (eq 24) or the linear growing mode v = H_i r (1 - deltabar/3) (§4.1)"),
+    tophat.key(&TH::temperature, "temperature", at_least(0), "K", "", "initial gas temperature (through [gas] mu); 0: cold gas, u = 0"),
+
+    dark.key(&D::n_shells, "n_shells", between(incl(0), incl(1e8)), "-", "N_d", "number of collisionless dark-matter shells, of equal mass"),
+    dark.key(&D::r_c, "r_c", anything(), "code length", "r_c, §2.4", "radius of the central sphere of the dark shells; negative: [boundary] r_min, as the paper adopts"),
+    dark.key(&D::centre, "centre", one_of({"reflect", "absorb"}), "-", "", "dark shells reaching r_c bounce off a hard sphere (§2.4), or are absorbed into a central point mass (§3.3)"),
+
+    cosmology.key(&CO::omega_b, "omega_b", between(incl(0), incl(1)), "-", "Omega_b", "gas share of the initial mass profile; the dark shells carry Omega_d = 1 - Omega_b"),
+
     output.key(&O::dir, "dir", anything(), "-", "", "output directory"),
     output.key(&O::snapshot_every, "snapshot_every", at_least(0), "code time", "", "time between snapshots; 0: first and last only"),
     output.key(&O::history_every, "history_every", at_least(1), "steps", "", "steps between history rows"),
     output.key(&O::progress, "progress", anything(), "-", "", "progress line on stderr"),
+
+    cooling.key(&C::enabled, "enabled", anything(), "-", "", "radiative cooling and heating of the gas (read by the energy integrators, which come later)"),
+    cooling.key(&C::method, "method", one_of({"table", "direct"}), "-", "", "cooling function: interpolated in tables built once per run, or the equilibrium solved at each call"),
+    cooling.key(&C::hydrogen_fraction, "hydrogen_fraction", between(excl(0), incl(1)), "-", "X", "hydrogen mass fraction of the primordial gas; helium 1 - X"),
+    cooling.key(&C::compton, "compton", anything(), "-", "", "Compton cooling off the CMB"),
+    cooling.key(&C::t_cmb, "t_cmb", above(0), "K", "", "CMB temperature at z = 0, T_CMB = t_cmb (1 + z)"),
+    cooling.key(&C::he_excitation, "he_excitation", anything(), "-", "", "collisional excitation of He (2^3S, Cen 1992), absent from KWH Table 2"),
+    cooling.key(&C::uvb, "uvb", one_of({"none", "powerlaw", "table"}), "-", "", "UV background: none, a power law J21 (nu/nu_L)^-alpha, or a TREECOOL-layout table"),
+    cooling.path(&C::uvb_file, "uvb_file", "TREECOOL-layout table of log10(1+z) and the six photo rates, when uvb = \"table\"; relative to the input file"),
+    cooling.key(&C::j21, "j21", at_least(0), "1e-21 erg s^-1 cm^-2 Hz^-1 sr^-1", "J_21", "power-law background: intensity at the H Lyman limit"),
+    cooling.key(&C::alpha, "alpha", above(-1), "-", "alpha", "power-law background: spectral index, J ~ nu^-alpha"),
+    cooling.key(&C::z_reion, "z_reion", at_least(0), "-", "", "power-law background: zero above this redshift"),
+    cooling.key(&C::cross_sections, "cross_sections", one_of({"osterbrock", "verner"}), "-", "", "photoionization cross-sections: Osterbrock 1989 (as KWH) or Verner et al. 1996 fits"),
+    cooling.key(&C::table_t_min, "table_t_min", above(0), "K", "", "cooling table: lowest temperature (of neutral gas)"),
+    cooling.key(&C::table_t_max, "table_t_max", above(0), "K", "", "cooling table: highest temperature (of ionized gas)"),
+    cooling.key(&C::table_points_per_dex, "table_points_per_dex", at_least(1), "-", "", "cooling table: nodes per decade of u"),
+    cooling.key(&C::table_nh_min, "table_nh_min", above(0), "cm^-3", "", "cooling table with a UV background: lowest n_H"),
+    cooling.key(&C::table_nh_max, "table_nh_max", above(0), "cm^-3", "", "cooling table with a UV background: highest n_H"),
+    cooling.key(&C::table_nh_points_per_dex, "table_nh_points_per_dex", at_least(1), "-", "", "cooling table with a UV background: nodes per decade of n_H"),
+    cooling.key(&C::table_max_dln_rate, "table_max_dln_rate", above(0), "-", "", "cooling table with a table background: largest change of ln(any rate) between its redshift slices"),
   };
 }
 // clang-format on
@@ -565,6 +604,44 @@ void apply_override(Options& options, const std::string& text) {
 // ---------------------------------------------------------------------------------------------
 // Consistency between keys
 
+// Gas and dark shells: which of them a run has must agree with the mass share of each.
+void check_dark_consistency(const Options& options, const std::string& origin) {
+  const long n_gas = options.initial.n_shells, n_dark = options.dark.n_shells;
+  const double omega_b = options.cosmology.omega_b;
+  const std::string ob = format_real(omega_b);
+  if (n_gas == 1)
+    fail(origin + ": [initial] n_shells = 1: must be 0 (no gas) or at least 2");
+  if (n_dark > 0 && omega_b == 1.0)
+    fail(fmt::format("{}: [dark] n_shells = {} needs [cosmology] omega_b < 1: with omega_b = 1 the "
+                     "dark shells carry no mass", origin, n_dark));
+  if (n_dark == 0 && omega_b < 1.0)
+    fail(fmt::format("{}: [cosmology] omega_b = {} needs [dark] n_shells > 0 to carry the dark "
+                     "share 1 - omega_b", origin, ob));
+  if (n_gas == 0 && omega_b > 0.0)
+    fail(fmt::format("{}: [initial] n_shells = 0 (no gas) needs [cosmology] omega_b = 0, not {}",
+                     origin, ob));
+  if (n_gas > 0 && omega_b == 0.0)
+    fail(fmt::format("{}: [cosmology] omega_b = 0 (no gas) needs [initial] n_shells = 0, not {}",
+                     origin, n_gas));
+  const std::string& profile = options.initial.profile;
+  if (profile != "tophat" && (n_dark > 0 || n_gas == 0))
+    fail(fmt::format("{}: [initial] profile = \"{}\" is gas only; dark shells ([dark] n_shells > 0) "
+                     "and runs without gas need profile = \"tophat\"", origin, profile));
+  const double r_c = options.dark.r_c < 0.0 ? options.boundary.r_min : options.dark.r_c;
+  if (n_dark > 0 && !(r_c > 0.0))
+    fail(fmt::format("{}: [dark] r_c = {}{}: dark shells need a central sphere r_c > 0 (§2.4); set "
+                     "[dark] r_c or [boundary] r_min", origin, format_real(r_c),
+                     options.dark.r_c < 0.0 ? " (from [boundary] r_min)" : ""));
+  if (profile == "tophat") {
+    const double r_in = std::max(options.boundary.r_min, n_dark > 0 ? r_c : 0.0);
+    if (options.tophat.r_outer <= r_in)
+      fail(fmt::format("{}: [tophat] r_outer = {} must be > {} = {}", origin,
+                       format_real(options.tophat.r_outer),
+                       r_in == options.boundary.r_min ? "[boundary] r_min" : "[dark] r_c",
+                       format_real(r_in)));
+  }
+}
+
 void check_consistency(const Options& options, const std::string& origin) {
   const auto& boundary = options.boundary;
   if (boundary.outer == "free" && boundary.p_ext != 0.0)
@@ -573,6 +650,16 @@ void check_consistency(const Options& options, const std::string& origin) {
                     origin, format_real(boundary.p_ext)));
   if (options.initial.profile == "table" && options.table.file.empty())
     fail(origin + ": [initial] profile = \"table\" needs [table] file, the table to read");
+  const auto& cooling = options.cooling;
+  if (cooling.uvb == "table" && cooling.uvb_file.empty())
+    fail(origin + ": [cooling] uvb = \"table\" needs [cooling] uvb_file, a TREECOOL-layout table");
+  if (cooling.table_t_min >= cooling.table_t_max)
+    fail(fmt::format("{}: [cooling] table_t_min = {} must be < table_t_max = {}", origin,
+                     format_real(cooling.table_t_min), format_real(cooling.table_t_max)));
+  if (cooling.table_nh_min >= cooling.table_nh_max)
+    fail(fmt::format("{}: [cooling] table_nh_min = {} must be < table_nh_max = {}", origin,
+                     format_real(cooling.table_nh_min), format_real(cooling.table_nh_max)));
+  check_dark_consistency(options, origin);
   if (options.initial.profile == "polytrope" && boundary.r_min >= options.polytrope.radius)
     fail(fmt::format("{}: [boundary] r_min = {} must be < [polytrope] radius = {}", origin,
                      format_real(boundary.r_min), format_real(options.polytrope.radius)));
@@ -631,6 +718,13 @@ Options load_options(const fs::path& file, const std::vector<std::string>& overr
   Options options;
   options.source_file = name;
   apply_file(options, root, name, file.parent_path());
+  for (const std::string& text : overrides) apply_override(options, text);
+  validate_options(options);
+  return options;
+}
+
+Options default_options(const std::vector<std::string>& overrides) {
+  Options options;
   for (const std::string& text : overrides) apply_override(options, text);
   validate_options(options);
   return options;

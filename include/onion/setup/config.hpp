@@ -70,6 +70,10 @@ std::string describe_allowed(const KeySpec& key);
 Options load_options(const std::filesystem::path& file,
                      const std::vector<std::string>& overrides = {});
 
+// The defaults with the overrides applied (paths relative to the working directory), then
+// validate_options: for subcommands that take no input file.
+Options default_options(const std::vector<std::string>& overrides = {});
+
 // Range of every key and consistency between keys, for Options however they were made.
 void validate_options(const Options& options);
 

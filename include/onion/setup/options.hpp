@@ -40,8 +40,8 @@ struct BoundaryOptions {
 };
 
 struct InitialOptions {
-  std::string profile = "polytrope";  // "polytrope" or "table"
-  long n_shells = 500;                // N_g
+  std::string profile = "polytrope";  // "polytrope", "table" or "tophat"
+  long n_shells = 500;                // N_g; 0: no gas (a pure dark-matter run)
 };
 
 struct PolytropeOptions {
@@ -59,11 +59,57 @@ struct TableOptions {
   std::string energy = "u";    // fourth column: "u" (code specific energy) or "T" (kelvin)
 };
 
+// The top hat of eq (35) in an Einstein-de Sitter background at t_i (G = 1): density
+// rho_H (1 + delta_i) inside R_i and rho_H outside, rho_H = 1 / (6 pi t_i^2) (eq 26), out to
+// r_outer; split between gas and dark shells by [cosmology] omega_b.
+struct TophatOptions {
+  double delta_i = 0.3;            // delta_i, eq (35)
+  double radius = 1.0;             // R_i, code length
+  double r_outer = 5.0;            // outer radius of the sphere simulated, code length
+  double t_i = 1.0;                // initial time, code time; H_i = 2 / (3 t_i) (eq 24)
+  std::string velocity = "hubble"; // "hubble" (v = H_i r, eq 24) or "growing" (H_i r (1 - deltabar/3))
+  double temperature = 0.0;        // initial gas temperature, K; 0: cold
+};
+
+// Collisionless dark-matter shells (§2.1 eqs 7-8, §2.3 eqs 16-17, §2.4).
+struct DarkOptions {
+  long n_shells = 0;               // N_d, shells of equal mass
+  double r_c = -1.0;               // hard central sphere, code length; < 0: [boundary] r_min (§2.4)
+  std::string centre = "reflect";  // "reflect" (§2.4) or "absorb" (the point mass of §3.3)
+};
+
+struct CosmologyOptions {
+  double omega_b = 1.0;  // Omega_b: the gas share of each initial mass profile; Omega_d = 1 - Omega_b
+};
+
 struct OutputOptions {
   std::string dir = "onion-out";
   double snapshot_every = 1.0;  // code time between snapshots; 0: first and last only
   long history_every = 10;      // steps between history rows
   bool progress = true;         // progress line on stderr
+};
+
+// Radiative cooling and heating of primordial gas (§2.2; include/onion/cooling/).
+struct CoolingOptions {
+  bool enabled = false;              // used by the energy integrators (a later issue)
+  std::string method = "table";      // "table" (interpolated, for runs) or "direct"
+  double hydrogen_fraction = 0.76;   // X, by mass; helium 1 - X
+  bool compton = false;              // Compton cooling off the CMB
+  double t_cmb = 2.726;              // K, CMB temperature at z = 0
+  bool he_excitation = false;        // He (2^3S) collisional excitation, Cen 1992 (not in KWH)
+  std::string uvb = "none";          // "none", "powerlaw" or "table"
+  std::string uvb_file;              // TREECOOL-layout table when uvb = "table"
+  double j21 = 1.0;                  // power law: J at the Lyman limit, 1e-21 erg/s/cm^2/Hz/sr
+  double alpha = 1.0;                // power law: J ~ nu^-alpha
+  double z_reion = 6.0;              // power law: zero at z > z_reion
+  std::string cross_sections = "osterbrock";  // "osterbrock" (KWH) or "verner"
+  double table_t_min = 10.0;         // K
+  double table_t_max = 1e9;          // K
+  double table_points_per_dex = 50.0;     // nodes per decade of u
+  double table_nh_min = 1e-9;        // cm^-3, with a UV background
+  double table_nh_max = 1e4;         // cm^-3
+  double table_nh_points_per_dex = 10.0;
+  double table_max_dln_rate = 0.1;   // redshift slices of a table UV background
 };
 
 struct Options {
@@ -75,7 +121,11 @@ struct Options {
   InitialOptions initial;
   PolytropeOptions polytrope;
   TableOptions table;
+  TophatOptions tophat;
+  DarkOptions dark;
+  CosmologyOptions cosmology;
   OutputOptions output;
+  CoolingOptions cooling;
   std::string source_file;  // the input file these came from ("" for defaults)
 };
 

@@ -1,0 +1,31 @@
+#pragma once
+#include <cstddef>
+#include <ostream>
+
+#include "onion/setup/options.hpp"
+
+// The data of the paper's Fig 1 and more, for `onion cooling-curve`: at one hydrogen density
+// and redshift, on a grid of temperatures, the equilibrium abundances, mu, the cooling rate of
+// every process and the heating, all divided by n_H^2, the net rate and the cooling time.
+namespace onion::cooling {
+
+struct CoolingCurveRequest {
+  double n_H = 1.0;  // cm^-3
+  double z = 0.0;
+  double t_min = 1e3;  // K
+  double t_max = 1e9;  // K
+  double points_per_dex = 100.0;
+  CoolingOptions cooling;  // the physics, the UV background and the method
+  double gamma = 5.0 / 3.0;
+};
+
+// Writes the curve as CSV: three '#' comment lines (what was computed, the photoionization
+// and photoheating rates per ion at z, and the units), a header
+// line, one row per temperature. Columns: T, u, mu, x_e, x_HI, x_HII, x_HeI, x_HeII, x_HeIII
+// (per n_H), cooling, heating, net (Gamma - Lambda), each process of process_names, all per
+// n_H^2, t_cool and dnet_du (per n_H^2), all from the direct evaluation; with cooling.method =
+// "table" also the table's T, mu, x_e, cooling, heating, net and dnet_du at the same (rho, u),
+// as columns *_table. Throws InputError for a request out of range (n_H <= 0, z <= -1, ...).
+void write_cooling_curve(std::ostream& out, const CoolingCurveRequest& request);
+
+}  // namespace onion::cooling

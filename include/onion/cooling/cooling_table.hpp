@@ -1,0 +1,111 @@
+#pragma once
+#include <cstddef>
+#include <map>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "onion/cooling/cooling_model.hpp"
+#include "onion/cooling/primordial_gas.hpp"
+
+// The cooling function tabulated once per run, for the step loop: evaluating the equilibrium
+// directly costs microseconds, a table lookup some ten nanoseconds.
+//
+// Axes. The table is built in x = ln u (so that no T(u) inversion is needed when it is used)
+// and, where a UV background makes the equilibrium depend on density, in y = ln n_H; without
+// one the abundances depend on T alone and a single row serves every density. Channels, each
+// stored with its derivative d/dx at fixed n_H (central differences of the direct evaluation):
+//   ln T,  ln(Lambda_2 / n_H^2) (the two-body processes),  ln(Gamma / n_H^2) (photoheating),
+//   ln(n_e / n_H) (for Compton and mu),  ln(Lambda_He / n_H^3) (the n_e^2 n_He+ excitation),
+// each floored at 1e-300 before the logarithm (neutral gas below ~200 K has Lambda = 0).
+//
+// Interpolation: cubic Hermite in x from the node values and derivatives (C1: the derivative
+// d/du that Newton iterations use is continuous), 4-point Lagrange in y, and in redshift (for
+// a table background) linear in log10(1 + z) between slices at redshift nodes placed so that
+// no rate changes by more than a factor exp(max_dln_rate) from one to the next, each built when
+// the run first reaches it. Outside the table's range each channel continues
+// linearly in x and y from its edge (T > t_max: bremsstrahlung; T < t_min: no cooling).
+// The accuracy against the direct evaluation is measured in tests/test_cooling_table.cpp and
+// validation/cooling/table_accuracy.py.
+namespace onion::cooling {
+
+struct TableGrid {
+  double t_min = 10.0;           // K: the lower end of the u axis (neutral gas at t_min)
+  double t_max = 1e9;            // K: the upper end (ionized gas at t_max)
+  double points_per_dex = 50.0;  // nodes per decade of u
+  double nh_min = 1e-9;          // cm^-3: the density axis, with a UV background only
+  double nh_max = 1e4;
+  double nh_points_per_dex = 10.0;
+  // Redshift slices, for a table UV background only: between two rows of the table, as many
+  // slices (equally spaced in log10(1 + z)) as keep the change of the logarithm of every rate
+  // from one slice to the next below this.
+  double max_dln_rate = 0.1;
+};
+
+class CoolingTable final : public CoolingModel {
+ public:
+  // Slices are built lazily, at set_redshift; the constructor builds the one for z = 0.
+  CoolingTable(PrimordialGas gas, TableGrid grid);
+  ~CoolingTable() override;
+  CoolingTable(CoolingTable&&) noexcept;
+  CoolingTable& operator=(CoolingTable&&) noexcept;
+
+  void set_redshift(double z) override;
+  [[nodiscard]] double redshift() const override { return z_; }
+  [[nodiscard]] NetRate net_rate(double rho, double u) const override;
+  // The same for many zones at once: out[i] = net_rate(rho[i], u[i]), with the choice of
+  // interpolation made once for the batch (as fast per zone as single calls, measured).
+  void net_rates(std::span<const double> rho, std::span<const double> u,
+                 std::span<NetRate> out) const;
+  [[nodiscard]] double temperature(double rho, double u) const override;
+  [[nodiscard]] ThermalSummary evaluate(double rho, double u) const override;
+  [[nodiscard]] std::string_view name() const override { return "table"; }
+
+  [[nodiscard]] const PrimordialGas& gas() const { return gas_; }
+  [[nodiscard]] const TableGrid& grid() const { return grid_; }
+
+  // Bookkeeping: how many slices were built, their nodes and the seconds it took.
+  [[nodiscard]] std::size_t slices_built() const { return slices_built_; }
+  [[nodiscard]] std::size_t nodes_built() const { return nodes_built_; }
+  [[nodiscard]] double build_seconds() const { return build_seconds_; }
+  // The u axis: first node, spacing and number of nodes (x = ln u).
+  [[nodiscard]] double x0() const { return x0_; }
+  [[nodiscard]] double dx() const { return dx_; }
+  [[nodiscard]] std::size_t nx() const { return nx_; }
+
+  struct Slice;
+
+ private:
+  void select_slices(double z);
+  NetRate one_row_rate(double rho, double u) const;
+  NetRate two_d_rate(double rho, double u) const;
+  NetRate general_rate(double rho, double u) const;
+  std::shared_ptr<const Slice> slice_for(int node);
+  std::shared_ptr<const Slice> build_slice(const PhotoRates& photo) const;
+  std::vector<double> node_log1pz_;  // redshift nodes of a table background, log10(1 + z)
+
+  PrimordialGas gas_;
+  TableGrid grid_;
+  double x0_ = 0.0, dx_ = 0.0, inv_dx_ = 0.0;
+  std::size_t nx_ = 0;
+  double y0_ = 0.0, dy_ = 0.0, inv_dy_ = 0.0;
+  std::size_t ny_ = 0;
+  double n_H_per_rho_ = 0.0;
+  double z_ = 0.0;
+  // What net_rate needs at this redshift: one row (no background, nothing else), one 2D slice
+  // (a background, nothing else), or everything (two slices, Compton, He excitation).
+  enum class Mode { one_row, two_d, general };
+  Mode mode_ = Mode::general;
+  double compton_coefficient_ = 0.0;  // 4 sigma_T a T_CMB^4 k_B / (m_e c) at z, erg s^-1 K^-1
+  double t_cmb_ = 0.0;
+  // The active slices and the weight of the second (0 when only one applies).
+  std::shared_ptr<const Slice> a_, b_;
+  double w_ = 0.0;
+  std::shared_ptr<const Slice> neutral_;                 // no photoionization
+  std::shared_ptr<const Slice> constant_;                // a power-law background below z_reion
+  std::map<int, std::shared_ptr<const Slice>> by_node_;  // a table background
+  std::size_t slices_built_ = 0, nodes_built_ = 0;
+  double build_seconds_ = 0.0;
+};
+
+}  // namespace onion::cooling

@@ -1,0 +1,117 @@
+#include "onion/cooling/cooling_model.hpp"
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "onion/cooling/cooling_table.hpp"
+#include "onion/cooling/primordial_gas.hpp"
+#include "onion/core/error.hpp"
+#include "onion/core/units.hpp"
+
+namespace onion::cooling {
+
+namespace {
+
+PrimordialGas make_gas(const CoolingOptions& o, double gamma) {
+  CoolingPhysics physics;
+  physics.composition.hydrogen_fraction = o.hydrogen_fraction;
+  physics.gamma = gamma;
+  physics.compton = o.compton;
+  physics.t_cmb0 = o.t_cmb;
+  physics.he_excitation = o.he_excitation;
+  UVBackground uvb;
+  if (o.uvb == "powerlaw") {
+    uvb = UVBackground::power_law(o.j21, o.alpha, o.z_reion,
+                                  cross_sections_from_name(o.cross_sections));
+  } else if (o.uvb == "table") {
+    if (o.uvb_file.empty())
+      throw InputError(
+          "[cooling] uvb = \"table\" needs [cooling] uvb_file, a TREECOOL-layout table");
+    try {
+      uvb = UVBackground::table(read_treecool(o.uvb_file));
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("[cooling] uvb_file: {}", e.what()));
+    }
+  } else if (o.uvb != "none") {
+    throw InputError(
+        fmt::format("[cooling] uvb = \"{}\": must be one of none, powerlaw, table", o.uvb));
+  }
+  return PrimordialGas(physics, std::move(uvb));
+}
+
+TableGrid table_grid(const CoolingOptions& o) {
+  TableGrid g;
+  g.t_min = o.table_t_min;
+  g.t_max = o.table_t_max;
+  g.points_per_dex = o.table_points_per_dex;
+  g.nh_min = o.table_nh_min;
+  g.nh_max = o.table_nh_max;
+  g.nh_points_per_dex = o.table_nh_points_per_dex;
+  g.max_dln_rate = o.table_max_dln_rate;
+  return g;
+}
+
+using Factory = std::function<std::unique_ptr<CoolingModel>(const CoolingOptions&, double)>;
+struct Entry {
+  std::string_view name;
+  Factory make;
+};
+
+// The registry of cooling models: one line per model.
+const std::vector<Entry>& registry() {
+  static const std::vector<Entry> entries = {
+      {"table",
+       [](const CoolingOptions& o, double gamma) -> std::unique_ptr<CoolingModel> {
+         return std::make_unique<CoolingTable>(make_gas(o, gamma), table_grid(o));
+       }},
+      {"direct",
+       [](const CoolingOptions& o, double gamma) -> std::unique_ptr<CoolingModel> {
+         return std::make_unique<PrimordialGas>(make_gas(o, gamma));
+       }},
+  };
+  return entries;
+}
+
+}  // namespace
+
+void throw_bad_density_or_energy(double rho, double u) {
+  throw NumericalError(fmt::format(
+      "cooling: rho = {} g cm^-3, u = {} erg g^-1: density and specific energy must be finite "
+      "and > 0",
+      rho, u));
+}
+
+double CoolingModel::cooling_time(double rho, double u) const {
+  const double net = std::abs(net_rate(rho, u).rate);
+  return net > 0.0 ? rho * u / net : std::numeric_limits<double>::infinity();
+}
+
+std::unique_ptr<CoolingModel> make_cooling_model(const CoolingOptions& options, double gamma) {
+  for (const Entry& e : registry())
+    if (e.name == options.method) return e.make(options, gamma);
+  std::string names;
+  for (const Entry& e : registry()) names += (names.empty() ? "" : ", ") + std::string(e.name);
+  throw InputError(
+      fmt::format("[cooling] method = \"{}\": must be one of {}", options.method, names));
+}
+
+std::vector<std::string_view> cooling_model_names() {
+  std::vector<std::string_view> names;
+  for (const Entry& e : registry()) names.push_back(e.name);
+  return names;
+}
+
+CodeUnitScales CodeUnitScales::from(const Units& units) {
+  CodeUnitScales s;
+  s.density = units.density_g_cm3();
+  s.specific_energy = units.specific_energy_cgs();
+  s.rate = units.pressure_cgs() / units.time_s();  // erg cm^-3 per code time
+  return s;
+}
+
+}  // namespace onion::cooling

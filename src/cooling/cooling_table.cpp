@@ -1,0 +1,520 @@
+#include "onion/cooling/cooling_table.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "fast_math.hpp"
+#include "onion/core/constants.hpp"
+
+namespace onion::cooling {
+
+namespace {
+
+constexpr double floor_value = 1e-300;  // added before each logarithm
+constexpr double fd_step = 1e-4;        // central differences in ln T for the node derivatives
+
+enum Channel : std::size_t {
+  ln_T = 0,
+  ln_cool = 1,
+  ln_heat = 2,
+  ln_xe = 3,
+  ln_he3 = 4,
+  n_channels = 5
+};
+
+std::array<double, 6> rate_array(const PhotoRates& r) {
+  return {r.gamma_HI, r.gamma_HeI, r.gamma_HeII, r.heat_HI, r.heat_HeI, r.heat_HeII};
+}
+
+// The values (in ln) of the channels in one state.
+std::array<double, n_channels> channels(const ThermalState& s) {
+  const double n2 = s.n_H * s.n_H;
+  return {std::log(s.T), std::log(s.rates.two_body() / n2 + floor_value),
+          std::log(s.rates.heating() / n2 + floor_value), std::log(s.x.e + floor_value),
+          std::log(s.rates.ex_HeI / (n2 * s.n_H) + floor_value)};
+}
+
+// Cubic Hermite interpolation on [0, 1] in t, from f0, f1 and the derivatives m0, m1 per unit
+// x, h the node spacing in x: the value and its derivative d/dx, from the cubic in t
+// f0 + t (b + t (c + t d)) with b = h m0, c = 3 (f1 - f0) - h (2 m0 + m1), d = 2 (f0 - f1) +
+// h (m0 + m1).
+struct ValueSlope {
+  double v, d;
+};
+inline ValueSlope hermite(double t, double h, double inv_h, double f0, double m0, double f1,
+                          double m1) {
+  const double b = h * m0;
+  const double c = 3.0 * (f1 - f0) - h * (2.0 * m0 + m1);
+  const double d = 2.0 * (f0 - f1) + h * (m0 + m1);
+  return {f0 + t * (b + t * (c + t * d)), (b + t * (2.0 * c + 3.0 * t * d)) * inv_h};
+}
+
+}  // namespace
+
+// One slice: the channels at every node of one redshift's photoionization rates. Channel c
+// holds, for node (iy, ix), its value at [2 (iy nx + ix)] and its derivative d/dx next to it,
+// so that an interpolation reads two adjacent pairs per row; one row (ny = 1) without
+// photoionization.
+struct CoolingTable::Slice {
+  std::size_t ny = 1, nx = 0;
+  std::array<std::vector<double>, n_channels> vd;
+  bool photoionized = false;
+
+  [[nodiscard]] std::size_t nodes() const { return ny * nx; }
+  [[nodiscard]] const double* row(std::size_t channel, std::size_t iy) const {
+    return vd[channel].data() + 2 * iy * nx;
+  }
+};
+
+namespace {
+
+// Where x falls on the u axis: interval ix in [0, nx - 2] and t in [0, 1], or outside.
+struct XLocation {
+  std::size_t ix;
+  double t;
+  int outside;    // -1 below the first node, +1 above the last, 0 inside
+  double beyond;  // x - x_edge when outside
+  double inv_dx;
+};
+
+inline XLocation locate_x(double x, double x0, double inv_dx, double dx, std::size_t nx) {
+  const double s = (x - x0) * inv_dx;
+  const double last = static_cast<double>(nx - 1);
+  if (s >= 0.0 && s < last) [[likely]] {
+    const auto i = static_cast<std::size_t>(s);  // s >= 0: truncation is floor
+    return {i, s - static_cast<double>(i), 0, 0.0, inv_dx};
+  }
+  if (s < 0.0) return {0, 0.0, -1, x - x0, inv_dx};
+  return {nx - 2, 1.0, +1, (s - last) * dx, inv_dx};
+}
+
+// One channel along one row (value, slope pairs) at x.
+inline ValueSlope along_row(const double* row, const XLocation& at, double dx) {
+  const double* n = row + 2 * at.ix;  // f0, m0, f1, m1
+  if (at.outside == 0) [[likely]]
+    return hermite(at.t, dx, at.inv_dx, n[0], n[1], n[2], n[3]);
+  if (at.outside < 0) return {n[0] + n[1] * at.beyond, n[1]};
+  return {n[2] + n[3] * at.beyond, n[3]};
+}
+
+// Rows and weights in y: 4-point Lagrange inside, linear from the edge rows outside.
+struct YLocation {
+  std::size_t first = 0;
+  int count = 1;
+  std::array<double, 4> w{1.0, 0.0, 0.0, 0.0};
+};
+
+inline YLocation locate_y(double y, double y0, double inv_dy, std::size_t ny) {
+  YLocation at;
+  if (ny == 1) return at;
+  const double s = (y - y0) * inv_dy;
+  const double last = static_cast<double>(ny - 1);
+  if (s <= 0.0 || s >= last) {  // linear from the two edge rows
+    const double e = s <= 0.0 ? s : s - (last - 1.0);
+    at.first = s <= 0.0 ? 0 : ny - 2;
+    at.count = 2;
+    at.w = {1.0 - e, e, 0.0, 0.0};
+    return at;
+  }
+  long i = static_cast<long>(s) - 1;  // s > 0: truncation is floor
+  i = std::clamp(i, 0L, static_cast<long>(ny) - 4);
+  const double r = s - static_cast<double>(i);
+  at.first = static_cast<std::size_t>(i);
+  at.count = 4;
+  at.w = {-(r - 1.0) * (r - 2.0) * (r - 3.0) / 6.0, r * (r - 2.0) * (r - 3.0) / 2.0,
+          -r * (r - 1.0) * (r - 3.0) / 2.0, r * (r - 1.0) * (r - 2.0) / 6.0};
+  return at;
+}
+
+}  // namespace
+
+CoolingTable::CoolingTable(PrimordialGas gas, TableGrid grid) : gas_(std::move(gas)), grid_(grid) {
+  if (!(grid_.t_min > 0.0) || !(grid_.t_max > grid_.t_min))
+    throw std::invalid_argument("cooling table: need 0 < t_min < t_max");
+  if (!(grid_.points_per_dex >= 1.0) || !(grid_.nh_points_per_dex >= 1.0))
+    throw std::invalid_argument("cooling table: need at least 1 point per decade");
+  if (!(grid_.nh_min > 0.0) || !(grid_.nh_max > grid_.nh_min))
+    throw std::invalid_argument("cooling table: need 0 < nh_min < nh_max");
+  if (!(grid_.max_dln_rate > 0.0))
+    throw std::invalid_argument("cooling table: need max_dln_rate > 0");
+  const double g1 = gas_.physics().gamma - 1.0;
+  x0_ = std::log(cgs::k_B * grid_.t_min / (g1 * gas_.mu_neutral() * cgs::m_p));
+  const double x_last = std::log(cgs::k_B * grid_.t_max / (g1 * gas_.mu_ionized() * cgs::m_p));
+  nx_ =
+      static_cast<std::size_t>(std::ceil(grid_.points_per_dex * (x_last - x0_) / std::log(10.0))) +
+      1;
+  dx_ = (x_last - x0_) / static_cast<double>(nx_ - 1);
+  inv_dx_ = 1.0 / dx_;
+  n_H_per_rho_ = gas_.physics().composition.hydrogen_fraction / cgs::m_p;
+  y0_ = std::log(grid_.nh_min);
+  const double y_last = std::log(grid_.nh_max);
+  ny_ = std::max<std::size_t>(4, static_cast<std::size_t>(std::ceil(
+                                     grid_.nh_points_per_dex * (y_last - y0_) / std::log(10.0))) +
+                                     1);
+  dy_ = (y_last - y0_) / static_cast<double>(ny_ - 1);
+  inv_dy_ = 1.0 / dy_;
+  if (gas_.uv_background().kind() == UVBackground::Kind::table) {
+    // Between rows i and i + 1, k equal steps in log10(1 + z) with |ln(b / a)| / k <= max_dln_rate
+    // for every rate; a rate that is zero at one end (interpolated linearly, not in its log)
+    // counts as a change of 1.
+    const auto& rows = gas_.uv_background().rows();
+    node_log1pz_.push_back(rows.front().log1pz);
+    for (std::size_t i = 0; i + 1 < rows.size(); ++i) {
+      const auto ra = rate_array(rows[i].rates), rb = rate_array(rows[i + 1].rates);
+      double change = 0.0;
+      for (std::size_t c = 0; c < ra.size(); ++c) {
+        if (ra[c] > 0.0 && rb[c] > 0.0)
+          change = std::max(change, std::abs(std::log(rb[c] / ra[c])));
+        else if (ra[c] > 0.0 || rb[c] > 0.0)
+          change = std::max(change, 1.0);
+      }
+      const int k = std::max(1, static_cast<int>(std::ceil(change / grid_.max_dln_rate)));
+      for (int j = 1; j <= k; ++j)
+        node_log1pz_.push_back(j == k ? rows[i + 1].log1pz
+                                      : rows[i].log1pz +
+                                            (rows[i + 1].log1pz - rows[i].log1pz) * j / k);
+    }
+  }
+  neutral_ = build_slice(PhotoRates{});
+  ++slices_built_;
+  nodes_built_ += neutral_->nodes();
+  set_redshift(0.0);
+}
+
+CoolingTable::~CoolingTable() = default;
+CoolingTable::CoolingTable(CoolingTable&&) noexcept = default;
+CoolingTable& CoolingTable::operator=(CoolingTable&&) noexcept = default;
+
+std::shared_ptr<const CoolingTable::Slice> CoolingTable::build_slice(
+    const PhotoRates& photo) const {
+  auto slice = std::make_shared<Slice>();
+  slice->photoionized = photo.gamma_HI > 0.0 || photo.gamma_HeI > 0.0 || photo.gamma_HeII > 0.0;
+  slice->ny = slice->photoionized || photo.any() ? ny_ : 1;
+  slice->nx = nx_;
+  for (auto& channel : slice->vd) channel.resize(2 * slice->nodes());
+  for (std::size_t iy = 0; iy < slice->ny; ++iy) {
+    // Without photoionization the channels per n_H^2 do not depend on n_H; any n_H will do.
+    const double n_H = slice->ny == 1 ? 1.0 : std::exp(y0_ + static_cast<double>(iy) * dy_);
+    double lnT_prev = std::nan(""), slope_prev = 0.0;
+    for (std::size_t ix = 0; ix < nx_; ++ix) {
+      const double x = x0_ + static_cast<double>(ix) * dx_;
+      const double u = std::exp(x);
+      double lnT_lo = std::nan(""), lnT_hi = std::nan("");
+      if (std::isfinite(lnT_prev)) {  // a narrow bracket about the prediction from the last node
+        const double guess = lnT_prev + slope_prev * dx_;
+        const double width = 0.25 * dx_ + 1e-3;
+        lnT_lo = guess - width;
+        lnT_hi = guess + width;
+      }
+      const double T = gas_.solve_temperature(n_H, u, photo, lnT_lo, lnT_hi);
+      const double lnT = std::log(T);
+      const ThermalState s = gas_.state(n_H, T, photo, std::nan(""));
+      const ThermalState sp = gas_.state(n_H, std::exp(lnT + fd_step), photo, std::nan(""));
+      const ThermalState sm = gas_.state(n_H, std::exp(lnT - fd_step), photo, std::nan(""));
+      const auto q = channels(s), qp = channels(sp), qm = channels(sm);
+      const double dxp = std::log(sp.u) - std::log(sm.u);  // x(lnT + h) - x(lnT - h)
+      const std::size_t at = 2 * (iy * nx_ + ix);
+      for (std::size_t c = 0; c < n_channels; ++c) {
+        slice->vd[c][at] = c == ln_T ? lnT : q[c];
+        slice->vd[c][at + 1] = (qp[c] - qm[c]) / dxp;
+      }
+      lnT_prev = lnT;
+      slope_prev = slice->vd[ln_T][at + 1];
+    }
+  }
+  return slice;
+}
+
+std::shared_ptr<const CoolingTable::Slice> CoolingTable::slice_for(int node) {
+  if (const auto it = by_node_.find(node); it != by_node_.end()) return it->second;
+  const auto t0 = std::chrono::steady_clock::now();
+  const double l = node_log1pz_[static_cast<std::size_t>(node)];
+  // At the top node itself, the last row's rates (rates() would round 10^l - 1 either way).
+  const auto& rows = gas_.uv_background().rows();
+  const PhotoRates photo = l >= rows.back().log1pz
+                               ? rows.back().rates
+                               : gas_.uv_background().rates(std::pow(10.0, l) - 1.0);
+  auto slice = build_slice(photo);
+  build_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ++slices_built_;
+  nodes_built_ += slice->nodes();
+  // Keep the few slices about the current redshift; a run moves monotonically in z.
+  while (by_node_.size() >= 4) {
+    auto far =
+        std::max_element(by_node_.begin(), by_node_.end(), [node](const auto& p, const auto& q) {
+          return std::abs(p.first - node) < std::abs(q.first - node);
+        });
+    by_node_.erase(far);
+  }
+  by_node_.emplace(node, slice);
+  return slice;
+}
+
+void CoolingTable::set_redshift(double z) {
+  select_slices(z);
+  const bool extra = gas_.physics().compton || gas_.physics().he_excitation;
+  mode_ = b_ || extra ? Mode::general : a_->ny == 1 ? Mode::one_row : Mode::two_d;
+}
+
+void CoolingTable::select_slices(double z) {
+  gas_.set_redshift(z);  // validates z; the direct model's rates, for reference
+  z_ = z;
+  t_cmb_ = gas_.physics().t_cmb0 * (1.0 + z);
+  compton_coefficient_ =
+      gas_.physics().compton ? compton_coefficient(z, gas_.physics().t_cmb0) : 0.0;
+  const UVBackground& uvb = gas_.uv_background();
+  b_.reset();
+  w_ = 0.0;
+  if (!uvb.enabled() || z > uvb.z_off()) {
+    a_ = neutral_;
+    return;
+  }
+  if (!uvb.varies_below_z_off()) {
+    if (!constant_) {
+      const auto t0 = std::chrono::steady_clock::now();
+      constant_ = build_slice(uvb.rates(z));
+      build_seconds_ +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      ++slices_built_;
+      nodes_built_ += constant_->nodes();
+    }
+    a_ = constant_;
+    return;
+  }
+  const double l = std::log10(1.0 + z);
+  const auto upper = std::upper_bound(node_log1pz_.begin(), node_log1pz_.end(), l);
+  if (upper == node_log1pz_.begin()) {  // below the first row: its rates hold
+    a_ = slice_for(0);
+    return;
+  }
+  const auto node = static_cast<int>(upper - node_log1pz_.begin()) - 1;
+  a_ = slice_for(node);
+  if (upper != node_log1pz_.end()) {
+    const double la = node_log1pz_[static_cast<std::size_t>(node)], lb = *upper;
+    w_ = std::clamp((l - la) / (lb - la), 0.0, 1.0);
+    if (w_ > 0.0) b_ = slice_for(node + 1);
+  }
+}
+
+namespace {
+
+// The physical quantities at one point of one slice, with their derivatives d/dx at fixed n_H:
+// two-body cooling and heating per n_H^2, the He excitation per n_H^3, n_e / n_H and T.
+struct Physical {
+  double cool = 0.0, d_cool = 0.0;
+  double heat = 0.0, d_heat = 0.0;
+  double he3 = 0.0, d_he3 = 0.0;
+  double xe = 0.0, d_xe = 0.0;
+  double T = 0.0, d_T = 0.0;
+
+  void blend(const Physical& o, double w) {  // (1 - w) this + w o
+    cool += w * (o.cool - cool), d_cool += w * (o.d_cool - d_cool);
+    heat += w * (o.heat - heat), d_heat += w * (o.d_heat - d_heat);
+    he3 += w * (o.he3 - he3), d_he3 += w * (o.d_he3 - d_he3);
+    xe += w * (o.xe - xe), d_xe += w * (o.d_xe - d_xe);
+    T += w * (o.T - T), d_T += w * (o.d_T - d_T);
+  }
+};
+
+// exp of an interpolated logarithm, and the derivative of the exponential.
+inline void from_log(const ValueSlope& l, double& value, double& slope) {
+  value = detail::fast_exp(l.v);
+  slope = value * l.d;
+}
+
+// The interpolated logarithms of the channels, with their derivatives d/dx.
+struct LogPoint {
+  ValueSlope cool{0.0, 0.0}, heat{0.0, 0.0}, he3{0.0, 0.0}, xe{0.0, 0.0}, T{0.0, 0.0};
+  bool photoionized = false;
+
+  void blend(const LogPoint& o, double w) {  // (1 - w) this + w o, on the logarithms
+    for (auto [a, b] : {std::pair{&cool, &o.cool}, std::pair{&heat, &o.heat},
+                        std::pair{&he3, &o.he3}, std::pair{&xe, &o.xe}, std::pair{&T, &o.T}}) {
+      a->v += w * (b->v - a->v);
+      a->d += w * (b->d - a->d);
+    }
+  }
+};
+
+template <bool need_heat, bool need_he3, bool need_compton>
+LogPoint interpolate_logs(const CoolingTable::Slice& slice, const XLocation& xa,
+                          const YLocation& ya, double dx) {
+  LogPoint p;
+  p.photoionized = slice.ny > 1;
+  const std::size_t rows = slice.ny == 1 ? 1 : static_cast<std::size_t>(ya.count);
+  for (std::size_t k = 0; k < rows; ++k) {
+    const double w = slice.ny == 1 ? 1.0 : ya.w[k];
+    const std::size_t iy = slice.ny == 1 ? 0 : ya.first + k;
+    const auto add = [&](ValueSlope& sum, std::size_t channel) {
+      const ValueSlope c = along_row(slice.row(channel, iy), xa, dx);
+      sum.v += w * c.v;
+      sum.d += w * c.d;
+    };
+    add(p.cool, ln_cool);
+    if constexpr (need_heat) add(p.heat, ln_heat);
+    if constexpr (need_he3) add(p.he3, ln_he3);
+    if constexpr (need_compton) {
+      add(p.xe, ln_xe);
+      add(p.T, ln_T);
+    }
+  }
+  return p;
+}
+
+template <bool need_heat, bool need_he3, bool need_compton>
+Physical to_physical(const LogPoint& l) {
+  Physical p;
+  from_log(l.cool, p.cool, p.d_cool);
+  if constexpr (need_heat)
+    if (l.photoionized) from_log(l.heat, p.heat, p.d_heat);
+  if constexpr (need_he3) from_log(l.he3, p.he3, p.d_he3);
+  if constexpr (need_compton) {
+    from_log(l.xe, p.xe, p.d_xe);
+    from_log(l.T, p.T, p.d_T);
+  }
+  return p;
+}
+
+// At one (x, y), from one slice or two blended in redshift: the rates follow the background's
+// own interpolation, in the logarithms, so the slices blend in the logarithms too; where one
+// of them has no photoionization (the background switching on) they blend linearly.
+template <bool need_heat, bool need_he3, bool need_compton>
+Physical at_point(const CoolingTable::Slice& a, const CoolingTable::Slice* b, double w,
+                  const XLocation& xa, const YLocation& ya, double dx) {
+  LogPoint la = interpolate_logs<need_heat, need_he3, need_compton>(a, xa, ya, dx);
+  if (b == nullptr) return to_physical<need_heat, need_he3, need_compton>(la);
+  const LogPoint lb = interpolate_logs<need_heat, need_he3, need_compton>(*b, xa, ya, dx);
+  if (la.photoionized == lb.photoionized) {
+    la.blend(lb, w);
+    return to_physical<need_heat, need_he3, need_compton>(la);
+  }
+  Physical pa = to_physical<need_heat, need_he3, need_compton>(la);
+  pa.blend(to_physical<need_heat, need_he3, need_compton>(lb), w);
+  return pa;
+}
+
+}  // namespace
+
+// No background, no Compton, no He excitation: Lambda_2 alone, from one row.
+inline NetRate CoolingTable::one_row_rate(double rho, double u) const {
+  check_density_and_energy(rho, u);
+  const double n_H = n_H_per_rho_ * rho;
+  const XLocation xa = locate_x(detail::fast_log(u), x0_, inv_dx_, dx_, nx_);
+  const ValueSlope c = along_row(a_->row(ln_cool, 0), xa, dx_);
+  const double cool = n_H * n_H * detail::fast_exp(c.v);
+  return {-cool, -cool * c.d / u};
+}
+
+// One slice with a background, nothing else: Lambda_2 and Gamma in (x, y).
+inline NetRate CoolingTable::two_d_rate(double rho, double u) const {
+  check_density_and_energy(rho, u);
+  const double n_H = n_H_per_rho_ * rho;
+  const XLocation xa = locate_x(detail::fast_log(u), x0_, inv_dx_, dx_, nx_);
+  const YLocation ya = locate_y(detail::fast_log(n_H), y0_, inv_dy_, ny_);
+  double lc = 0.0, dc = 0.0, lh = 0.0, dh = 0.0;
+  for (int k = 0; k < ya.count; ++k) {
+    const std::size_t iy = ya.first + static_cast<std::size_t>(k);
+    const ValueSlope c = along_row(a_->row(ln_cool, iy), xa, dx_);
+    const ValueSlope h = along_row(a_->row(ln_heat, iy), xa, dx_);
+    const double w = ya.w[static_cast<std::size_t>(k)];
+    lc += w * c.v, dc += w * c.d, lh += w * h.v, dh += w * h.d;
+  }
+  const double n2 = n_H * n_H;
+  const double cool = n2 * detail::fast_exp(lc), heat = n2 * detail::fast_exp(lh);
+  return {heat - cool, (heat * dh - cool * dc) / u};
+}
+
+NetRate CoolingTable::net_rate(double rho, double u) const {
+  if (mode_ == Mode::one_row) return one_row_rate(rho, u);
+  if (mode_ == Mode::two_d) return two_d_rate(rho, u);
+  return general_rate(rho, u);
+}
+
+void CoolingTable::net_rates(std::span<const double> rho, std::span<const double> u,
+                             std::span<NetRate> out) const {
+  if (rho.size() != u.size() || out.size() != u.size())
+    throw std::invalid_argument("CoolingTable::net_rates: rho, u and out differ in length");
+  const std::size_t n = u.size();
+  if (mode_ == Mode::one_row) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = one_row_rate(rho[i], u[i]);
+  } else if (mode_ == Mode::two_d) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = two_d_rate(rho[i], u[i]);
+  } else {
+    for (std::size_t i = 0; i < n; ++i) out[i] = general_rate(rho[i], u[i]);
+  }
+}
+
+NetRate CoolingTable::general_rate(double rho, double u) const {
+  check_density_and_energy(rho, u);
+  const double n_H = n_H_per_rho_ * rho;
+  const double n2 = n_H * n_H;
+  const XLocation xa = locate_x(detail::fast_log(u), x0_, inv_dx_, dx_, nx_);
+  const bool two_d = a_->ny > 1 || (b_ && b_->ny > 1);
+  const YLocation ya = two_d ? locate_y(detail::fast_log(n_H), y0_, inv_dy_, ny_) : YLocation{};
+  const bool he3 = gas_.physics().he_excitation;
+  const bool compton = gas_.physics().compton;
+  const Slice* b = b_.get();
+  const Physical p = he3 || compton ? at_point<true, true, true>(*a_, b, w_, xa, ya, dx_)
+                     : two_d        ? at_point<true, false, false>(*a_, b, w_, xa, ya, dx_)
+                                    : at_point<false, false, false>(*a_, b, w_, xa, ya, dx_);
+  double rate = n2 * (p.heat - p.cool);
+  double d_rate = n2 * (p.d_heat - p.d_cool);
+  if (he3) {
+    rate -= n2 * n_H * p.he3;
+    d_rate -= n2 * n_H * p.d_he3;
+  }
+  if (compton) {
+    const double c = compton_coefficient_ * n_H;  // per electron per n_H, per kelvin
+    rate -= c * p.xe * (p.T - t_cmb_);
+    d_rate -= c * (p.d_xe * (p.T - t_cmb_) + p.xe * p.d_T);
+  }
+  return {rate, d_rate / u};
+}
+
+double CoolingTable::temperature(double rho, double u) const {
+  check_density_and_energy(rho, u);
+  const double n_H = gas_.hydrogen_density(rho);
+  const XLocation xa = locate_x(detail::fast_log(u), x0_, inv_dx_, dx_, nx_);
+  const bool two_d = a_->ny > 1 || (b_ && b_->ny > 1);
+  const YLocation ya = two_d ? locate_y(detail::fast_log(n_H), y0_, inv_dy_, ny_) : YLocation{};
+  if (!b_) {  // one slice: ln T alone
+    double lnT = 0.0;
+    for (int k = 0; k < (two_d ? ya.count : 1); ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      lnT +=
+          (two_d ? ya.w[kk] : 1.0) * along_row(a_->row(ln_T, two_d ? ya.first + kk : 0), xa, dx_).v;
+    }
+    return detail::fast_exp(lnT);
+  }
+  return at_point<false, false, true>(*a_, b_.get(), w_, xa, ya, dx_).T;
+}
+
+ThermalSummary CoolingTable::evaluate(double rho, double u) const {
+  check_density_and_energy(rho, u);
+  const double n_H = gas_.hydrogen_density(rho);
+  const XLocation xa = locate_x(detail::fast_log(u), x0_, inv_dx_, dx_, nx_);
+  const bool two_d = a_->ny > 1 || (b_ && b_->ny > 1);
+  const YLocation ya = two_d ? locate_y(detail::fast_log(n_H), y0_, inv_dy_, ny_) : YLocation{};
+  const Physical p = at_point<true, true, true>(*a_, b_.get(), w_, xa, ya, dx_);
+  ThermalSummary out;
+  out.T = p.T;
+  out.x_e = std::max(0.0, p.xe - floor_value);
+  const Composition& comp = gas_.physics().composition;
+  out.mu = 1.0 / (comp.hydrogen_fraction * (1.0 + comp.helium_per_hydrogen() + out.x_e));
+  const double n2 = n_H * n_H;
+  out.heating = n2 * p.heat;
+  out.cooling = n2 * p.cool;
+  if (gas_.physics().he_excitation) out.cooling += n2 * n_H * p.he3;
+  if (gas_.physics().compton)
+    out.cooling += compton_coefficient_ * n_H * out.x_e * (out.T - t_cmb_);
+  out.net = net_rate(rho, u);
+  return out;
+}
+
+}  // namespace onion::cooling
