@@ -34,11 +34,12 @@ endif()
 if(ONION_FUZZ)
   add_subdirectory(fuzz)
 elseif(ONION_BUILD_TESTS)
-  # The fuzz test builds its own clang tree under this build, and runs each target ~30 s.
+  # The fuzz test builds its own clang tree under this build and runs each target for 30000
+  # inputs (under a minute in all).
   find_program(ONION_CLANGXX clang++-14)
   if(ONION_CLANGXX)
     add_test(NAME fuzz.input_loaders
-             COMMAND sh ${PROJECT_SOURCE_DIR}/fuzz/run.sh ${PROJECT_BINARY_DIR}/fuzz-build 30)
+             COMMAND sh ${PROJECT_SOURCE_DIR}/fuzz/run.sh ${PROJECT_BINARY_DIR}/fuzz-build 30000)
     set_tests_properties(fuzz.input_loaders PROPERTIES LABELS fuzz TIMEOUT 900)
   else()
     message(STATUS "onion: clang++-14 not found; the fuzz test is not registered")

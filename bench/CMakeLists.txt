@@ -14,3 +14,6 @@ add_executable(bench_cooling bench_cooling.cpp)
 target_include_directories(bench_cooling PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_link_libraries(bench_cooling PRIVATE onion::core onion_warnings)
 
+add_executable(bench_dark_step bench_dark_step.cpp)
+target_include_directories(bench_dark_step PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
+target_link_libraries(bench_dark_step PRIVATE onion::core onion_warnings)

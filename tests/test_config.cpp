@@ -324,3 +324,24 @@ TEST_CASE("the markdown key table has a row per key") {
         std::string::npos);
   CHECK(table.find("| initial | `profile` |") != std::string::npos);
 }
+
+TEST_CASE("invalid UTF-8 is a one-line error naming the line, not a crash in the parser") {
+  // The input that crashed toml11 3.7 (heap overflow in its literal-string parser), found by
+  // fuzz/fuzz_input_file: an unterminated literal string holding bytes that are not UTF-8.
+  const std::string text = "# fine\n'## \xc2\xa7 3.1: th\xff\xff\xff\xff\xff\xff\xff\xff" "d\n";
+  const fs::path file = fs::temp_directory_path() / "onion-test-utf8.toml";
+  std::ofstream(file, std::ios::binary) << text;
+  try {
+    (void)load_options(file);
+    FAIL("no error");
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    CHECK(message.find("onion-test-utf8.toml:2") != std::string::npos);
+    CHECK(message.find("UTF-8") != std::string::npos);
+    CHECK(message.find('\n') == std::string::npos);
+  }
+  // Valid multi-byte UTF-8 (here in a comment and a string) still loads.
+  std::ofstream(file, std::ios::binary) << "# \xc2\xa7 3.1\n[run]\nname = \"\xce\xbb-run\"\n";
+  CHECK(load_options(file).run.name == "\xce\xbb-run");
+  fs::remove(file);
+}

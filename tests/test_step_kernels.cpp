@@ -64,7 +64,7 @@ GasState random_gas(std::size_t n, std::mt19937_64& rng, bool with_nan) {
   GasState g;
   g.resize(n);
   double r = 0.0;
-  for (std::size_t i = 0; i <= n; ++i) {
+  for (std::size_t i = 0; i < g.edges(); ++i) {  // none for n = 0
     r += 0.5 + 0.25 * level(rng);
     g.r[i] = r;
     g.v[i] = 0.1 * (level(rng) - 3);

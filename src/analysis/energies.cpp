@@ -2,18 +2,30 @@
 
 #include <cmath>
 
+#include "onion/core/constants.hpp"
+#include "onion/gravity/shells.hpp"
+
 namespace onion::analysis {
 
-Energies energies(const State& state, bool gravity) {
+Energies energies(const State& state, bool gravity, double p_ext) {
   const GasState& gas = state.gas;
+  const DarkShells& dark = state.dark;
   Energies e;
   const double half_dt = 0.5 * state.dt_prev;
   for (std::size_t i = 0; i < gas.edges(); ++i) {
     const double v = gas.v[i] + gas.accel[i] * half_dt;
     e.kinetic += 0.5 * gas.dm_edge[i] * v * v;
-    if (gravity && gas.r[i] > 0.0) e.potential -= gas.dm_edge[i] * gas.m[i] / gas.r[i];
+  }
+  for (std::size_t j = 0; j < dark.size(); ++j) {
+    const double v = dark.v[j] + dark.accel[j] * half_dt;
+    e.kinetic += 0.5 * dark.m[j] * v * v;
   }
   for (std::size_t i = 0; i < gas.zones(); ++i) e.thermal += gas.dm[i] * gas.u[i];
+  if (gravity) e.potential = gravity::potential_energy(state);
+  if (p_ext != 0.0 && gas.edges() > 0) {
+    const double r = gas.r.back();
+    e.external = p_ext * 4.0 * pi / 3.0 * r * r * r;
+  }
   return e;
 }
 

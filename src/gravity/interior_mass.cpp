@@ -25,6 +25,7 @@ bool is_running_sum(const double* __restrict m, const double* __restrict dm, std
 
 void interior_mass_gas_only(State& state) {
   GasState& gas = state.gas;
+  if (gas.edges() == 0) return;  // no gas
   if (is_running_sum(gas.m.data(), gas.dm.data(), gas.zones(), state.core_mass)) return;
   double m = state.core_mass;
   gas.m[0] = m;

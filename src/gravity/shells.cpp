@@ -1,5 +1,7 @@
 #include "onion/gravity/shells.hpp"
 
+#include <limits>
+
 namespace onion::gravity {
 
 void sort_incrementally(std::span<const double> r, std::vector<std::uint32_t>& order) {
@@ -30,6 +32,50 @@ void dark_kick_drift(DarkShells& dark, double dt_n, double dt_next, double r_c) 
     }
     r[j] = rj;
   }
+}
+
+std::size_t absorb_inside(State& state, double r_c) {
+  DarkShells& d = state.dark;
+  const std::size_t n = d.size();
+  std::size_t first = 0;
+  while (first < n && !(d.r[first] < r_c)) ++first;
+  if (first == n) return 0;
+  constexpr std::uint32_t gone = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> new_index(n, gone);
+  std::size_t kept = 0;
+  for (std::size_t j = 0; j < n; ++j) {
+    if (d.r[j] < r_c) {
+      state.core_mass += d.m[j];
+      continue;
+    }
+    new_index[j] = static_cast<std::uint32_t>(kept);
+    d.r[kept] = d.r[j];
+    d.v[kept] = d.v[j];
+    d.m[kept] = d.m[j];
+    d.m_int[kept] = d.m_int[j];
+    d.accel[kept] = d.accel[j];
+    d.id[kept] = d.id[j];
+    ++kept;
+  }
+  for (auto* a : {&d.r, &d.v, &d.m, &d.m_int, &d.accel}) a->resize(kept);
+  d.id.resize(kept);
+  std::size_t k = 0;
+  for (const std::uint32_t j : d.order)
+    if (new_index[j] != gone) d.order[k++] = new_index[j];
+  d.order.resize(kept);
+  return n - kept;
+}
+
+void dark_step(State& state, double dt_next, const DarkCentre& centre) {
+  const double dt_n = 0.5 * (state.dt_prev + dt_next);  // eq (12)
+  if (centre.absorbing) {
+    // No reflection: a shell that crosses r_c is absorbed instead.
+    dark_kick_drift(state.dark, dt_n, dt_next, -std::numeric_limits<double>::infinity());
+    absorb_inside(state, centre.r_c);
+  } else {
+    dark_kick_drift(state.dark, dt_n, dt_next, centre.r_c);
+  }
+  interior_masses(state);
 }
 
 void interior_masses(State& state) {

@@ -9,6 +9,7 @@ namespace onion::hydro {
 
 void edge_masses(std::span<const double> dm, std::span<double> dm_edge) {
   const std::size_t n = dm.size();
+  if (n == 0) return;  // no gas
   dm_edge[0] = 0.5 * dm[0];
   for (std::size_t i = 1; i < n; ++i) dm_edge[i] = 0.5 * (dm[i - 1] + dm[i]);
   dm_edge[n] = 0.5 * dm[n - 1];
@@ -99,6 +100,7 @@ void update_zones_loop(const double* __restrict r, const double* __restrict v,
 
 // `accel` must not overlap the arrays read (the loop's __restrict): every caller passes gas.accel.
 void edge_acceleration(const GasState& gas, const SchemeParams& params, std::span<double> accel) {
+  if (gas.edges() == 0) return;  // no gas
   edge_acceleration_loop(gas.r.data(), gas.m.data(), gas.dm_edge.data(), gas.p.data(), gas.q.data(),
                          accel.data(), gas.zones(), params.gravity ? 1.0 : 0.0, params.p_ext);
 }

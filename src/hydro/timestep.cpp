@@ -192,6 +192,13 @@ Timestep cooling_timestep(const GasState& gas, std::span<const double> net_heati
   return best;
 }
 
+Timestep dark_timestep(const DarkShells& dark, double c_dyn) {
+  Squared best;
+  for (std::size_t j = 0; j < dark.size(); ++j)
+    keep(best, dynamical_t2(dark.r[j], dark.m_int[j]), j);  // eq (19)
+  return from_squared(best, c_dyn, Limiter::dark_dynamical);
+}
+
 Timestep gas_timestep(const GasState& gas, const TimestepParams& params) {
   const SquaredCriteria s = squared_criteria(gas, params.gamma * (params.gamma - 1.0));
   Timestep dt{params.dt_max, Limiter::maximum, 0};

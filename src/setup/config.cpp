@@ -486,6 +486,46 @@ std::string condense_toml_error(const std::string& file, const toml::exception& 
   return fmt::format("{}: TOML syntax error: {}", at, message);
 }
 
+// TOML files must be UTF-8, and toml11 3.7 reads past the end of its buffer on some invalid
+// sequences inside strings (found by fuzz/fuzz_input_file): invalid UTF-8 is rejected before
+// toml11 sees it. Returns the 1-based line of the first invalid byte, or 0 if there is none.
+std::size_t first_invalid_utf8_line(std::string_view text) {
+  std::size_t line = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    std::size_t extra = 0;
+    std::uint32_t min = 0;
+    if (c < 0x80) {
+      if (c == '\n') ++line;
+      ++i;
+      continue;
+    }
+    if ((c & 0xE0) == 0xC0) {
+      extra = 1;
+      min = 0x80;
+    } else if ((c & 0xF0) == 0xE0) {
+      extra = 2;
+      min = 0x800;
+    } else if ((c & 0xF8) == 0xF0) {
+      extra = 3;
+      min = 0x10000;
+    } else {
+      return line;
+    }
+    if (i + extra >= text.size()) return line;  // truncated sequence
+    std::uint32_t code = c & (0x3Fu >> extra);
+    for (std::size_t k = 1; k <= extra; ++k) {
+      const auto d = static_cast<unsigned char>(text[i + k]);
+      if ((d & 0xC0) != 0x80) return line;
+      code = (code << 6) | (d & 0x3Fu);
+    }
+    // Overlong forms, UTF-16 surrogates and values beyond Unicode are not UTF-8 either.
+    if (code < min || (code >= 0xD800 && code <= 0xDFFF) || code > 0x10FFFF) return line;
+    i += extra + 1;
+  }
+  return 0;
+}
+
 toml::value parse_file(const fs::path& file) {
   const std::string name = file.string();
   std::error_code ignored;
@@ -499,8 +539,14 @@ toml::value parse_file(const fs::path& file) {
   if (!in)
     fail(fmt::format("cannot open input file '{}': {}", name,
                      std::generic_category().message(errno)));
+  std::ostringstream whole;
+  whole << in.rdbuf();
+  const std::string text = whole.str();
+  if (const std::size_t line = first_invalid_utf8_line(text); line > 0)
+    fail(fmt::format("{}:{}: not valid UTF-8 (a TOML file must be UTF-8)", name, line));
+  std::istringstream parsed(text);
   try {
-    return toml::parse(in, name);
+    return toml::parse(parsed, name);
   } catch (const toml::exception& error) {
     fail(condense_toml_error(name, error));
   }
@@ -564,6 +610,7 @@ void apply_file(Options& options, const toml::value& root, const std::string& fi
 
 std::optional<toml::value> parse_toml_value(const std::string& text) {
   if (text.find('\n') != std::string::npos) return std::nullopt;  // one value, not a document
+  if (first_invalid_utf8_line(text) > 0) return std::nullopt;
   std::istringstream in("value = " + text);
   try {
     const toml::value document = toml::parse(in, "--set");

@@ -8,8 +8,10 @@
 
 #include "onion/core/error.hpp"
 #include "onion/gravity/interior_mass.hpp"
+#include "onion/gravity/shells.hpp"
 #include "onion/setup/polytrope.hpp"
 #include "onion/setup/table_profile.hpp"
+#include "onion/setup/tophat.hpp"
 
 namespace onion::setup {
 
@@ -34,13 +36,25 @@ hydro::TimestepParams timestep_params(const Options& opts) {
   return p;
 }
 
+gravity::DarkCentre dark_centre(const Options& opts) {
+  gravity::DarkCentre c;
+  c.r_c = opts.dark.r_c < 0.0 ? opts.boundary.r_min : opts.dark.r_c;  // §2.4: r_min = r_c
+  c.absorbing = opts.dark.centre == "absorb";
+  return c;
+}
+
 void complete_state(State& state, const hydro::SchemeParams& params) {
   GasState& gas = state.gas;
   hydro::edge_masses(gas.dm, gas.dm_edge);
-  gravity::interior_mass_gas_only(state);
+  // With dark shells the interior masses come from the merge of both components (which also
+  // gives the dark accelerations of t^0); without, from the gas alone.
+  if (state.dark.size() > 0)
+    gravity::interior_masses(state);
+  else
+    gravity::interior_mass_gas_only(state);
   hydro::equation_of_state(params.gamma, gas.rho, gas.u, gas.p);
   std::fill(gas.q.begin(), gas.q.end(), 0.0);
-  gas.v[0] = 0.0;
+  if (gas.edges() > 0) gas.v[0] = 0.0;  // the rigid inner wall
   hydro::edge_acceleration(gas, params, gas.accel);
 }
 
@@ -99,6 +113,7 @@ const std::map<std::string, InitialProfile>& initial_profiles() {
   static const std::map<std::string, InitialProfile> registry = {
       {"polytrope", polytrope_profile},
       {"table", table_profile},
+      {"tophat", tophat_profile},
   };
   return registry;
 }

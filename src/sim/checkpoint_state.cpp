@@ -45,6 +45,7 @@ void pack_state(const State& state, Checkpoint& cp) {
   cp.scalars["core_mass"] = state.core_mass;
   for_each_array(state, [&](const char* name, const std::vector<double>& a) { cp.arrays[key(name)] = a; });
   cp.arrays["dark.order"].assign(state.dark.order.begin(), state.dark.order.end());
+  cp.arrays["dark.id"].assign(state.dark.id.begin(), state.dark.id.end());
 }
 
 State unpack_state(const Checkpoint& cp) {
@@ -54,10 +55,11 @@ State unpack_state(const Checkpoint& cp) {
   state.dt_prev = cp.scalar("dt_prev");
   state.core_mass = cp.scalar("core_mass");
   for_each_array(state, [&](const char* name, std::vector<double>& a) { a = cp.array(key(name)); });
-  const std::vector<double>& order = cp.array("dark.order");
-  state.dark.order.assign(order.size(), 0);
-  for (std::size_t k = 0; k < order.size(); ++k)
-    state.dark.order[k] = static_cast<std::uint32_t>(order[k]);
+  for (auto [name, target] : {std::pair{"dark.order", &state.dark.order}, std::pair{"dark.id", &state.dark.id}}) {
+    const std::vector<double>& values = cp.array(name);
+    target->assign(values.size(), 0);
+    for (std::size_t k = 0; k < values.size(); ++k) (*target)[k] = static_cast<std::uint32_t>(values[k]);
+  }
   return state;
 }
 

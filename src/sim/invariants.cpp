@@ -60,4 +60,20 @@ void check_gas_invariants(const State& state) {
   }
 }
 
+void check_dark_invariants(const State& state) {
+  const DarkShells& dark = state.dark;
+  // One branch-free pass (as all_hold above) before looking for the culprit.
+  double failed = 0.0;
+  for (std::size_t j = 0; j < dark.size(); ++j) {
+    const bool holds = (dark.r[j] >= 0.0) & (dark.r[j] < inf) & (std::abs(dark.v[j]) < inf);
+    failed = holds ? failed : 1.0;
+  }
+  if (failed == 0.0) return;
+  for (std::size_t j = 0; j < dark.size(); ++j)
+    if (!(dark.r[j] >= 0.0 && dark.r[j] < inf && std::abs(dark.v[j]) < inf))
+      throw NumericalError(fmt::format("step {}, t = {:.10g}: dark shell {}: r = {}, v = {} (must be "
+                                       "finite, r >= 0)",
+                                       state.step, state.t, dark.id[j], dark.r[j], dark.v[j]));
+}
+
 }  // namespace onion

@@ -25,6 +25,14 @@ std::string limiter_name(hydro::Limiter l) {
 
 double total_mass(const GasState& gas) { return std::accumulate(gas.dm.begin(), gas.dm.end(), 0.0); }
 
+// The outer radius in the history: the outermost gas edge, or in a run without gas the
+// outermost dark shell.
+double outer_radius(const State& state) {
+  if (state.gas.edges() > 0) return state.gas.r.back();
+  if (state.dark.size() > 0) return state.dark.r[state.dark.order.back()];
+  return 0.0;
+}
+
 }  // namespace
 
 Simulation::Simulation(Options opts)
@@ -32,8 +40,10 @@ Simulation::Simulation(Options opts)
       units_(Units::from_cgs(opts_.units.length_cm, opts_.units.mass_g)),
       scheme_(setup::scheme_params(opts_)),
       dt_params_(setup::timestep_params(opts_)),
+      centre_(setup::dark_centre(opts_)),
       state_(setup::initial_state(opts_)) {
-  e0_ = analysis::energies(state_, scheme_.gravity);
+  has_dark_ = state_.dark.size() > 0;
+  e0_ = analysis::energies(state_, scheme_.gravity, scheme_.p_ext);
   s0_ = analysis::entropy(state_.gas, scheme_.gamma);
   const double scale = e0_.kinetic + e0_.thermal + std::abs(e0_.potential);
   energy_scale_ = scale > 0.0 ? scale : 1.0;
@@ -42,18 +52,32 @@ Simulation::Simulation(Options opts)
 Simulation::~Simulation() = default;
 
 hydro::Timestep Simulation::step() {
-  const hydro::Timestep dt = hydro::gas_timestep(state_.gas, dt_params_);
+  hydro::Timestep dt = hydro::gas_timestep(state_.gas, dt_params_);
+  if (has_dark_ && dt_params_.gravity)
+    dt = hydro::min(dt, hydro::dark_timestep(state_.dark, dt_params_.c_dyn));  // eq (19)
   if (!(dt.dt > 0.0) || !std::isfinite(dt.dt))
     throw NumericalError(fmt::format(
         "step {}, t = {:.10g}: no finite timestep (limiter {}, shell {}, dt = {}); set [scheme] "
         "dt_max for a run in which no criterion of eqs (19)-(22) binds",
         state_.step, state_.t, limiter_name(dt.limiter), dt.index, dt.dt));
-  hydro::advance(state_, scheme_, dt.dt, gravity::interior_mass_gas_only);
+  if (has_dark_) {
+    // The dark kick and drift run after the gas drift, on the same dt^n and dt^{n+1/2}, then
+    // the interior masses of both components from one merge (gravity/shells.hpp).
+    hydro::advance(state_, scheme_, dt.dt, [this, &dt](State& s) {
+      gravity::dark_step(s, dt.dt, centre_);
+      if (!scheme_.gravity) std::fill(s.dark.accel.begin(), s.dark.accel.end(), 0.0);
+    });
+  } else {
+    hydro::advance(state_, scheme_, dt.dt, gravity::interior_mass_gas_only);
+  }
   ++summary_.limiter_steps[static_cast<std::size_t>(dt.limiter)];
   return dt;
 }
 
-void Simulation::check_invariants() const { check_gas_invariants(state_); }
+void Simulation::check_invariants() const {
+  check_gas_invariants(state_);
+  if (has_dark_) check_dark_invariants(state_);
+}
 
 void Simulation::write_snapshot() {
   const GasState& gas = state_.gas;
@@ -76,11 +100,29 @@ void Simulation::write_snapshot() {
       {"dm", gas.dm, M},       {"rho", gas.rho, D},   {"u", gas.u, E},
       {"p", gas.p, P},         {"q", gas.q, P},       {"T", T, "K"},
   };
-  out_->write_snapshot(state_.t, std::nullopt, {{"gas", fields}});
+  std::vector<FieldGroup> groups;
+  if (gas.edges() > 0) groups.push_back({"gas", fields});
+  const DarkShells& dark = state_.dark;
+  std::vector<double> v_dark(dark.size()), id(dark.size());
+  for (std::size_t j = 0; j < dark.size(); ++j) {
+    v_dark[j] = dark.v[j] + 0.5 * state_.dt_prev * dark.accel[j];
+    id[j] = static_cast<double>(dark.id[j]);
+  }
+  if (has_dark_) {
+    // In the order of the arrays (not sorted by radius); `id` is each shell's index at t = 0,
+    // which an absorbing centre makes differ from the position in the arrays.
+    groups.push_back({"dark",
+                      {{"r", dark.r, L},
+                       {"v", v_dark, V},
+                       {"m", dark.m, M},
+                       {"m_int", dark.m_int, M},
+                       {"id", id, "-"}}});
+  }
+  out_->write_snapshot(state_.t, std::nullopt, groups);
 }
 
 void Simulation::record_history(const hydro::Timestep& dt) {
-  const analysis::Energies e = analysis::energies(state_, scheme_.gravity);
+  const analysis::Energies e = analysis::energies(state_, scheme_.gravity, scheme_.p_ext);
   const double s = analysis::entropy(state_.gas, scheme_.gamma);
   const double error = std::abs(e.total() - e0_.total()) / energy_scale_;
   summary_.energy_error = std::max(summary_.energy_error, error);
@@ -89,7 +131,7 @@ void Simulation::record_history(const hydro::Timestep& dt) {
                                       e.kinetic,    e.thermal,
                                       e.potential,  0.0,
                                       e.total(),    s,
-                                      static_cast<double>(dt.index), state_.gas.r.back()};
+                                      static_cast<double>(dt.index), outer_radius(state_)};
   out_->append_history(row);
 }
 
@@ -137,13 +179,16 @@ RunSummary Simulation::run(const std::filesystem::path& out_dir) {
   progress.finish();
   if (state_.step % opts_.output.history_every != 0) record_history(last);
   write_snapshot();
-  out_->write_shells({{"m", std::span<const double>(state_.gas.m).subspan(1),
-                       unit_label("mass", units_.mass_g, "g")}});
+  if (state_.gas.edges() > 0)
+    out_->write_shells({{"m", std::span<const double>(state_.gas.m).subspan(1),
+                         unit_label("mass", units_.mass_g, "g")}});
   out_->flush_history();
   summary_.steps = state_.step;
   summary_.t = state_.t;
   summary_.wall_seconds = progress.wall_seconds();
-  summary_.entropy_change = (analysis::entropy(state_.gas, scheme_.gamma) - s0_) / total_mass(state_.gas);
+  const double gas_mass = total_mass(state_.gas);
+  summary_.entropy_change =
+      gas_mass > 0.0 ? (analysis::entropy(state_.gas, scheme_.gamma) - s0_) / gas_mass : 0.0;
   write_summary(out_dir);
   if (summary_.status != "ok") throw NumericalError(summary_.failure);
   return summary_;
@@ -156,6 +201,8 @@ void Simulation::write_summary(const std::filesystem::path& out_dir) const {
   JsonObject inputs;
   inputs.set("profile", opts_.initial.profile);
   inputs.set("n_shells", opts_.initial.n_shells);
+  inputs.set("n_dark_shells", opts_.dark.n_shells);
+  inputs.set("omega_b", opts_.cosmology.omega_b);
   inputs.set("gamma", opts_.gas.gamma);
   inputs.set("t_end", opts_.run.t_end);
   inputs.set("input_file", opts_.source_file);
@@ -172,6 +219,8 @@ void Simulation::write_summary(const std::filesystem::path& out_dir) const {
   s.set("energy_error", summary_.energy_error);
   s.set("entropy_change_per_mass", summary_.entropy_change);
   s.set("limiter_steps", limiters);
+  s.set("core_mass", state_.core_mass);
+  s.set("dark_shells", static_cast<long>(state_.dark.size()));
   write_text_atomic(out_dir / "summary.json", s.dump());
 }
 

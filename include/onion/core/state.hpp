@@ -25,7 +25,7 @@ struct GasState {
   [[nodiscard]] std::size_t zones() const { return dm.size(); }
   [[nodiscard]] std::size_t edges() const { return r.size(); }
 
-  // Allocates every array for n zones, zero-filled.
+  // Allocates every array for n zones, zero-filled; n = 0 leaves every array empty (no edge).
   void resize(std::size_t n_zones);
 };
 

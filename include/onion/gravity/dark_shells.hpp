@@ -15,9 +15,12 @@ struct DarkShells {
   std::vector<double> m_int;  // mass interior to the shell at t^n (see gravity/shells.hpp)
   std::vector<double> accel;  // -m_int / r^2 at t^n
   std::vector<std::uint32_t> order;  // indices by increasing r
+  // The shell's index at t = 0, kept when shells inside an absorbing centre are removed
+  // (gravity::absorb_inside), so that outputs can follow each shell.
+  std::vector<std::uint32_t> id;
 
   [[nodiscard]] std::size_t size() const { return r.size(); }
-  void resize(std::size_t n);  // zero-filled; order = identity
+  void resize(std::size_t n);  // zero-filled; order and id = identity
 };
 
 }  // namespace onion

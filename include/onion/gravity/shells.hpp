@@ -27,6 +27,26 @@ void sort_incrementally(std::span<const double> r, std::vector<std::uint32_t>& o
 // speed kept (§2.4).
 void dark_kick_drift(DarkShells& dark, double dt_n, double dt_next, double r_c);
 
+// The centre of the dark shells (§2.4, §3.3): a hard sphere of radius r_c that reflects them
+// (the paper's choice for mixed collapses), or one that absorbs them, for the test of §3.3
+// (cold collapse onto a point mass, where the mass interior to every shell stays constant).
+struct DarkCentre {
+  double r_c = 0.0;
+  bool absorbing = false;
+};
+
+// Absorbing centre: every dark shell with r < r_c is removed and its mass added to
+// State::core_mass, which keeps gravitating at the centre (so nothing outside r_c feels the
+// difference). The survivors keep their relative order, `order` and their `id`. O(N) scan;
+// the arrays are compacted only on a step that absorbs something. Returns how many went.
+std::size_t absorb_inside(State& state, double r_c);
+
+// The dark part of a step, run inside the gas step's interior-mass callback (after the gas
+// drift, while state.dt_prev is still dt^{n-1/2}): kick and drift (eqs 16-17) with
+// dt^n = (dt^{n-1/2} + dt^{n+1/2}) / 2 (eq 12), reflection at or absorption inside r_c, then
+// the interior masses of everything (interior_masses) for the accelerations of t^{n+1}.
+void dark_step(State& state, double dt_next, const DarkCentre& centre);
+
 // Interior masses of every gas edge (gas.m) and every dark shell (dark.m_int) by one merge of
 // the sorted gas edges with the sorted dark shells, then the dark accelerations. Sorts the
 // dark shells first.

@@ -10,9 +10,18 @@
 // The global timestep of §2.4, eqs (18)-(22).
 namespace onion::hydro {
 
-enum class Limiter : int { dynamical = 0, courant = 1, cooling = 2, velocity = 3, maximum = 4 };
-inline constexpr std::array<std::string_view, 5> limiter_names = {"dyn", "courant", "cool", "vel",
-                                                                   "max"};
+// dark_dynamical is eq (19) over the dark shells, kept apart from the gas edges' so that the
+// limiter's shell index says which kind of shell it is.
+enum class Limiter : int {
+  dynamical = 0,
+  courant = 1,
+  cooling = 2,
+  velocity = 3,
+  maximum = 4,
+  dark_dynamical = 5
+};
+inline constexpr std::array<std::string_view, 6> limiter_names = {"dyn", "courant", "cool", "vel",
+                                                                   "max", "dyn_dark"};
 
 struct TimestepParams {
   double c_dyn = 0.01;     // c_d, eq (19)
@@ -27,7 +36,7 @@ struct TimestepParams {
 struct Timestep {
   double dt = std::numeric_limits<double>::infinity();
   Limiter limiter = Limiter::maximum;
-  std::size_t index = 0;  // the edge (dyn) or zone (courant, cool, vel) that set it
+  std::size_t index = 0;  // the edge (dyn), zone (courant, cool, vel) or dark shell (dyn_dark)
 };
 
 // Each criterion alone, over all gas edges or zones; infinity where it does not bind.
@@ -36,6 +45,10 @@ Timestep courant_timestep(const GasState& gas, double c_courant, double gamma); 
 Timestep velocity_timestep(const GasState& gas, double c_vel);                 // eq (22)
 // eq (21) from the net heating rate (Gamma - Lambda) per unit volume of each zone.
 Timestep cooling_timestep(const GasState& gas, std::span<const double> net_heating, double c_cool);
+
+// eq (19) over the dark shells, with each shell's interior mass m_int (always > 0: it holds
+// half of the shell itself). A plain loop: it is cheap next to the sort and the merge.
+Timestep dark_timestep(const DarkShells& dark, double c_dyn);
 
 // eq (18) without the cooling criterion, which the energy integrator adds when it needs it.
 Timestep gas_timestep(const GasState& gas, const TimestepParams& params);

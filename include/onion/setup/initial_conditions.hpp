@@ -4,6 +4,7 @@
 #include <string>
 
 #include "onion/core/state.hpp"
+#include "onion/gravity/shells.hpp"
 #include "onion/hydro/gas_scheme.hpp"
 #include "onion/hydro/timestep.hpp"
 #include "onion/setup/polytrope.hpp"
@@ -13,6 +14,8 @@ namespace onion::setup {
 
 hydro::SchemeParams scheme_params(const Options& opts);
 hydro::TimestepParams timestep_params(const Options& opts);
+// The central sphere of the dark shells: [dark] r_c (negative: [boundary] r_min) and centre.
+gravity::DarkCentre dark_centre(const Options& opts);
 
 // An initial profile fills the primitive gas arrays (r, v, dm, rho, u) and the core mass; the
 // registry maps `[initial] profile` to it. Adding a profile is one function and one line there.

@@ -7,6 +7,7 @@
 #include "onion/analysis/energies.hpp"
 #include "onion/core/state.hpp"
 #include "onion/core/units.hpp"
+#include "onion/gravity/shells.hpp"
 #include "onion/hydro/gas_scheme.hpp"
 #include "onion/hydro/timestep.hpp"
 #include "onion/setup/options.hpp"
@@ -28,7 +29,9 @@ struct RunSummary {
 };
 
 // Owns the options, the state and the outputs of one run, and runs the step loop of
-// design.md §2: timestep -> gas step -> invariants -> diagnostics -> output on cadence.
+// design.md §2: timestep -> gas step (with the dark shells and the interior masses of both
+// inside it) -> invariants -> diagnostics -> output on cadence. A run may have gas only, dark
+// shells only ([initial] n_shells = 0) or both.
 class Simulation {
  public:
   // Builds the initial state from `opts`; writes nothing until run().
@@ -57,6 +60,8 @@ class Simulation {
   Units units_;
   hydro::SchemeParams scheme_;
   hydro::TimestepParams dt_params_;
+  gravity::DarkCentre centre_;
+  bool has_dark_ = false;  // the run started with dark shells (some may be absorbed later)
   State state_;
   analysis::Energies e0_;
   double s0_ = 0.0;
