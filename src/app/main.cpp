@@ -14,6 +14,7 @@
 #include "onion/cooling/cooling_curve.hpp"
 #include "onion/core/constants.hpp"
 #include "onion/core/error.hpp"
+#include "onion/io/checkpoint.hpp"
 #include "onion/io/json.hpp"
 #include "onion/setup/initial_conditions.hpp"
 #include "onion/setup/config.hpp"
@@ -25,16 +26,43 @@ namespace {
 constexpr int exit_numerical = 1;
 constexpr int exit_input = 2;
 
+void report(const onion::RunSummary& s, const std::filesystem::path& dir, bool quiet) {
+  if (!quiet)
+    fmt::print(stderr, "onion: {} steps to t = {:.6g} in {:.2f} s; energy error {:.3g}; outputs in {}\n",
+               s.steps, s.t, s.wall_seconds, s.energy_error, dir.string());
+}
+
 int run_command(const std::string& input, const std::string& out, const std::vector<std::string>& sets,
                 bool quiet) {
   onion::Options opts = onion::load_options(input, sets);
   if (quiet) opts.output.progress = false;
   const std::filesystem::path dir = out.empty() ? opts.output.dir : out;
   onion::Simulation sim(std::move(opts));
-  const onion::RunSummary s = sim.run(dir);
-  if (!quiet)
-    fmt::print(stderr, "onion: {} steps to t = {:.6g} in {:.2f} s; energy error {:.3g}; outputs in {}\n",
-               s.steps, s.t, s.wall_seconds, s.energy_error, dir.string());
+  report(sim.run(dir), dir, quiet);
+  return 0;
+}
+
+// Continues the run in `dir` from its checkpoint. The options are the checkpoint's, or those
+// of `input` and `sets` if given, which may differ from them only in keys that do not change
+// physics (setup/config.hpp changes_physics).
+int restart_command(const std::filesystem::path& dir, const std::string& input,
+                    const std::vector<std::string>& sets, bool quiet) {
+  const onion::Checkpoint cp = onion::read_checkpoint(dir / "checkpoint.h5");
+  // The resolved input of the checkpoint, where the user can read it.
+  const std::filesystem::path saved_file = dir / "checkpoint.toml";
+  onion::write_text_atomic(saved_file, cp.config_toml);
+  const onion::Options saved = onion::load_options(saved_file);
+  onion::Options opts = onion::load_options(input.empty() ? saved_file : std::filesystem::path(input), sets);
+  const std::vector<std::string> differences = onion::physics_differences(saved, opts);
+  if (!differences.empty())
+    throw onion::InputError(fmt::format(
+        "cannot restart {}: {}{}; a restart may change only run.t_end, run.max_steps, run.name "
+        "and [output] keys",
+        dir.string(), differences.front(),
+        differences.size() > 1 ? fmt::format(" and {} more", differences.size() - 1) : ""));
+  if (quiet) opts.output.progress = false;
+  onion::Simulation sim(std::move(opts), cp);
+  report(sim.run(dir), dir, quiet);
   return 0;
 }
 
@@ -94,7 +122,10 @@ int main(int argc, char** argv) {
   std::vector<std::string> sets;
   bool quiet = false;
   CLI::App* run = app.add_subcommand("run", "run one simulation from an input file");
-  run->add_option("input", input, "input file (TOML)")->required();
+  std::string restart;
+  run->add_option("input", input, "input file (TOML); optional with --restart");
+  run->add_option("--restart", restart,
+                  "continue the run in this output folder from its checkpoint.h5");
   run->add_option("--out", out, "output directory (default: [output] dir)");
   run->add_option("--set", sets, "override a key: --set section.key=value (repeatable)");
   run->add_flag("--quiet", quiet, "no progress line");
@@ -128,6 +159,11 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : exit_input;
   }
   try {
+    if (*run && !restart.empty()) {
+      if (!out.empty()) throw onion::InputError("--restart continues in its own folder: drop --out");
+      return restart_command(restart, input, sets, quiet);
+    }
+    if (*run && input.empty()) throw onion::InputError("run: an input file (or --restart DIR) is required");
     if (*run) return run_command(input, out, sets, quiet);
     if (*modes) return modes_command(input, sets, count);
     if (*cooling_curve) return cooling_curve_command(config, sets, uvb_file, out, curve);

@@ -66,6 +66,7 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& check
     const H5Writer w{p};
     w.string_attribute(h5, "format", format_tag);
     w.string_dataset(h5, "config", checkpoint.config_toml);
+    w.string_dataset(h5, "source_file", checkpoint.source_file);
     const Handle arrays = w.create_group(h5, "arrays");
     for (const auto& [name, values] : checkpoint.arrays)
       w.vector_dataset(arrays.get(), name, values, H5T_IEEE_F64LE);
@@ -91,6 +92,9 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
     const Handle config(H5Dopen2(h5.get(), "config", H5P_DEFAULT), H5Dclose);
     if (config.get() < 0) throw std::runtime_error("no /config");
     cp.config_toml = read_string(config.get());
+    const Handle source(H5Dopen2(h5.get(), "source_file", H5P_DEFAULT), H5Dclose);
+    if (source.get() < 0) throw std::runtime_error("no /source_file");
+    cp.source_file = read_string(source.get());
     for (const char* group : {"arrays", "scalars"}) {
       const Handle g(H5Gopen2(h5.get(), group, H5P_DEFAULT), H5Gclose);
       if (g.get() < 0) throw std::runtime_error(fmt::format("no /{}", group));

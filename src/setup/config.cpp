@@ -168,6 +168,8 @@ std::vector<KeySpec> make_registry() {
     output.key(&O::snapshot_every, "snapshot_every", at_least(0), "code time", "", "time between snapshots; 0: first and last only"),
     output.key(&O::history_every, "history_every", at_least(1), "steps", "", "steps between history rows"),
     output.key(&O::progress, "progress", anything(), "-", "", "progress line on stderr"),
+    output.key(&O::checkpoint_every, "checkpoint_every", at_least(0), "wall s", "", "wall-clock seconds between checkpoints (DIR/checkpoint.h5); 0: none by time"),
+    output.key(&O::checkpoint_every_steps, "checkpoint_every_steps", at_least(0), "steps", "", "steps between checkpoints; 0: none by steps"),
 
     cooling.key(&C::enabled, "enabled", anything(), "-", "", "radiative cooling and heating of the gas (read by the energy integrators, which come later)"),
     cooling.key(&C::method, "method", one_of({"table", "direct"}), "-", "", "cooling function: interpolated in tables built once per run, or the equilibrium solved at each call"),
@@ -811,6 +813,23 @@ std::string key_table_markdown() {
     out += fmt::format("| {} | `{}` | {} | {} | `{}` | {} |\n", key.section, key.name,
                        meaning_with_symbol(key), key.unit, format_key_value(key.default_value()),
                        describe_allowed(key));
+  }
+  return out;
+}
+
+bool changes_physics(const KeySpec& key) {
+  if (key.section == "output") return false;
+  return !(key.section == "run" && (key.name == "name" || key.name == "t_end" || key.name == "max_steps"));
+}
+
+std::vector<std::string> physics_differences(const Options& checkpoint, const Options& requested) {
+  std::vector<std::string> out;
+  for (const KeySpec& key : key_registry()) {
+    if (!changes_physics(key)) continue;
+    const std::string was = format_key_value(key.get(checkpoint));
+    const std::string now = format_key_value(key.get(requested));
+    if (was != now)
+      out.push_back(fmt::format("[{}] {} = {} (checkpoint: {})", key.section, key.name, now, was));
   }
   return out;
 }

@@ -9,6 +9,7 @@
 #include "onion/core/error.hpp"
 #include "onion/gravity/interior_mass.hpp"
 #include "onion/io/json.hpp"
+#include "onion/sim/checkpoint_state.hpp"
 #include "onion/io/run_output.hpp"
 #include "onion/setup/config.hpp"
 #include "onion/setup/initial_conditions.hpp"
@@ -47,6 +48,62 @@ Simulation::Simulation(Options opts)
   s0_ = analysis::entropy(state_.gas, scheme_.gamma);
   const double scale = e0_.kinetic + e0_.thermal + std::abs(e0_.potential);
   energy_scale_ = scale > 0.0 ? scale : 1.0;
+}
+
+namespace {
+// The loop's own scalars in a checkpoint, beside those of State (sim/checkpoint_state.cpp).
+std::string limiter_key(std::size_t k) { return "limiter_steps." + std::string(hydro::limiter_names[k]); }
+}  // namespace
+
+Simulation::Simulation(Options opts, const Checkpoint& cp)
+    : opts_(std::move(opts)),
+      units_(Units::from_cgs(opts_.units.length_cm, opts_.units.mass_g)),
+      scheme_(setup::scheme_params(opts_)),
+      dt_params_(setup::timestep_params(opts_)),
+      centre_(setup::dark_centre(opts_)),
+      state_(unpack_state(cp)) {
+  has_dark_ = cp.scalar("has_dark") != 0.0;
+  e0_ = {cp.scalar("e0.kinetic"), cp.scalar("e0.thermal"), cp.scalar("e0.potential"),
+         cp.scalar("e0.external")};
+  s0_ = cp.scalar("s0");
+  energy_scale_ = cp.scalar("energy_scale");
+  summary_.energy_error = cp.scalar("energy_error");
+  for (std::size_t k = 0; k < hydro::limiter_names.size(); ++k)
+    summary_.limiter_steps[k] = static_cast<long>(cp.scalar(limiter_key(k)));
+  next_snapshot_ = cp.scalar("next_snapshot");
+  last_ = {cp.scalar("last.dt"), static_cast<hydro::Limiter>(static_cast<int>(cp.scalar("last.limiter"))),
+           static_cast<std::size_t>(cp.scalar("last.index"))};
+  wall_before_ = cp.scalar("wall_seconds");
+  resume_snapshots_ = static_cast<std::size_t>(cp.scalar("output.snapshots"));
+  resume_segments_ = cp.array("output.segment_rows");
+  source_file_ = cp.source_file;
+  resumed_ = true;
+}
+
+void Simulation::save_checkpoint(const std::filesystem::path& out_dir) {
+  Checkpoint cp;
+  cp.config_toml = to_toml(opts_);
+  cp.source_file = source_file_.empty() ? opts_.source_file : source_file_;
+  pack_state(state_, cp);
+  cp.scalars["has_dark"] = has_dark_ ? 1.0 : 0.0;
+  cp.scalars["e0.kinetic"] = e0_.kinetic;
+  cp.scalars["e0.thermal"] = e0_.thermal;
+  cp.scalars["e0.potential"] = e0_.potential;
+  cp.scalars["e0.external"] = e0_.external;
+  cp.scalars["s0"] = s0_;
+  cp.scalars["energy_scale"] = energy_scale_;
+  cp.scalars["energy_error"] = summary_.energy_error;
+  for (std::size_t k = 0; k < hydro::limiter_names.size(); ++k)
+    cp.scalars[limiter_key(k)] = static_cast<double>(summary_.limiter_steps[k]);
+  cp.scalars["next_snapshot"] = next_snapshot_;
+  cp.scalars["last.dt"] = last_.dt;
+  cp.scalars["last.limiter"] = static_cast<double>(last_.limiter);
+  cp.scalars["last.index"] = static_cast<double>(last_.index);
+  const RunOutput::Position at = out_->checkpoint_position();
+  cp.scalars["output.snapshots"] = static_cast<double>(at.snapshots);
+  cp.arrays["output.segment_rows"] = at.segment_rows;
+  cp.scalars["wall_seconds"] = wall_before_;  // the restarted run adds its own
+  write_checkpoint(out_dir / "checkpoint.h5", cp);
 }
 
 Simulation::~Simulation() = default;
@@ -135,8 +192,7 @@ void Simulation::record_history(const hydro::Timestep& dt) {
   out_->append_history(row);
 }
 
-RunSummary Simulation::run(const std::filesystem::path& out_dir) {
-  out_ = std::make_unique<RunOutput>(out_dir, to_toml(opts_), ONION_VERSION);
+void Simulation::declare_history() {
   const std::string T = unit_label("time", units_.time_s(), "s");
   const std::string E = unit_label("energy", units_.energy_erg(), "erg");
   out_->declare_history({{"t", T}, {"step", "-"}, {"dt", T}});
@@ -150,16 +206,36 @@ RunSummary Simulation::run(const std::filesystem::path& out_dir) {
                          {"S", unit_label("mass", units_.mass_g, "g") + " times k_B/(mu m_H)"},
                          {"limiter_shell", "-"},
                          {"r_out", unit_label("length", units_.length_cm, "cm")}});
+}
 
-  Progress progress(opts_.output.progress, opts_.run.t_end);
+RunSummary Simulation::run(const std::filesystem::path& out_dir) {
   const double every = opts_.output.snapshot_every;
-  double next_snapshot = every > 0.0 ? every : std::numeric_limits<double>::infinity();
-  hydro::Timestep last{0.0, hydro::Limiter::maximum, 0};
-  write_snapshot();
-  record_history(last);
+  if (resumed_) {
+    RunOutput::Position at;
+    at.snapshots = resume_snapshots_;
+    at.segment_rows = resume_segments_;
+    out_ = std::make_unique<RunOutput>(RunOutput::resume(out_dir, to_toml(opts_), ONION_VERSION, at));
+    declare_history();
+  } else {
+    out_ = std::make_unique<RunOutput>(out_dir, to_toml(opts_), ONION_VERSION);
+    declare_history();
+    next_snapshot_ = every > 0.0 ? every : std::numeric_limits<double>::infinity();
+    write_snapshot();
+    record_history(last_);
+  }
+  Progress progress(opts_.output.progress, opts_.run.t_end);
+  hydro::Timestep& last = last_;
+  double next_snapshot = next_snapshot_;
+  double last_checkpoint_wall = 0.0;
   auto more_steps = [&] {
     return state_.t < opts_.run.t_end &&
            (opts_.run.max_steps == 0 || state_.step < opts_.run.max_steps);
+  };
+  auto checkpoint_due = [&] {
+    const long steps = opts_.output.checkpoint_every_steps;
+    const double wall = opts_.output.checkpoint_every;
+    return (steps > 0 && state_.step % steps == 0) ||
+           (wall > 0.0 && progress.wall_seconds() - last_checkpoint_wall >= wall);
   };
   try {
     while (more_steps()) {
@@ -169,6 +245,12 @@ RunSummary Simulation::run(const std::filesystem::path& out_dir) {
       if (state_.t >= next_snapshot && more_steps()) {
         write_snapshot();
         while (next_snapshot <= state_.t) next_snapshot += every;
+      }
+      if (more_steps() && checkpoint_due()) {
+        next_snapshot_ = next_snapshot;
+        wall_before_ += progress.wall_seconds() - last_checkpoint_wall;
+        last_checkpoint_wall = progress.wall_seconds();
+        save_checkpoint(out_dir);
       }
       progress.update(state_.t, state_.step, last.dt, limiter_name(last.limiter));
     }
@@ -185,7 +267,7 @@ RunSummary Simulation::run(const std::filesystem::path& out_dir) {
   out_->flush_history();
   summary_.steps = state_.step;
   summary_.t = state_.t;
-  summary_.wall_seconds = progress.wall_seconds();
+  summary_.wall_seconds = wall_before_ + progress.wall_seconds() - last_checkpoint_wall;
   const double gas_mass = total_mass(state_.gas);
   summary_.entropy_change =
       gas_mass > 0.0 ? (analysis::entropy(state_.gas, scheme_.gamma) - s0_) / gas_mass : 0.0;
@@ -205,7 +287,7 @@ void Simulation::write_summary(const std::filesystem::path& out_dir) const {
   inputs.set("omega_b", opts_.cosmology.omega_b);
   inputs.set("gamma", opts_.gas.gamma);
   inputs.set("t_end", opts_.run.t_end);
-  inputs.set("input_file", opts_.source_file);
+  inputs.set("input_file", source_file_.empty() ? opts_.source_file : source_file_);
   JsonObject s;
   s.set("name", opts_.run.name);
   s.set("onion_version", std::string(ONION_VERSION));

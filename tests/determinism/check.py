@@ -13,26 +13,20 @@ import sys
 import h5py
 import numpy as np
 
-p = argparse.ArgumentParser()
-p.add_argument("--onion", required=True)
-p.add_argument("--input", required=True)
-p.add_argument("--out", required=True)
-p.add_argument("--set", action="append", default=[])
-args = p.parse_args()
-
-runs = []
-for k in ("a", "b"):
-    out = os.path.join(args.out, k)
-    cmd = [args.onion, "run", args.input, "--out", out, "--quiet"]
-    for s in args.set:
-        cmd += ["--set", s]
-    subprocess.run(cmd, check=True)
-    runs.append(out)
-
-differences = []
+def compare_runs(run_a, run_b):
+    """Every difference between two run folders, bit for bit, apart from wall-clock fields."""
+    differences = []
+    with h5py.File(os.path.join(run_a, "run.h5")) as fa, h5py.File(os.path.join(run_b, "run.h5")) as fb:
+        _compare("/", fa, fb, differences)
+    sa, sb = (json.load(open(os.path.join(r, "summary.json"))) for r in (run_a, run_b))
+    for s in (sa, sb):
+        s.pop("wall_seconds", None)
+    if sa != sb:
+        differences.append("summary.json: " + ", ".join(k for k in sa if sa.get(k) != sb.get(k)))
+    return differences
 
 
-def compare(name, a, b):
+def _compare(name, a, b, differences):
     for key in sorted(set(a.attrs) | set(b.attrs)):
         if name == "/" and key == "created":
             continue
@@ -48,17 +42,31 @@ def compare(name, a, b):
     if set(a.keys()) != set(b.keys()):
         differences.append(f"members of {name}")
     for key in sorted(set(a.keys()) & set(b.keys())):
-        compare(f"{name.rstrip('/')}/{key}", a[key], b[key])
+        _compare(f"{name.rstrip('/')}/{key}", a[key], b[key], differences)
 
 
-with h5py.File(os.path.join(runs[0], "run.h5")) as fa, h5py.File(os.path.join(runs[1], "run.h5")) as fb:
-    compare("/", fa, fb)
-sa, sb = (json.load(open(os.path.join(r, "summary.json"))) for r in runs)
-for s in (sa, sb):
-    s.pop("wall_seconds", None)
-if sa != sb:
-    differences.append("summary.json")
-for d in differences:
-    print("differs:", d)
-print("bit-identical" if not differences else f"{len(differences)} differences")
-sys.exit(1 if differences else 0)
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("--onion", required=True)
+    p.add_argument("--input", required=True)
+    p.add_argument("--out", required=True)
+    p.add_argument("--set", action="append", default=[])
+    args = p.parse_args()
+
+    runs = []
+    for k in ("a", "b"):
+        out = os.path.join(args.out, k)
+        cmd = [args.onion, "run", args.input, "--out", out, "--quiet"]
+        for s in args.set:
+            cmd += ["--set", s]
+        subprocess.run(cmd, check=True)
+        runs.append(out)
+    differences = compare_runs(*runs)
+    for d in differences:
+        print("differs:", d)
+    print("bit-identical" if not differences else f"{len(differences)} differences")
+    sys.exit(1 if differences else 0)
+
+
+if __name__ == "__main__":
+    main()

@@ -5,3 +5,11 @@ if(ONION_PYTHON)
                    --out ${CMAKE_CURRENT_BINARY_DIR}/kills --kills 10)
   set_tests_properties(survival.kill_mid_write PROPERTIES LABELS survival)
 endif()
+# A run killed at random moments and restarted from its checkpoints ends bit-identical to an
+# uninterrupted one (gas-only and mixed runs).
+if(ONION_PYTHON)
+  add_test(NAME survival.kill_and_restart
+           COMMAND ${ONION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/restart_test.py --onion $<TARGET_FILE:onion>
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/restarts)
+  set_tests_properties(survival.kill_and_restart PROPERTIES LABELS survival)
+endif()

@@ -11,6 +11,7 @@ namespace onion {
 // run continues exactly; integers (step counts, shell orders) are exact below 2^53.
 struct Checkpoint {
   std::string config_toml;
+  std::string source_file;  // the input file of the original run, for its summary
   std::map<std::string, std::vector<double>> arrays;
   std::map<std::string, double> scalars;
 

@@ -58,6 +58,13 @@ const std::vector<KeySpec>& key_registry();
 // nullptr when there is no such key.
 const KeySpec* find_key(std::string_view section, std::string_view name);
 
+// Whether a key can change the result of a run. A restart may change only the others: when to
+// stop (run.t_end, run.max_steps), the name and the [output] keys.
+bool changes_physics(const KeySpec& key);
+
+// "[section] key = a (checkpoint: b)" for every physics key whose values differ.
+std::vector<std::string> physics_differences(const Options& checkpoint, const Options& requested);
+
 // The value as TOML text: reals always carry a '.' or an exponent, strings are quoted.
 std::string format_key_value(const KeyValue& value);
 

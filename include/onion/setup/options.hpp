@@ -87,6 +87,8 @@ struct OutputOptions {
   double snapshot_every = 1.0;  // code time between snapshots; 0: first and last only
   long history_every = 10;      // steps between history rows
   bool progress = true;         // progress line on stderr
+  double checkpoint_every = 600.0;  // wall seconds between checkpoints; 0: none on this clock
+  long checkpoint_every_steps = 0;  // steps between checkpoints; 0: none on this count
 };
 
 // Radiative cooling and heating of primordial gas (§2.2; include/onion/cooling/).

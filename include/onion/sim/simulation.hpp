@@ -10,6 +10,7 @@
 #include "onion/gravity/shells.hpp"
 #include "onion/hydro/gas_scheme.hpp"
 #include "onion/hydro/timestep.hpp"
+#include "onion/io/checkpoint.hpp"
 #include "onion/setup/options.hpp"
 
 namespace onion {
@@ -36,6 +37,9 @@ class Simulation {
  public:
   // Builds the initial state from `opts`; writes nothing until run().
   explicit Simulation(Options opts);
+  // Continues the run saved in `checkpoint` (opts: its options, with at most the changes that
+  // setup/config.hpp's changes_physics allows); run() then resumes its output folder.
+  Simulation(Options opts, const Checkpoint& checkpoint);
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
@@ -55,6 +59,8 @@ class Simulation {
   void record_history(const hydro::Timestep& dt);
   void check_invariants() const;
   void write_summary(const std::filesystem::path& out_dir) const;
+  void save_checkpoint(const std::filesystem::path& out_dir);
+  void declare_history();
 
   Options opts_;
   Units units_;
@@ -68,6 +74,14 @@ class Simulation {
   double energy_scale_ = 1.0;
   RunSummary summary_;
   std::unique_ptr<RunOutput> out_;
+  // Where the step loop stands besides the State: all of it goes into checkpoints.
+  double next_snapshot_ = 0.0;
+  hydro::Timestep last_{0.0, hydro::Limiter::maximum, 0};
+  double wall_before_ = 0.0;  // wall seconds of the run before its last restart
+  bool resumed_ = false;
+  std::size_t resume_snapshots_ = 0;
+  std::vector<double> resume_segments_;
+  std::string source_file_;
   std::vector<double> scratch_;
 };
 

@@ -1,0 +1,73 @@
+"""Checkpoint and restart: a run killed with SIGKILL at a random moment and continued with
+`onion run --restart DIR` (killed and restarted several times) ends with snapshots, history
+and summary.json bit-identical, apart from wall-clock fields, to the same run left alone.
+
+Cases: gas only (the pulsating polytrope) and mixed gas and dark matter (the §3.4 top hat).
+Cooling runs and the stiff integrators join when they exist (issues 5 and 6).
+usage: restart_test.py --onion ONION --out DIR
+"""
+import argparse
+import os
+import random
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+here = os.path.dirname(os.path.abspath(__file__))
+root = os.path.join(here, "..", "..")
+sys.path.insert(0, os.path.join(here, "..", "determinism"))
+from check import compare_runs  # noqa: E402
+
+p = argparse.ArgumentParser()
+p.add_argument("--onion", required=True)
+p.add_argument("--out", required=True)
+p.add_argument("--kills", type=int, default=3)
+args = p.parse_args()
+
+# Frequent snapshots make each run take seconds, so the kills land mid-run and often mid-write.
+cases = {
+    "gas": (os.path.join(root, "examples", "polytrope.toml"),
+            ["run.t_end=20", "output.snapshot_every=0.05", "output.checkpoint_every_steps=3000"]),
+    "mixed": (os.path.join(root, "validation", "dark", "discreteness.toml"),
+              ["output.snapshot_every=0.1", "output.checkpoint_every_steps=1000"]),
+}
+rng = random.Random(2026)
+failed = 0
+for name, (toml, sets) in cases.items():
+    overrides = [x for s in sets for x in ("--set", s)]
+    whole = os.path.join(args.out, name, "whole")
+    broken = os.path.join(args.out, name, "killed")
+    for d in (whole, broken):
+        shutil.rmtree(d, ignore_errors=True)
+    start = time.time()
+    subprocess.run([args.onion, "run", toml, "--out", whole, "--quiet", *overrides], check=True)
+    duration = time.time() - start
+
+    cmd = [args.onion, "run", toml, "--out", broken, "--quiet", *overrides]
+    kills = 0
+    for attempt in range(args.kills + 1):
+        proc = subprocess.Popen(cmd)
+        if attempt < args.kills:
+            time.sleep(rng.uniform(0.15, 0.45) * duration)
+            if proc.poll() is None:
+                proc.send_signal(signal.SIGKILL)
+                kills += 1
+        proc.wait()
+        if proc.returncode == 0:
+            break
+        if not os.path.exists(os.path.join(broken, "checkpoint.h5")):
+            cmd = [args.onion, "run", toml, "--out", broken, "--quiet", *overrides]  # start over
+        else:
+            cmd = [args.onion, "run", "--restart", broken, "--quiet"]
+    differences = compare_runs(whole, broken)
+    verdict = "bit-identical" if not differences else f"{len(differences)} differences"
+    print(f"{name}: {kills} kills and restarts -> {verdict}")
+    for d in differences[:20]:
+        print("   differs:", d)
+    if differences or kills == 0:
+        failed += 1
+        if kills == 0:
+            print(f"   the run finished before it could be killed ({duration:.2f} s)")
+sys.exit(1 if failed else 0)
