@@ -13,3 +13,10 @@ if(ONION_PYTHON)
                    --out ${CMAKE_CURRENT_BINARY_DIR}/restarts)
   set_tests_properties(survival.kill_and_restart PROPERTIES LABELS survival)
 endif()
+# A deliberately broken run fails cleanly: message, last snapshot, exit code, summary.
+if(ONION_PYTHON)
+  add_test(NAME survival.invariant_crossing
+           COMMAND ${ONION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/invariants_test.py --onion $<TARGET_FILE:onion>
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/invariants)
+  set_tests_properties(survival.invariant_crossing PROPERTIES LABELS survival)
+endif()
