@@ -112,11 +112,15 @@ hydro::Timestep Simulation::step() {
   hydro::Timestep dt = hydro::gas_timestep(state_.gas, dt_params_);
   if (has_dark_ && dt_params_.gravity)
     dt = hydro::min(dt, hydro::dark_timestep(state_.dark, dt_params_.c_dyn));  // eq (19)
-  if (!(dt.dt > 0.0) || !std::isfinite(dt.dt))
+  if (std::isinf(dt.dt))
     throw NumericalError(fmt::format(
-        "step {}, t = {:.10g}: no finite timestep (limiter {}, shell {}, dt = {}); set [scheme] "
-        "dt_max for a run in which no criterion of eqs (19)-(22) binds",
-        state_.step, state_.t, limiter_name(dt.limiter), dt.index, dt.dt));
+        "step {}, t = {:.10g}: no finite timestep: no criterion of eqs (19)-(22) binds; set "
+        "[scheme] dt_max", state_.step, state_.t));
+  if (!(dt.dt > 0.0))
+    throw NumericalError(fmt::format(
+        "step {}, t = {:.10g}: timestep dt = {} from criterion {} at shell {}: the state there is "
+        "broken (or its values overflow)", state_.step, state_.t, dt.dt, limiter_name(dt.limiter),
+        dt.index));
   if (has_dark_) {
     // The dark kick and drift run after the gas drift, on the same dt^n and dt^{n+1/2}, then
     // the interior masses of both components from one merge (gravity/shells.hpp).
