@@ -109,3 +109,23 @@ TEST_CASE("reflection at the hard sphere keeps the speed") {
   CHECK(s.dark.r[1] == doctest::Approx(0.4));
   CHECK(s.dark.v[1] == -1.0);
 }
+
+TEST_CASE("a thorough shuffle hands over to the radix sort and still sorts exactly") {
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> uni(1e-3, 50.0);
+  for (const std::size_t n : {std::size_t{1}, std::size_t{2}, std::size_t{1000}, std::size_t{20000}}) {
+    std::vector<double> r(n);
+    for (auto& x : r) x = uni(rng);
+    if (n > 0) r.front() = 0.0;  // the centre itself must order first
+    std::vector<std::uint32_t> order(n);
+    std::iota(order.begin(), order.end(), 0u);
+    std::shuffle(order.begin(), order.end(), rng);  // far beyond the insertion budget
+    gravity::sort_incrementally(r, order);
+    bool sorted = true;
+    for (std::size_t k = 1; k < n; ++k) sorted = sorted && r[order[k - 1]] <= r[order[k]];
+    CHECK(sorted);
+    std::vector<std::uint32_t> seen(order);
+    std::sort(seen.begin(), seen.end());
+    for (std::size_t k = 0; k < n; ++k) REQUIRE(seen[k] == k);
+  }
+}

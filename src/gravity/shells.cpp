@@ -1,11 +1,50 @@
 #include "onion/gravity/shells.hpp"
 
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
 #include <limits>
 
 namespace onion::gravity {
 
+namespace {
+
+// LSD radix sort of `order` by radius, 16 bits a pass: O(N) whatever the disorder. Radii are
+// non-negative, so their IEEE-754 bit patterns order like the numbers. Passes in which every
+// key has the same digit (the high bits of radii within a few decades) are skipped.
+void radix_sort_by_radius(std::span<const double> r, std::vector<std::uint32_t>& order) {
+  const std::size_t n = order.size();
+  std::vector<std::uint64_t> keys(n), keys_out(n);
+  std::vector<std::uint32_t> out(n);
+  for (std::size_t k = 0; k < n; ++k) keys[k] = std::bit_cast<std::uint64_t>(r[order[k]]);
+  std::vector<std::size_t> count(1u << 16);
+  for (unsigned shift = 0; shift < 64; shift += 16) {
+    std::fill(count.begin(), count.end(), 0);
+    for (const std::uint64_t key : keys) ++count[(key >> shift) & 0xFFFFu];
+    if (count[(keys[0] >> shift) & 0xFFFFu] == n) continue;
+    std::size_t sum = 0;
+    for (std::size_t& c : count) sum += std::exchange(c, sum);
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t at = count[(keys[k] >> shift) & 0xFFFFu]++;
+      keys_out[at] = keys[k];
+      out[at] = order[k];
+    }
+    keys.swap(keys_out);
+    order.swap(out);
+  }
+}
+
+}  // namespace
+
 void sort_incrementally(std::span<const double> r, std::vector<std::uint32_t>& order) {
   const std::size_t n = order.size();
+  // Insertion sort from the previous order costs O(N + inversions), which is O(N) for smooth
+  // motion; where many shells cross in one step (a virialised halo of 1e6 shells), the moves
+  // exceed this budget and the radix sort, O(N) regardless, takes over from where it stands.
+  std::size_t budget = 32 * n + 64;
   for (std::size_t k = 1; k < n; ++k) {
     const std::uint32_t j = order[k];
     const double rj = r[j];
@@ -15,6 +54,12 @@ void sort_incrementally(std::span<const double> r, std::vector<std::uint32_t>& o
       --at;
     }
     order[at] = j;
+    const std::size_t moved = k - at;
+    if (moved > budget) {
+      radix_sort_by_radius(r, order);
+      return;
+    }
+    budget -= moved;
   }
 }
 

@@ -18,8 +18,9 @@
 // W = -sum over all shells of (mass x interior mass / r), the same sum for both components.
 namespace onion::gravity {
 
-// Restores `order` to increasing radius by insertion sort from the previous order: O(N + k)
-// for k inversions, which is what one step of smooth motion produces.
+// Restores `order` to increasing radius: insertion sort from the previous order, O(N + k) for
+// k inversions (one step of smooth motion), handing over to a radix sort, O(N), when the
+// inversions exceed a few per shell.
 void sort_incrementally(std::span<const double> r, std::vector<std::uint32_t>& order);
 
 // eqs (16)-(17): kick with the accelerations of t^n over dt_n (eq 16 misses its dt), drift over
