@@ -25,7 +25,7 @@
 #include "onion/cooling/primordial_gas.hpp"
 #include "onion/core/constants.hpp"
 #include "onion/io/json.hpp"
-#include "onion_bench_config.hpp"
+#include "bench_common.hpp"
 
 namespace {
 
@@ -155,12 +155,9 @@ JsonObject measure_case(const std::string& name, PrimordialGas gas, double z, do
 }  // namespace
 
 int main(int argc, char** argv) {
-  const double seconds = argc > 1 ? std::atof(argv[1]) : 0.2;
-  const int repetitions = argc > 2 ? std::atoi(argv[2]) : 5;
-  if (!(seconds > 0.0) || repetitions < 1) {
-    std::cerr << "usage: bench_cooling [seconds_per_case [repetitions]]\n";
-    return 2;
-  }
+  const auto budget = onion::bench::parse_budget(argc, argv, 0.2, "bench_cooling [seconds_per_case [repetitions]]");
+  if (!budget) return 2;
+  const auto [seconds, repetitions] = *budget;
   const UVBackground power_law = UVBackground::power_law(1.0, 1.0, 6.0, CrossSections::osterbrock);
   std::vector<JsonObject> cases;
   cases.push_back(
@@ -172,11 +169,7 @@ int main(int argc, char** argv) {
   cases.push_back(measure_case("TREECOOL-like table, between two slices",
                                make_gas(synthetic_treecool()), 2.345, seconds, repetitions));
 
-  JsonObject build;
-  build.set("build_type", onion::bench::build_type);
-  build.set("compiler", onion::bench::cxx_compiler);
-  build.set("CMAKE_CXX_FLAGS", onion::bench::cxx_flags);
-  build.set(onion::bench::cxx_flags_config_name, onion::bench::cxx_flags_config);
+  const JsonObject build = onion::bench::build_info();
   JsonObject results;
   for (std::size_t i = 0; i < cases.size(); ++i) results.set(std::to_string(i), cases[i]);
   JsonObject out;

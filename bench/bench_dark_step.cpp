@@ -32,7 +32,7 @@
 #include "onion/hydro/timestep.hpp"
 #include "onion/io/json.hpp"
 #include "onion/sim/invariants.hpp"
-#include "onion_bench_config.hpp"
+#include "bench_common.hpp"
 
 namespace {
 
@@ -204,17 +204,10 @@ JsonObject measure(std::size_t n_dark, std::size_t n_gas, double seconds, int re
 }  // namespace
 
 int main(int argc, char** argv) {
-  const double seconds = argc > 1 ? std::atof(argv[1]) : 0.6;
-  const int repetitions = argc > 2 ? std::atoi(argv[2]) : 5;
-  if (!(seconds > 0.0) || repetitions < 1) {
-    std::cerr << "usage: bench_dark_step [seconds_per_repetition [repetitions]]\n";
-    return 2;
-  }
-  JsonObject build;
-  build.set("build_type", onion::bench::build_type);
-  build.set("compiler", onion::bench::cxx_compiler);
-  build.set("CMAKE_CXX_FLAGS", onion::bench::cxx_flags);
-  build.set(onion::bench::cxx_flags_config_name, onion::bench::cxx_flags_config);
+  const auto budget = onion::bench::parse_budget(argc, argv, 0.6, "bench_dark_step [seconds_per_repetition [repetitions]]");
+  if (!budget) return 2;
+  const auto [seconds, repetitions] = *budget;
+  const JsonObject build = onion::bench::build_info();
   JsonObject dark;
   for (const std::size_t n : {10000UL, 100000UL, 1000000UL})
     dark.set(std::to_string(n), measure(n, 0, seconds, repetitions));

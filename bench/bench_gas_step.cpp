@@ -30,7 +30,7 @@
 #include "onion/setup/initial_conditions.hpp"
 #include "onion/setup/options.hpp"
 #include "onion/sim/invariants.hpp"
-#include "onion_bench_config.hpp"
+#include "bench_common.hpp"
 
 namespace {
 
@@ -167,27 +167,14 @@ JsonObject measure(long n_zones, const Options& opts, double seconds, int repeti
 }  // namespace
 
 int main(int argc, char** argv) {
-  const double seconds = argc > 1 ? std::atof(argv[1]) : 0.6;
-  const int repetitions = argc > 2 ? std::atoi(argv[2]) : 5;
-  if (!(seconds > 0.0) || repetitions < 1) {
-    std::cerr << "usage: bench_gas_step [seconds_per_repetition [repetitions]]\n";
-    return 2;
-  }
+  const auto budget = onion::bench::parse_budget(argc, argv, 0.6, "bench_gas_step [seconds_per_repetition [repetitions]]");
+  if (!budget) return 2;
+  const auto [seconds, repetitions] = *budget;
   Options opts;  // the defaults: adiabatic gamma = 5/3 gas with self-gravity, a free surface
   opts.polytrope.relax_time = 0.0;
   opts.polytrope.mode = 0;  // motion comes from make_state instead
 
-  JsonObject build;
-  build.set("build_type", onion::bench::build_type);
-  build.set("compiler", onion::bench::cxx_compiler);
-  build.set("CMAKE_CXX_FLAGS", onion::bench::cxx_flags);
-  build.set(onion::bench::cxx_flags_config_name, onion::bench::cxx_flags_config);
-  // Which variant of the hot loops this machine runs (core/multiversion.hpp).
-#if defined(ONION_MULTIVERSION_X86)
-  build.set("hot_loops", __builtin_cpu_supports("avx2") ? "avx2" : "baseline");
-#else
-  build.set("hot_loops", "baseline (no multiversioning)");
-#endif
+  const JsonObject build = onion::bench::build_info();
   JsonObject results;
   for (const long n : {1000L, 10000L, 100000L, 1000000L})
     results.set(std::to_string(n), measure(n, opts, seconds, repetitions));

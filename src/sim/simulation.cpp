@@ -229,7 +229,6 @@ RunSummary Simulation::run(const std::filesystem::path& out_dir) {
   }
   Progress progress(opts_.output.progress, opts_.run.t_end);
   hydro::Timestep& last = last_;
-  double next_snapshot = next_snapshot_;
   double last_checkpoint_wall = 0.0;
   auto more_steps = [&] {
     return state_.t < opts_.run.t_end &&
@@ -246,12 +245,11 @@ RunSummary Simulation::run(const std::filesystem::path& out_dir) {
       last = step();
       check_invariants();
       if (state_.step % opts_.output.history_every == 0) record_history(last);
-      if (state_.t >= next_snapshot && more_steps()) {
+      if (state_.t >= next_snapshot_ && more_steps()) {
         write_snapshot();
-        while (next_snapshot <= state_.t) next_snapshot += every;
+        while (next_snapshot_ <= state_.t) next_snapshot_ += every;
       }
       if (more_steps() && checkpoint_due()) {
-        next_snapshot_ = next_snapshot;
         wall_before_ += progress.wall_seconds() - last_checkpoint_wall;
         last_checkpoint_wall = progress.wall_seconds();
         save_checkpoint(out_dir);

@@ -1,22 +1,19 @@
-# A run killed at random moments (mostly mid-write) leaves a readable run.h5.
-if(ONION_PYTHON)
-  add_test(NAME survival.kill_mid_write
-           COMMAND ${ONION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/kill_test.py --onion $<TARGET_FILE:onion>
-                   --out ${CMAKE_CURRENT_BINARY_DIR}/kills --kills 10)
-  set_tests_properties(survival.kill_mid_write PROPERTIES LABELS survival)
+# Runs that survive: each script drives onion itself and checks what a user would find after
+# a kill, a restart or a numerical failure. Label `survival`.
+if(NOT ONION_PYTHON)
+  return()
 endif()
+function(onion_survival_test name script)
+  add_test(NAME survival.${name}
+           COMMAND ${ONION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${script} --onion $<TARGET_FILE:onion>
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/${name} ${ARGN})
+  set_tests_properties(survival.${name} PROPERTIES LABELS survival)
+endfunction()
+
+# A run killed at random moments (mostly mid-write) leaves a readable run.h5.
+onion_survival_test(kill_mid_write kill_test.py --kills 10)
 # A run killed at random moments and restarted from its checkpoints ends bit-identical to an
 # uninterrupted one (gas-only and mixed runs).
-if(ONION_PYTHON)
-  add_test(NAME survival.kill_and_restart
-           COMMAND ${ONION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/restart_test.py --onion $<TARGET_FILE:onion>
-                   --out ${CMAKE_CURRENT_BINARY_DIR}/restarts)
-  set_tests_properties(survival.kill_and_restart PROPERTIES LABELS survival)
-endif()
-# A deliberately broken run fails cleanly: message, last snapshot, exit code, summary.
-if(ONION_PYTHON)
-  add_test(NAME survival.invariant_crossing
-           COMMAND ${ONION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/invariants_test.py --onion $<TARGET_FILE:onion>
-                   --out ${CMAKE_CURRENT_BINARY_DIR}/invariants)
-  set_tests_properties(survival.invariant_crossing PROPERTIES LABELS survival)
-endif()
+onion_survival_test(kill_and_restart restart_test.py)
+# Deliberately broken runs fail cleanly: message, last snapshot, exit code, summary.
+onion_survival_test(invariant_crossing invariants_test.py)

@@ -82,7 +82,6 @@ class Simulation {
   std::size_t resume_snapshots_ = 0;
   std::vector<double> resume_segments_;
   std::string source_file_;
-  std::vector<double> scratch_;
 };
 
 }  // namespace onion
