@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "onion/analysis/similarity.hpp"
+#include "onion/analysis/white_frenk.hpp"
 #include "onion/cooling/cooling_curve.hpp"
 #include "onion/core/constants.hpp"
 #include "onion/core/error.hpp"
@@ -153,6 +154,24 @@ int similarity_command(double gamma, const std::string& out, const std::string& 
   return 0;
 }
 
+// White & Frenk's cooled gas over a range of halo masses (TW95 Fig 12), with the [cooling]
+// and [gas] keys of an input file (or the defaults) but without a UV background.
+int white_frenk_command(const std::string& input, const std::vector<std::string>& sets, const std::string& out,
+                        onion::analysis::WhiteFrenkHalo halo, double from, double to, double step) {
+  const onion::Options opts = input.empty() ? onion::default_options(sets) : onion::load_options(input, sets);
+  if (opts.cooling.uvb != "none")
+    throw onion::InputError("white-frenk: [cooling] uvb must be \"none\" (t_cool ~ r^2 holds only without it)");
+  if (!(step > 0.0) || !(to >= from)) throw onion::InputError("white-frenk: need --step > 0 and --to >= --from");
+  if (!(halo.gas_fraction > 0.0 && halo.gas_fraction <= 1.0))
+    throw onion::InputError(fmt::format("white-frenk: --omega-b {}: must be in (0, 1]", halo.gas_fraction));
+  halo.hubble0_km_s_Mpc = opts.cosmology.h0;
+  const auto cooling = onion::cooling::make_cooling_model(opts.cooling, opts.gas.gamma);
+  std::ostringstream csv;
+  onion::analysis::write_white_frenk(csv, halo, *cooling, from, to, step);
+  write_output("--out", out, csv.str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -225,6 +244,19 @@ int main(int argc, char** argv) {
   similarity->add_option("--out", out, "profile CSV (default: stdout)");
   similarity->add_option("--trajectory", trajectory_out, "CSV of one shell's r/r'_ta against t/t_ta (Fig 3)");
 
+  onion::analysis::WhiteFrenkHalo halo;
+  double wf_from = 7.0, wf_to = 17.0, wf_step = 0.25;
+  CLI::App* white_frenk = app.add_subcommand(
+      "white-frenk", "White & Frenk (1991) cooled gas mass of isothermal halos against mass (CSV; TW95 Fig 12)");
+  white_frenk->add_option("--from", wf_from, "log10 of the smallest total mass, M_sun (default 7)");
+  white_frenk->add_option("--to", wf_to, "log10 of the largest total mass, M_sun (default 17)");
+  white_frenk->add_option("--step", wf_step, "step in log10 mass (default 0.25)");
+  white_frenk->add_option("--z", halo.z, "redshift (default 0)");
+  white_frenk->add_option("--omega-b", halo.gas_fraction, "gas fraction f_g = Omega_b (default 1)");
+  white_frenk->add_option("--config", config, "input file whose [cooling], [gas] and [cosmology] h0 keys to use");
+  white_frenk->add_option("--set", sets, "override a key: --set section.key=value (repeatable)");
+  white_frenk->add_option("--out", out, "CSV file (default: stdout)");
+
   onion::sweep::SweepCommand sweep_command;
   std::string sweep_file;
   unsigned sweep_jobs = 0;
@@ -260,6 +292,7 @@ int main(int argc, char** argv) {
       return onion::sweep::run_sweep(sweep_command);
     }
     if (*parcel) return parcel_command(config, sets, out, parcel_request);
+    if (*white_frenk) return white_frenk_command(config, sets, out, halo, wf_from, wf_to, wf_step);
     if (*keys) {
       fmt::print("{}", onion::key_table_markdown());
       return 0;
