@@ -69,6 +69,10 @@ double ShellEvents::cooled_mass(std::span<const double> dm0) const {
   return mass_where(dm0, t_cool_.size(), [&](std::size_t z) { return !std::isnan(t_cool_[z]); });
 }
 
+double ShellEvents::frozen_mass(std::span<const double> dm0) const {
+  return mass_where(dm0, t_frozen_.size(), [&](std::size_t z) { return !std::isnan(t_frozen_[z]); });
+}
+
 double ShellEvents::cooled_mass_within_dynamical_time(std::span<const double> dm0) const {
   return mass_where(dm0, t_cool_.size(), [&](std::size_t z) {
     return !std::isnan(t_cool_[z]) && !std::isnan(t_shock_[z]) && t_cool_[z] <= dynamical_deadline(z);

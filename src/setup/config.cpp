@@ -131,6 +131,7 @@ std::vector<KeySpec> make_registry() {
 
     gas.key(&G::gamma, "gamma", above(1), "-", "gamma", "adiabatic index of the gas"),
     gas.key(&G::mu, "mu", above(0), "-", "mu", "mean molecular weight relating T and u (T columns of tables, snapshots) until cooling sets it"),
+    gas.key(&G::preheat_temperature, "preheat_temperature", at_least(0), "K", "", "gas that has not shocked yet is held at this temperature (through mu above), the pre-heating test of §5; 0: off"),
 
     scheme.key(&S::c_q, "c_q", at_least(0), "-", "c_q, eq 15", "artificial viscosity coefficient"),
     scheme.key(&S::c_dyn, "c_dyn", above(0), "-", "c_d, eq 19", "timestep factor of the dynamical time"),
@@ -142,6 +143,8 @@ std::vector<KeySpec> make_registry() {
     boundary.key(&B::r_min, "r_min", at_least(0), "code length", "", "radius of the rigid inner wall"),
     boundary.key(&B::outer, "outer", one_of({"free", "pressure"}), "-", "", "outer boundary: free surface (p = 0 outside) or external pressure p_ext"),
     boundary.key(&B::p_ext, "p_ext", at_least(0), "code pressure", "", "external pressure when outer = \"pressure\""),
+    boundary.key(&B::accrete, "accrete", anything(), "-", "", "the wall absorbs gas that has cooled (after its shock, to below 1.2e4 K) once it has settled on it: its innermost zone joins the core mass when thinner than accrete_width r_min; for cooling runs without freezing"),
+    boundary.key(&B::accrete_width, "accrete_width", between(excl(0), excl(1)), "-", "", "thickness below which a cooled zone on the wall is absorbed, in units of r_min"),
 
     initial.key(&I::profile, "profile", one_of({"polytrope", "table", "tophat", "gaussian", "peak"}), "-", "", "initial profile: a relaxed polytrope, a table file, or a perturbation of an Einstein-de Sitter background (gas, dark matter or both): the top hat of eq 35, the Gaussian of eq 23 or the mean peak of eqs 36-41"),
     initial.key(&I::n_shells, "n_shells", between(incl(0), incl(1e8)), "-", "N_g", "number of gas shells; 0: no gas (a pure dark-matter top hat), else at least 2"),

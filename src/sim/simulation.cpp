@@ -1,5 +1,6 @@
 #include "onion/sim/simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numeric>
@@ -217,6 +218,7 @@ hydro::Timestep Simulation::step() {
   summary_.wall_parts.energy += energy_seconds;
   track_shells();
   if (freezing_) freeze_shells();
+  if (opts_.boundary.accrete) accrete_onto_wall();
   summary_.wall_parts.shells += seconds_since(shells);
   ++summary_.limiter_steps[static_cast<std::size_t>(dt.limiter)];
   return dt;
@@ -266,11 +268,29 @@ void Simulation::freeze_shells() {
 }
 
 void Simulation::freeze_innermost_zone() {
+  events_.freeze(zone_offset_, state_.t);
+  remove_innermost_zone();
+}
+
+// Without freezing, gas that cools collapses onto the wall and piles up there in a sheet
+// whose Courant step (eq 20) goes to zero as it thins (design.md). The wall is made a sink
+// for such gas: a zone that has cooled (shell events: below 1.2e4 K after shocking, having
+// radiated half its shock heat) and lies on the wall thinner than accrete_width r_min has
+// ended its collapse, and only its mass matters from then on, as in freezing; unlike freezing
+// the gas is evolved all the way down, so nothing depends on c_f or on t_cool/t_dyn.
+void Simulation::accrete_onto_wall() {
+  GasState& gas = state_.gas;
+  const double r_min = gas.r.front();
+  while (gas.zones() > 1 && !std::isnan(events_.t_cool()[zone_offset_]) &&
+         gas.r[1] - r_min < opts_.boundary.accrete_width * r_min)
+    remove_innermost_zone();
+}
+
+void Simulation::remove_innermost_zone() {
   GasState& gas = state_.gas;
   const analysis::Energies before = analysis::energies(state_, scheme_.gravity, scheme_.p_ext);
   const double r_min = gas.r.front();
-  events_.freeze(zone_offset_, state_.t);
-  integrator_->remove_front_zones(1);
+  if (integrator_) integrator_->remove_front_zones(1);
   state_.core_mass += gas.dm.front();
   for (auto* edge : {&gas.r, &gas.v, &gas.m, &gas.dm_edge, &gas.accel}) edge->erase(edge->begin());
   for (auto* zone : {&gas.dm, &gas.rho, &gas.u, &gas.p, &gas.q}) zone->erase(zone->begin());
@@ -296,6 +316,7 @@ double Simulation::cooling_redshift(double t) const {
 void Simulation::advance_energy(GasState& gas, const hydro::ZoneWork& work, double dt) {
   if (!integrator_) {
     for (std::size_t i = 0; i < gas.zones(); ++i) gas.u[i] += work.work[i];  // eq (14)
+    hold_preheated(gas);
     return;
   }
   // The rates at the redshift of mid-step.
@@ -311,6 +332,26 @@ void Simulation::advance_energy(GasState& gas, const hydro::ZoneWork& work, doub
   zone_radiated_.resize(gas.zones());
   for (std::size_t i = 0; i < gas.zones(); ++i)
     zone_radiated_[i] = (u_before_[i] + work.work[i]) - gas.u[i];
+  hold_preheated(gas);
+}
+
+// "The gas is held at a finite temperature prior to shocking" (§5): set, not floored, so the
+// infall's adiabatic compression does not heat it either. The energy the hold adds (or takes)
+// is booked in E_rad as negative radiation, so E_tot still closes; the shell events (which
+// read zone_radiated_) see only the cooling.
+void Simulation::hold_preheated(GasState& gas) {
+  const double temperature = opts_.gas.preheat_temperature;
+  if (temperature <= 0.0) return;
+  const double u_hold = cgs::k_B * temperature /
+                        ((scheme_.gamma - 1.0) * opts_.gas.mu * cgs::m_p * units_.specific_energy_cgs());
+  const std::vector<double>& t_shock = events_.t_shock();
+  double added = 0.0;
+  for (std::size_t i = 0; i < gas.zones(); ++i) {
+    if (!std::isnan(t_shock[i + zone_offset_])) continue;
+    added += gas.dm[i] * (u_hold - gas.u[i]);
+    gas.u[i] = u_hold;
+  }
+  radiated_ -= added;
 }
 
 // The integrator failed inside the step, after the drift: the last snapshot should show the
@@ -537,7 +578,12 @@ void Simulation::write_summary(const std::filesystem::path& out_dir) const {
   s.set("radiated_energy", radiated_);
   s.set("freezing", freezing_);
   s.set("frozen_energy", frozen_energy_);
-  s.set("frozen_zones", static_cast<long>(zone_offset_));
+  // The zones removed at the wall were frozen (§2.4) or, with [boundary] accrete, absorbed.
+  const auto t_frozen = events_.t_frozen();
+  const auto frozen = std::count_if(t_frozen.begin(), t_frozen.begin() + static_cast<long>(zone_offset_),
+                                    [](double t) { return !std::isnan(t); });
+  s.set("frozen_zones", static_cast<long>(frozen));
+  s.set("accreted_zones", static_cast<long>(zone_offset_) - static_cast<long>(frozen));
   if (integrator_) {
     JsonObject stats;
     for (const auto& [name, value] : integrator_->stats().named()) stats.set(std::string(name), value);
@@ -563,7 +609,9 @@ void Simulation::write_summary(const std::filesystem::path& out_dir) const {
   masses.set("shocked", events_.shocked_mass(dm0_));
   masses.set("cooled", events_.cooled_mass(dm0_));
   masses.set("cooled_within_dynamical_time", events_.cooled_mass_within_dynamical_time(dm0_));
-  masses.set("frozen", std::accumulate(dm0_.begin(), dm0_.begin() + static_cast<long>(zone_offset_), 0.0));
+  masses.set("frozen", events_.frozen_mass(dm0_));
+  masses.set("accreted", std::accumulate(dm0_.begin(), dm0_.begin() + static_cast<long>(zone_offset_), 0.0) -
+                             events_.frozen_mass(dm0_));
   masses.set("gas", std::accumulate(dm0_.begin(), dm0_.end(), 0.0));
   masses.set("unit_msun", msun);
   s.set("shell_masses", masses);

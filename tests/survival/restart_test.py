@@ -3,9 +3,10 @@
 and summary.json bit-identical, apart from wall-clock fields, to the same run left alone.
 
 Cases: gas only (the pulsating polytrope), mixed gas and dark matter (the §3.4 top hat), and
-a cooling collapse (examples/collapse.toml at N_g = 200, freezing on) with each energy
-integrator, whose checkpoints carry the integrator's state, the shell events and the frozen
-zones.
+a cooling collapse (examples/collapse.toml at N_g = 200) with each energy integrator, whose
+checkpoints carry the integrator's state, the shell events and the zones removed at the wall:
+frozen (freezing on) for explicit and arkode-imex, absorbed by the wall ([boundary] accrete,
+freezing off) for cvode.
 usage: restart_test.py --onion ONION --out DIR
 """
 import argparse
@@ -35,11 +36,13 @@ cases = {
     "mixed": (os.path.join(root, "validation", "dark", "discreteness.toml"),
               ["output.snapshot_every=0.1", "output.checkpoint_every_steps=1000"]),
 }
+wall = {"explicit": ["energy.freezing=on"], "cvode": ["energy.freezing=off", "boundary.accrete=true"],
+        "arkode-imex": ["energy.freezing=on"]}
 for integrator, every in (("explicit", 20000), ("cvode", 5000), ("arkode-imex", 5000)):
     cases[f"cooling-{integrator}"] = (
         os.path.join(root, "examples", "collapse.toml"),
-        ["initial.n_shells=200", "cooling.enabled=true", f"energy.integrator={integrator}",
-         "energy.freezing=on", "output.snapshot_every=0.01", f"output.checkpoint_every_steps={every}"])
+        ["initial.n_shells=200", "cooling.enabled=true", f"energy.integrator={integrator}", *wall[integrator],
+         "output.snapshot_every=0.01", f"output.checkpoint_every_steps={every}"])
 rng = random.Random(2026)
 failed = 0
 for name, (toml, sets) in cases.items():

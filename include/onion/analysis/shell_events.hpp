@@ -66,6 +66,7 @@ class ShellEvents {
   [[nodiscard]] double shocked_mass(std::span<const double> dm0) const;
   [[nodiscard]] double cooled_mass(std::span<const double> dm0) const;
   [[nodiscard]] double cooled_mass_within_dynamical_time(std::span<const double> dm0) const;
+  [[nodiscard]] double frozen_mass(std::span<const double> dm0) const;
 
   // Every array with its name, for checkpoints (the same list packs and unpacks).
   template <class F>

@@ -25,6 +25,7 @@ struct UnitOptions {
 struct GasOptions {
   double gamma = 5.0 / 3.0;
   double mu = 0.59;  // mean molecular weight for T = (gamma - 1) mu m_p u / k_B without cooling
+  double preheat_temperature = 0.0;  // K; unshocked gas is held there (§5); 0: off
 };
 
 // The safety constants of the paper's scheme (§2.3, §2.4).
@@ -41,6 +42,8 @@ struct BoundaryOptions {
   double r_min = 0.0;            // radius of the rigid inner wall, code length
   std::string outer = "free";    // "free" (p = 0 outside) or "pressure"
   double p_ext = 0.0;            // external pressure when outer = "pressure", code pressure
+  bool accrete = false;          // the wall absorbs cooled gas that has settled on it
+  double accrete_width = 0.01;   // ... once its zone is thinner than this, in units of r_min
 };
 
 struct InitialOptions {

@@ -76,6 +76,12 @@ class Simulation {
   void write_shells();
   // The gas's energy over a step: the work of eq (14) (the integrators add cooling here).
   void advance_energy(GasState& gas, const hydro::ZoneWork& work, double dt);
+  // §5's pre-heating test: holds every zone that has not shocked at [gas] preheat_temperature.
+  void hold_preheated(GasState& gas);
+  // [boundary] accrete: removes cooled zones that have settled on the wall into the core.
+  void accrete_onto_wall();
+  // Moves the innermost zone's mass into the core and its energy into E_frozen.
+  void remove_innermost_zone();
   void track_shells();
   void roll_back_step(GasState& gas, const hydro::ZoneWork& work, double dt);
   // With [cooling] enabled: the cooling model and the [energy] integrator; else nothing.
@@ -101,7 +107,8 @@ class Simulation {
   std::unique_ptr<cooling::CoolingModel> cooling_;         // null without cooling
   cooling::CodeUnitScales scales_;                         // code units <-> cgs of its rates
   std::unique_ptr<energy::EnergyIntegrator> integrator_;   // null without cooling
-  double radiated_ = 0.0;  // energy radiated since the start, code units (E_rad)
+  // Energy radiated since the start, code units (E_rad), less what the pre-heating put in.
+  double radiated_ = 0.0;
   bool freezing_ = false;  // [energy] freezing, resolved
   double frozen_energy_ = 0.0;     // energy taken out of the gas by freezing (E_frozen)
   std::size_t zone_offset_ = 0;    // zones frozen so far: gas zone i is zone i + offset at t = 0
