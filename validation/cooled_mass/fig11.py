@@ -1,27 +1,39 @@
-"""§4.2, Figs 11-12: which gas cools by z = 0, pure-fluid collapses over filter mass.
+"""§4.2 and §5, Figs 11-12: which gas cools by z = 0, pure-fluid and mixed collapses over mass.
 
-`onion sweep pure_fluid.toml`: examples/collapse.toml (peak profile, z_c = 2, N_g = 1000,
-Omega_b = 1, no UV background) for M_f = 1e7 ... 1e17 solar masses in steps of 0.25 dex,
-with the paper's scheme (explicit energy update with the cooling timestep and freezing,
-c_f = 1e-2). From results.csv: the shocked mass M_s and the cooled mass M_c at z = 0 (and
-M_c within one post-shock dynamical time, §5), per run.
+Two `onion sweep`s of examples/collapse.toml (peak profile, z_c = 2, no UV background) for
+M_f = 1e7 ... 1e17 solar masses in steps of 0.25 dex, with the paper's scheme (explicit energy
+update with the cooling timestep and freezing, c_f = 1e-2): pure_fluid.toml (Omega_b = 1,
+N_g = 1000) and mixed.toml (Omega_b = 0.1, N_g = 500, N_d = 10,000). From results.csv: the
+shocked gas mass M_s and the cooled gas mass M_c at z = 0 (and M_c within one post-shock
+dynamical time, §5). Fig 12 adds the White & Frenk (1991) estimate for the pure fluid
+(`onion white-frenk`: a singular isothermal sphere of total mass M_s at the virial
+temperature, overdensity 178, cooling within the age of the universe at z = 0).
 
-The paper's findings (§4.2), checked point by point:
-1. "For M_s below 10^8.5 the post-shock gas remains below 1e4 K ... and M_c = 0", then
-   "virtually all of the shocked gas cools": the transition, where M_c/M_s first reaches 0.5
-   (interpolated in log M_s between the runs on either side),
-   within 0.5 dex of 10^8.5 (the paper reads it off a figure of 0.25 dex spacing; the
-   post-shock temperature goes as M^(2/3), so 0.5 dex is a factor 2.2 in T), M_c/M_s < 0.05
-   below 10^8.3;
-2. from 0.25 dex above the transition to 10^11, M_c/M_s > 0.8;
-3. above 10^11 M_c/M_s falls, but much less rapidly than M_s^-1, so M_c itself increases
-   with M_s: M_c/M_s at the largest M_s below its minimum in 2., and M_c increasing over the
-   runs with M_s > 10^11 (allowing 10% dips: the freezing noise of §2.4).
-Fig 12 is drawn with the line M_c = M_s and the one-dynamical-time points; the White & Frenk
-(1991) estimate and the mixed collapses are not yet here (issue 7).
-Label `long`: 41 collapses, about 5 minutes on 2 cores.
+The paper's findings, checked point by point (README, "Figs 11-12"):
+1. Pure fluid: "For M_s below 10^8.5 ... M_c = 0", then "virtually all of the shocked gas
+   cools": the transition, where M_c/M_s first reaches 0.5 (interpolated in log M_s between
+   the runs on either side), within 0.5 dex of 10^8.5 (the paper reads it off a figure of
+   0.25 dex spacing; the post-shock temperature goes as M^(2/3), so 0.5 dex is a factor 2.2 in
+   T), and M_c/M_s < 0.05 below 10^8.3.
+2. Pure fluid, from 0.25 dex above the transition to 10^11: M_c/M_s > 0.8.
+3. Above 10^11 M_c/M_s falls, but much less rapidly than M_s^-1, so M_c increases with M_s
+   (both series; allowing 10% dips, the freezing noise of §2.4).
+4. "Five orders of magnitude above the transition mass, the fraction of shocked gas that is
+   able to cool is still ~20% in the pure fluid case and ~5% in the mixed": M_c/M_s
+   (interpolated) at the transition + 5 dex within a factor 2 of 0.2 and of 0.05 (a "~" read
+   off a log figure).
+5. "The mixed transition at a lower total mass": the mixed transition in log(M_s/Omega_b)
+   below the pure fluid's.
+6. "The agreement between our numerical results and the White & Frenk analysis" (§5) at high
+   mass: the pure fluid's M_c within a factor 2 of White & Frenk's for M_s > 10^12 (both
+   are estimates of the same order; the paper shows them close on a log-log plot).
+Robustness (onion's own addition, §4.2 item 5 of the issue): the pure-fluid series again with
+ARKODE IMEX, no freezing and the wall absorbing settled cooled gas (pure_fluid_stiff.toml):
+findings 1-3 must hold for it too, and M_c is compared with the paper's scheme mass by mass.
+Label `long`: 123 collapses, about 15 minutes on 2 cores.
 """
 import csv
+import io
 import os
 import subprocess
 import sys
@@ -32,59 +44,110 @@ from onion_validation import np, plt  # noqa: E402
 
 args = ov.arguments(__doc__)
 here = os.path.dirname(os.path.abspath(__file__))
-out = os.path.join(args.out, "pure_fluid")
-subprocess.run([args.onion, "sweep", os.path.join(here, "pure_fluid.toml"), "--out", out, "--quiet"],
-               check=True)
-with open(os.path.join(out, "results.csv")) as f:
-    rows = [r for r in csv.DictReader(f)]
-ok = [r for r in rows if r["status"] == "ok"]
-m_f = np.array([float(r["peak.filter_mass"]) for r in ok])
-m_s = np.array([float(r["M_s_msun"]) for r in ok])
-m_c = np.array([float(r["M_c_msun"]) for r in ok])
-m_cd = np.array([float(r["M_c_dyn_msun"]) for r in ok])
-for mf, s, cm, cd in zip(m_f, m_s, m_c, m_cd):
-    print(f"M_f = {mf:9.3g}: M_s = {s:9.3g}, M_c = {cm:9.3g} (M_c/M_s = {cm / s:.3f}), "
-          f"within t_dyn {cd:9.3g}")
-ratio = m_c / m_s
 
-c = ov.Checks("Figs 11-12: cooled mass of pure-fluid collapses, z_c = 2")
-c.true("every run finished", len(ok) == len(rows), f"{len(ok)} of {len(rows)}")
-log_ms = np.log10(m_s)
-low = log_ms < 8.3
-c.less("max M_c/M_s for M_s < 10^8.3 (paper: 0 below 10^8.5)", ratio[low].max() if low.any() else 0.0, 0.05)
-above = np.where(ratio > 0.5)[0]
-if len(above) and above[0] > 0:  # interpolated between the runs on either side
-    k = above[0]
-    transition = np.interp(0.5, [ratio[k - 1], ratio[k]], [log_ms[k - 1], log_ms[k]])
-else:
-    transition = np.inf
-print(f"transition (M_c/M_s = 0.5) at log10 M_s = {transition:.3f}")
-c.less("|log10 M_s at the transition (M_c/M_s > 0.5) - 8.5|", abs(transition - 8.5), 0.5)
-mid = (log_ms >= transition + 0.25) & (log_ms < 11.0)
-c.true("M_c/M_s > 0.8 from 0.25 dex above the transition to 10^11 (paper: virtually all cools)",
-       mid.any() and ratio[mid].min() > 0.8, f"min {ratio[mid].min():.3f}" if mid.any() else "no runs")
-high = log_ms > 11.0
-if high.sum() >= 2 and mid.any():
-    c.true("M_c/M_s falls above 10^11", ratio[high][-1] < ratio[mid].min(),
-           f"{ratio[high][-1]:.3f} at M_s = {m_s[high][-1]:.3g}")
-    mc = m_c[high]
-    c.true("M_c increases with M_s above 10^11 (within 10% dips)",
-           np.all(mc[1:] > 0.9 * np.maximum.accumulate(mc)[:-1]), f"{mc[0]:.3g} -> {mc[-1]:.3g}")
 
-fig, ax = plt.subplots(1, 2, figsize=(12, 4.6))
-ax[0].plot(np.log10(m_s), ratio, "ko", ms=4, label="onion (explicit, freezing)")
-ax[0].set_xlabel(r"$\log_{10} M_s / M_\odot$")
-ax[0].set_ylabel(r"$M_c / M_s$")
-ax[0].set_ylim(-0.05, 1.1)
-ax[0].set_title("Fig 11: pure fluid, z_c = 2, N_g = 1000")
+class Series:
+    """One sweep's results: total mass M_s/Omega_b, M_s, M_c, M_c within t_dyn (M_sun)."""
+
+    def __init__(self, name, omega_b):
+        out = os.path.join(args.out, name)
+        subprocess.run([args.onion, "sweep", os.path.join(here, name + ".toml"), "--out", out, "--quiet"], check=True)
+        with open(os.path.join(out, "results.csv")) as f:
+            rows = list(csv.DictReader(f))
+        ok = [r for r in rows if r["status"] == "ok"]
+        self.finished = (len(ok), len(rows))
+        self.name, self.omega_b = name, omega_b
+        self.m_f = np.array([float(r["peak.filter_mass"]) for r in ok])
+        self.m_s = np.array([float(r["M_s_msun"]) for r in ok])
+        self.m_c = np.array([float(r["M_c_msun"]) for r in ok])
+        self.m_cd = np.array([float(r["M_c_dyn_msun"]) for r in ok])
+        self.steps = np.array([float(r["steps"]) for r in ok])
+        self.wall = np.array([float(r["wall_seconds"]) for r in ok])
+        self.ratio = self.m_c / self.m_s
+        self.log_m = np.log10(self.m_s / omega_b)  # the x axis of Fig 11: log(M_s / Omega_b)
+        for mf, s, cm, cd, n, w in zip(self.m_f, self.m_s, self.m_c, self.m_cd, self.steps, self.wall):
+            print(f"{name}: M_f = {mf:9.3g}: M_s = {s:9.3g}, M_c = {cm:9.3g} (M_c/M_s = {cm / s:.3f}), "
+                  f"within t_dyn {cd:9.3g}; {n:8.0f} steps, {w:6.1f} s")
+
+    def transition(self):
+        """log M where M_c/M_s first exceeds 0.5, interpolated between the runs either side."""
+        above = np.where(self.ratio > 0.5)[0]
+        if not len(above) or above[0] == 0:
+            return np.inf
+        k = above[0]
+        return float(np.interp(0.5, [self.ratio[k - 1], self.ratio[k]], [self.log_m[k - 1], self.log_m[k]]))
+
+    def ratio_at(self, log_m):
+        return float(np.interp(log_m, self.log_m, self.ratio))
+
+
+pure = Series("pure_fluid", 1.0)
+mixed = Series("mixed", 0.1)
+stiff = Series("pure_fluid_stiff", 1.0)
+wf_csv = subprocess.run([args.onion, "white-frenk", "--from", "7", "--to", "18.5", "--step", "0.05"],
+                        check=True, capture_output=True, text=True).stdout
+wf = list(csv.DictReader(io.StringIO("".join(line + "\n" for line in wf_csv.splitlines() if not line.startswith("#")))))
+wf_m = np.array([float(r["M_total_msun"]) for r in wf])
+wf_c = np.array([float(r["M_cool_msun"]) for r in wf])
+
+c = ov.Checks("Figs 11-12: cooled mass of pure-fluid and mixed collapses, z_c = 2")
+for s in (pure, mixed):
+    c.true(f"{s.name}: every run finished", s.finished[0] == s.finished[1], f"{s.finished[0]} of {s.finished[1]}")
+t_pure, t_mixed, t_stiff = pure.transition(), mixed.transition(), stiff.transition()
+print(f"transition (M_c/M_s = 0.5): pure fluid log10 M_s = {t_pure:.3f}, mixed log10 M_s/Omega_b = {t_mixed:.3f}, "
+      f"pure fluid without freezing {t_stiff:.3f}")
+for s, t in ((pure, t_pure), (stiff, t_stiff)):
+    low = s.log_m < 8.3
+    c.less(f"1. {s.name}: max M_c/M_s for M_s < 10^8.3 (paper: 0 below 10^8.5)", s.ratio[low].max() if low.any() else 0.0,
+           0.05)
+    c.less(f"1. {s.name}: |log10 M_s at the transition - 8.5|", abs(t - 8.5), 0.5)
+    mid = (s.log_m >= t + 0.25) & (s.log_m < 11.0)
+    c.true(f"2. {s.name}: M_c/M_s > 0.8 from 0.25 dex above the transition to 10^11 (paper: virtually all cools)",
+           mid.any() and s.ratio[mid].min() > 0.8, f"min {s.ratio[mid].min():.3f}" if mid.any() else "no runs")
+for s, t in ((pure, t_pure), (mixed, t_mixed), (stiff, t_stiff)):
+    high = s.log_m > max(11.0, t + 1.0)
+    mc = s.m_c[high]
+    c.true(f"3. {s.name}: M_c increases with M_s above 10^11 (within 10% dips), M_c/M_s falls",
+           len(mc) >= 2 and np.all(mc[1:] > 0.9 * np.maximum.accumulate(mc)[:-1]) and s.ratio[high][-1] < 0.5,
+           f"M_c {mc[0]:.3g} -> {mc[-1]:.3g}, M_c/M_s -> {s.ratio[high][-1]:.3f}" if len(mc) else "no runs")
+for s, t, paper in ((pure, t_pure, 0.2), (mixed, t_mixed, 0.05)):
+    r5 = s.ratio_at(t + 5.0)
+    c.true(f"4. {s.name}: M_c/M_s at the transition + 5 dex within 2x of the paper's ~{paper}", paper / 2 <= r5 <= 2 * paper,
+           f"{r5:.3f} at 10^{t + 5:.2f}")
+c.less("5. mixed transition in log(M_s/Omega_b) - the pure fluid's (paper: lower)", t_mixed - t_pure, 0.0)
+high = pure.log_m > 12.0
+wf_at = np.interp(pure.log_m[high], np.log10(wf_m), wf_c)
+c.true("6. pure: M_c within x2 of White & Frenk's for M_s > 10^12 (§5: they agree)",
+       high.any() and np.all((pure.m_c[high] / wf_at > 0.5) & (pure.m_c[high] / wf_at < 2.0)),
+       f"ratio {np.min(pure.m_c[high] / wf_at):.2f} ... {np.max(pure.m_c[high] / wf_at):.2f}")
+both = np.intersect1d(pure.m_f, stiff.m_f)
+for mf in both:
+    a, b = pure.m_c[pure.m_f == mf][0], stiff.m_c[stiff.m_f == mf][0]
+    print(f"robustness: M_f = {mf:9.3g}: M_c explicit+freezing {a:9.3g}, arkode-imex+accretion {b:9.3g}"
+          + (f" (ratio {b / a:.3f})" if a > 0 else ""))
+for s in (pure, mixed, stiff):
+    print(f"benchmark: {s.name}: {len(s.steps)} runs, {s.steps.sum():.3g} steps, {s.wall.sum():.1f} s of run wall time")
+
+fig, ax = plt.subplots(1, 2, figsize=(12, 4.8))
+for s, style, label in ((pure, "ko", r"pure fluid, $N_g$ = 1000"), (mixed, "s", r"$\Omega_b$ = 0.1, $N_g$ = 500, $N_d$ = 10$^4$"),
+                        (stiff, "^", r"pure fluid, arkode-imex, no freezing")):
+    kw = {"mfc": "none", "color": "C3", "ms": 4} if s is mixed else (
+        {"mfc": "none", "color": "C4", "ms": 3} if s is stiff else {"ms": 4})
+    ax[0].plot(s.log_m, s.ratio, style, label=label, **kw)
+    ax[1].loglog(s.m_s / s.omega_b, np.maximum(s.m_c, 1e4), style, label=label + r": $M_c$", **kw)
+    if s is not stiff:
+        ax[1].loglog(s.m_s / s.omega_b, np.maximum(s.m_cd, 1e4), "x", color="C0" if s is pure else "C1", ms=4,
+                     label=label.split(",")[0] + r": cooled within one $t_{dyn}$")
+ax[0].axvline(8.5, color="grey", lw=0.6, ls=":")
+ax[0].set(xlabel=r"$\log_{10} (M_s / \Omega_b) / M_\odot$", ylabel=r"$M_c / M_s$", ylim=(-0.05, 1.1),
+          title="Fig 11: z$_c$ = 2 (dotted: the paper's transition)")
 ax[0].legend(fontsize=8)
-ax[1].loglog(m_s, np.maximum(m_c, 1e5), "ko", ms=4, label=r"$M_c$ by z = 0")
-ax[1].loglog(m_s, np.maximum(m_cd, 1e5), "s", mfc="none", color="C0", ms=4, label=r"cooled within one $t_{dyn}$")
-ax[1].loglog(m_s, m_s, "k--", lw=0.8, label=r"$M_c = M_s$")
-ax[1].set_xlabel(r"$M_s / \Omega_b$ [$M_\odot$]")
-ax[1].set_ylabel(r"$M_c$ [$M_\odot$] (zero drawn at $10^5$)")
-ax[1].set_title("Fig 12")
-ax[1].legend(fontsize=8)
+line = np.logspace(7, 19, 10)
+ax[1].loglog(line, line, "k--", lw=0.8, label=r"$M_c = M_s$ (pure fluid)")
+ax[1].loglog(wf_m, np.maximum(wf_c, 1e4), "C2-", lw=1, label="White & Frenk (1991), pure fluid")
+ax[1].set(xlabel=r"$M_s / \Omega_b$ [$M_\odot$]", ylabel=r"$M_c$ [$M_\odot$] (zero drawn at $10^4$)", title="Fig 12",
+          ylim=(1e4, 1e19))
+ax[1].legend(fontsize=7)
 fig.tight_layout()
 path = os.path.join(args.out, "fig11.png")
 fig.savefig(path, dpi=110)

@@ -43,7 +43,7 @@ struct BoundaryOptions {
   std::string outer = "free";    // "free" (p = 0 outside) or "pressure"
   double p_ext = 0.0;            // external pressure when outer = "pressure", code pressure
   bool accrete = false;          // the wall absorbs cooled gas that has settled on it
-  double accrete_width = 0.01;   // ... once its zone is thinner than this, in units of r_min
+  double accrete_width = 1e-3;   // ... once its zone is thinner than this, in units of r_min
 };
 
 struct InitialOptions {
