@@ -44,9 +44,12 @@ for k in range(args.kills):
                 for field in f["snapshots"][n]["gas"].values():
                     field[()]
             rows = {len(f["history"][c][()]) for c in f["history"]}
-            assert len(rows) == 1, "history columns of different lengths"
+            # No columns at all: killed before the first snapshot, whose index is the first to
+            # list the history columns (the folder's first index is written as it is created,
+            # before the run has set up): a readable, empty run.
+            assert len(rows) <= 1, "history columns of different lengths"
             f["config"].asstr()[()]
-        print(f"kill {k}: readable, {len(names)} snapshots, {rows.pop()} history rows")
+        print(f"kill {k}: readable, {len(names)} snapshots, {rows.pop() if rows else 0} history rows")
     except Exception as e:  # noqa: BLE001 (any failure to read is the failure under test)
         failures += 1
         print(f"kill {k}: NOT readable: {e}")
