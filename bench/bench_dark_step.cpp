@@ -31,6 +31,8 @@
 #include "onion/hydro/gas_scheme.hpp"
 #include "onion/hydro/timestep.hpp"
 #include "onion/io/json.hpp"
+#include "onion/setup/config.hpp"
+#include "onion/setup/initial_conditions.hpp"
 #include "onion/sim/invariants.hpp"
 #include "bench_common.hpp"
 
@@ -57,6 +59,9 @@ State make_state(std::size_t n_dark, std::size_t n_gas) {
     s.dark.r[j] = radius(rng);
     s.dark.m[j] = 1.0 / static_cast<double>(n_dark);
   }
+  // Sorted once here (random radii would cost the insertion sort O(N^2) once); the steps then
+  // keep the order incrementally.
+  std::sort(s.dark.r.begin(), s.dark.r.end());
   s.gas.resize(n_gas);
   if (n_gas > 0) {
     const double dm = 0.15 / static_cast<double>(n_gas);
@@ -68,15 +73,35 @@ State make_state(std::size_t n_dark, std::size_t n_gas) {
     }
     hydro::edge_masses(s.gas.dm, s.gas.dm_edge);
   }
-  // Sorted once here (random radii would cost the insertion sort O(N^2) once); the steps then
-  // keep the order incrementally.
-  std::sort(s.dark.order.begin(), s.dark.order.end(),
-            [&](std::uint32_t a, std::uint32_t b) { return s.dark.r[a] < s.dark.r[b]; });
   gravity::interior_masses(s);
   for (std::size_t j = 0; j < n_dark; ++j)
     s.dark.v[j] = std::sqrt(s.dark.m_int[j] / s.dark.r[j]) * gauss(rng);
   hydro::edge_acceleration(s.gas, hydro::SchemeParams{}, s.gas.accel);
   return s;
+}
+
+// Inversions of r (pairs out of order), by merge sort: O(N log N), for the report only.
+std::size_t inversions(std::vector<double> r) {
+  std::vector<double> tmp(r.size());
+  std::size_t count = 0;
+  for (std::size_t width = 1; width < r.size(); width *= 2) {
+    for (std::size_t lo = 0; lo < r.size(); lo += 2 * width) {
+      const std::size_t mid = std::min(lo + width, r.size()), hi = std::min(lo + 2 * width, r.size());
+      std::size_t a = lo, b = mid, out = lo;
+      while (a < mid && b < hi) {
+        if (r[b] < r[a]) {
+          count += mid - a;
+          tmp[out++] = r[b++];
+        } else {
+          tmp[out++] = r[a++];
+        }
+      }
+      while (a < mid) tmp[out++] = r[a++];
+      while (b < hi) tmp[out++] = r[b++];
+    }
+    r.swap(tmp);
+  }
+  return count;
 }
 
 enum Part : std::size_t {
@@ -108,7 +133,7 @@ void full_step(State& s) {
   check_dark_invariants(s);
 }
 
-// The same step taken apart. interior_masses sorts first; called after sort_incrementally it
+// The same step taken apart. interior_masses sorts first; called after sort_by_radius it
 // finds the order sorted and passes over it once, which is counted in `merge`.
 void timed_step(State& s, std::array<double, n_parts>& seconds) {
   Clock::time_point t0 = Clock::now();
@@ -128,7 +153,7 @@ void timed_step(State& s, std::array<double, n_parts>& seconds) {
   lap(gas_kick_drift_zones);
   gravity::dark_kick_drift(s.dark, dt_n, dt_next, r_c);
   lap(dark_kick_drift);
-  gravity::sort_incrementally(s.dark.r, s.dark.order);
+  gravity::sort_by_radius(s.dark);
   lap(sort);
   gravity::interior_masses(s);
   lap(merge);
@@ -143,8 +168,24 @@ void timed_step(State& s, std::array<double, n_parts>& seconds) {
   lap(invariants_dark);
 }
 
-JsonObject measure(std::size_t n_dark, std::size_t n_gas, double seconds, int repetitions) {
-  const State initial = make_state(n_dark, n_gas);
+// The cold top hat of §3.3 (delta_i = 0.3, R_i = 1, out to 4, Hubble flow at t_i = 1) in
+// n_dark shells: no shell crosses another before the collapse, the physical opposite of the
+// halo above.
+State make_tophat(std::size_t n_dark) {
+  Options o;
+  o.initial.profile = "tophat";
+  o.initial.n_shells = 0;
+  o.dark.n_shells = static_cast<long>(n_dark);
+  o.dark.r_c = 0.5;
+  o.cosmology.omega_b = 0.0;
+  o.tophat.r_outer = 4.0;
+  o.output.progress = false;
+  validate_options(o);
+  return setup::initial_state(o);
+}
+
+JsonObject measure(const State& initial, double seconds, int repetitions) {
+  const std::size_t n_dark = initial.dark.size(), n_gas = initial.gas.zones();
   long steps = 0;
   {
     State s = initial;
@@ -170,12 +211,20 @@ JsonObject measure(std::size_t n_dark, std::size_t n_gas, double seconds, int re
     for (std::size_t p = 0; p < n_parts; ++p) best_part[p] = std::min(best_part[p], part[p]);
   }
   const double per_step = 1e9 / static_cast<double>(steps);
+  // How much the shells cross: the inversions one kick and drift make, after the steps above
+  // (which the sort has to undo on the next), per shell.
+  {
+    const double dt = hydro::dark_timestep(s.dark, dt_params.c_dyn).dt;
+    gravity::dark_kick_drift(s.dark, dt, dt, r_c);
+  }
+  const double crossings = static_cast<double>(inversions(s.dark.r)) / static_cast<double>(n_dark);
   const double shells = static_cast<double>(n_dark);
   JsonObject result;
   result.set("dark_shells", static_cast<long>(n_dark));
   result.set("gas_zones", static_cast<long>(n_gas));
   result.set("steps_per_repetition", steps);
   result.set("ns_per_step", best_total * per_step);
+  result.set("inversions_per_shell_step", crossings);
   if (n_gas == 0) {
     result.set("ns_per_dark_shell_step", best_total * per_step / shells);
     JsonObject parts;
@@ -209,11 +258,14 @@ int main(int argc, char** argv) {
   const auto [seconds, repetitions] = *budget;
   const JsonObject build = onion::bench::build_info();
   JsonObject dark;
-  for (const std::size_t n : {10000UL, 100000UL, 1000000UL})
-    dark.set(std::to_string(n), measure(n, 0, seconds, repetitions));
+  JsonObject cold;
+  for (const std::size_t n : {10000UL, 100000UL, 1000000UL}) {
+    dark.set(std::to_string(n), measure(make_state(n, 0), seconds, repetitions));
+    cold.set(std::to_string(n), measure(make_tophat(n), seconds, repetitions));
+  }
   JsonObject mixed;
   for (const std::size_t n : {10000UL, 100000UL})
-    mixed.set("N_g=10000,N_d=" + std::to_string(n), measure(n, 10000, seconds, repetitions));
+    mixed.set("N_g=10000,N_d=" + std::to_string(n), measure(make_state(n, 10000), seconds, repetitions));
   JsonObject out;
   out.set("benchmark", "dark_step");
   out.set("description",
@@ -225,6 +277,7 @@ int main(int argc, char** argv) {
   out.set("repetitions", repetitions);
   out.set("build", build);
   out.set("pure_dark", dark);
+  out.set("cold_tophat", cold);
   out.set("mixed", mixed);
   std::cout << out.dump() << '\n';
   return 0;

@@ -39,7 +39,6 @@ State awkward_state() {
                   &s.gas.u, &s.gas.p, &s.gas.q, &s.dark.r, &s.dark.v, &s.dark.m, &s.dark.m_int,
                   &s.dark.accel})
     for (double& x : *a) x = uni(rng) * std::pow(10.0, 40.0 * uni(rng));
-  s.dark.order = {4, 2, 0, 1, 3};
   s.dark.id = {7, 8, 11, 12, 40};
   return s;
 }
@@ -77,7 +76,6 @@ TEST_CASE("a state survives a checkpoint bit for bit") {
   CHECK(same_bits(r.dark.m, s.dark.m));
   CHECK(same_bits(r.dark.m_int, s.dark.m_int));
   CHECK(same_bits(r.dark.accel, s.dark.accel));
-  CHECK(r.dark.order == s.dark.order);
   CHECK(r.dark.id == s.dark.id);
   CHECK(read_checkpoint(file).config_toml == cp.config_toml);
 }

@@ -41,7 +41,7 @@ double sum(const std::vector<double>& x) { return std::accumulate(x.begin(), x.e
 
 bool sorted_by_radius(const DarkShells& d) {
   for (std::size_t k = 1; k < d.size(); ++k)
-    if (d.r[d.order[k - 1]] > d.r[d.order[k]]) return false;
+    if (d.r[k - 1] > d.r[k]) return false;
   return true;
 }
 
@@ -147,7 +147,7 @@ TEST_CASE("a pure dark-matter top hat runs through collapse and crossing, conser
   CHECK(s.dark.size() == 500);
   for (double r : s.dark.r) CHECK(r >= 0.05);  // reflected at r_c, never inside
   // Shells crossed: the innermost at t = 0 is not the innermost now.
-  CHECK(s.dark.order.front() != 0);
+  CHECK(s.dark.id.front() != 0);
   CHECK(worst < 2e-3);
 }
 
@@ -158,17 +158,17 @@ TEST_CASE("an absorbing centre adds the shells that reach r_c to the core mass")
   s.dark.r = {0.5, 0.05, 0.3, 0.08, 0.2};
   s.dark.m = {1.0, 2.0, 3.0, 4.0, 5.0};
   s.dark.v = {10.0, 20.0, 30.0, 40.0, 50.0};
-  gravity::interior_masses(s);
+  gravity::interior_masses(s);  // sorts the shells: r 0.05, 0.08, 0.2, 0.3, 0.5
+  CHECK(s.dark.id == std::vector<std::uint32_t>{1, 3, 4, 2, 0});
   CHECK(gravity::absorb_inside(s, 0.1) == 2);
   CHECK(s.core_mass == 7.0);
   CHECK(s.dark.size() == 3);
-  CHECK(s.dark.r == std::vector<double>{0.5, 0.3, 0.2});
-  CHECK(s.dark.v == std::vector<double>{10.0, 30.0, 50.0});
-  CHECK(s.dark.id == std::vector<std::uint32_t>{0, 2, 4});
-  CHECK(s.dark.order == std::vector<std::uint32_t>{2, 1, 0});
+  CHECK(s.dark.r == std::vector<double>{0.2, 0.3, 0.5});
+  CHECK(s.dark.v == std::vector<double>{50.0, 30.0, 10.0});
+  CHECK(s.dark.id == std::vector<std::uint32_t>{4, 2, 0});
   CHECK(gravity::absorb_inside(s, 0.1) == 0);
   gravity::interior_masses(s);
-  CHECK(s.dark.m_int[2] == 7.0 + 2.5);  // the core and half of itself
+  CHECK(s.dark.m_int[0] == 7.0 + 2.5);  // the core and half of itself
 }
 
 TEST_CASE("an absorbing run keeps the mass and the interior mass of every surviving shell") {

@@ -30,24 +30,78 @@ State mixed(std::size_t n_dark, unsigned seed) {
   return s;
 }
 
+// Shells whose v, m and id say which shell they are, so that a sort that moved one array
+// without the others is seen.
+DarkShells tagged(const std::vector<double>& r) {
+  DarkShells d;
+  d.resize(r.size());
+  d.r = r;
+  for (std::size_t j = 0; j < r.size(); ++j) {
+    d.v[j] = -static_cast<double>(j);
+    d.m[j] = 1.0 + static_cast<double>(j);
+  }
+  return d;
+}
+
+// sort_by_radius must give the stable sort by radius of the order it was given (ties keep
+// their order, whichever sort ran), with every shell's r, v, m and id still together.
+void check_stable_sort(DarkShells& d) {
+  const DarkShells before = d;
+  std::vector<std::size_t> expected(d.size());
+  std::iota(expected.begin(), expected.end(), std::size_t{0});
+  std::stable_sort(expected.begin(), expected.end(),
+                   [&](std::size_t a, std::size_t b) { return before.r[a] < before.r[b]; });
+  gravity::sort_by_radius(d);
+  REQUIRE(d.size() == before.size());
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    const std::size_t j = expected[k];
+    REQUIRE(d.id[k] == before.id[j]);
+    REQUIRE(d.r[k] == before.r[j]);
+    REQUIRE(d.v[k] == before.v[j]);
+    REQUIRE(d.m[k] == before.m[j]);
+  }
+}
+
 }  // namespace
 
-TEST_CASE("incremental sort agrees with std::sort after random perturbations") {
+TEST_CASE("the incremental sort is the stable sort after small random moves") {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   std::normal_distribution<double> kick(0.0, 1e-3);
   std::vector<double> r(5000);
   for (auto& x : r) x = uni(rng);
-  std::vector<std::uint32_t> order(r.size());
-  std::iota(order.begin(), order.end(), 0u);
-  gravity::sort_incrementally(r, order);
+  DarkShells d = tagged(r);
+  check_stable_sort(d);
   for (int step = 0; step < 20; ++step) {
-    for (auto& x : r) x += kick(rng);
-    gravity::sort_incrementally(r, order);
-    std::vector<std::uint32_t> expected(r.size());
-    std::iota(expected.begin(), expected.end(), 0u);
-    std::sort(expected.begin(), expected.end(), [&](auto a, auto b) { return r[a] < r[b]; });
-    for (std::size_t k = 0; k < r.size(); ++k) REQUIRE(r[order[k]] == r[expected[k]]);
+    for (auto& x : d.r) x += kick(rng);
+    // A few exact ties, which must keep their order.
+    for (std::size_t k = 10; k < d.size(); k += 500) d.r[k] = d.r[k - 7];
+    check_stable_sort(d);
+  }
+}
+
+TEST_CASE("a thorough shuffle hands over to the radix sort and still sorts exactly") {
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> uni(1e-3, 50.0);
+  for (const std::size_t n : {std::size_t{1}, std::size_t{2}, std::size_t{1000}, std::size_t{20000}}) {
+    std::vector<double> r(n);
+    for (auto& x : r) x = uni(rng);
+    if (n > 0) r.front() = 0.0;  // the centre itself must order first
+    // Radii that agree in their upper 32 bits (the radix sort's keys), and exact ties: only
+    // the insertion sort after the radix sort tells the first apart, and neither may swap ties.
+    for (std::size_t k = 1; k + 2 < n; k += 50) {
+      r[k + 1] = std::nextafter(r[k], 100.0);
+      r[k + 2] = r[k];
+    }
+    std::shuffle(r.begin(), r.end(), rng);  // far beyond the insertion budget
+    DarkShells d = tagged(r);
+    check_stable_sort(d);
+    // The next steps take the radix sort at once (hysteresis), with the same result.
+    std::shuffle(d.r.begin(), d.r.end(), rng);
+    check_stable_sort(d);
+    std::normal_distribution<double> kick(0.0, 1e-6);
+    for (auto& x : d.r) x = std::abs(x + kick(rng));
+    check_stable_sort(d);
   }
 }
 
@@ -108,24 +162,4 @@ TEST_CASE("reflection at the hard sphere keeps the speed") {
   CHECK(s.dark.v[0] == 1.0);
   CHECK(s.dark.r[1] == doctest::Approx(0.4));
   CHECK(s.dark.v[1] == -1.0);
-}
-
-TEST_CASE("a thorough shuffle hands over to the radix sort and still sorts exactly") {
-  std::mt19937 rng(99);
-  std::uniform_real_distribution<double> uni(1e-3, 50.0);
-  for (const std::size_t n : {std::size_t{1}, std::size_t{2}, std::size_t{1000}, std::size_t{20000}}) {
-    std::vector<double> r(n);
-    for (auto& x : r) x = uni(rng);
-    if (n > 0) r.front() = 0.0;  // the centre itself must order first
-    std::vector<std::uint32_t> order(n);
-    std::iota(order.begin(), order.end(), 0u);
-    std::shuffle(order.begin(), order.end(), rng);  // far beyond the insertion budget
-    gravity::sort_incrementally(r, order);
-    bool sorted = true;
-    for (std::size_t k = 1; k < n; ++k) sorted = sorted && r[order[k - 1]] <= r[order[k]];
-    CHECK(sorted);
-    std::vector<std::uint32_t> seen(order);
-    std::sort(seen.begin(), seen.end());
-    for (std::size_t k = 0; k < n; ++k) REQUIRE(seen[k] == k);
-  }
 }

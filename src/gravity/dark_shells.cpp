@@ -6,9 +6,8 @@ namespace onion {
 
 void DarkShells::resize(std::size_t n) {
   for (auto* a : {&r, &v, &m, &m_int, &accel}) a->assign(n, 0.0);
-  order.resize(n);
-  std::iota(order.begin(), order.end(), std::uint32_t{0});
-  id = order;
+  id.resize(n);
+  std::iota(id.begin(), id.end(), std::uint32_t{0});
 }
 
 }  // namespace onion

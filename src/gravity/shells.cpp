@@ -1,66 +1,147 @@
 #include "onion/gravity/shells.hpp"
 
-#include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <limits>
 #include <utility>
 #include <vector>
 
-#include <limits>
+#include "onion/core/multiversion.hpp"
 
 namespace onion::gravity {
 
 namespace {
 
-// LSD radix sort of `order` by radius, 16 bits a pass: O(N) whatever the disorder. Radii are
-// non-negative, so their IEEE-754 bit patterns order like the numbers. Passes in which every
-// key has the same digit (the high bits of radii within a few decades) are skipped.
-void radix_sort_by_radius(std::span<const double> r, std::vector<std::uint32_t>& order) {
-  const std::size_t n = order.size();
-  std::vector<std::uint64_t> keys(n), keys_out(n);
-  std::vector<std::uint32_t> out(n);
-  for (std::size_t k = 0; k < n; ++k) keys[k] = std::bit_cast<std::uint64_t>(r[order[k]]);
-  std::vector<std::size_t> count(1u << 16);
-  for (unsigned shift = 0; shift < 64; shift += 16) {
-    std::fill(count.begin(), count.end(), 0);
-    for (const std::uint64_t key : keys) ++count[(key >> shift) & 0xFFFFu];
-    if (count[(keys[0] >> shift) & 0xFFFFu] == n) continue;
-    std::size_t sum = 0;
-    for (std::size_t& c : count) sum += std::exchange(c, sum);
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t at = count[(keys[k] >> shift) & 0xFFFFu]++;
-      keys_out[at] = keys[k];
-      out[at] = order[k];
-    }
-    keys.swap(keys_out);
-    order.swap(out);
+constexpr std::size_t unlimited = std::numeric_limits<std::size_t>::max();
+
+// Insertion sort by radius from the present order, moving r, v, m and id together. Gives up,
+// leaving the shells permuted but not yet sorted, once the moves would exceed `budget`.
+bool insertion_sort(DarkShells& d, std::size_t budget) {
+  double* r = d.r.data();
+  double* v = d.v.data();
+  double* m = d.m.data();
+  std::uint32_t* id = d.id.data();
+  const std::size_t n = d.size();
+  for (std::size_t k = 1; k < n; ++k) {
+    const double rk = r[k];
+    if (!(r[k - 1] > rk)) continue;  // in place: the whole cost of a step without crossing
+    const double vk = v[k], mk = m[k];
+    const std::uint32_t ik = id[k];
+    std::size_t at = k;
+    do {
+      r[at] = r[at - 1];
+      v[at] = v[at - 1];
+      m[at] = m[at - 1];
+      id[at] = id[at - 1];
+      --at;
+    } while (at > 0 && r[at - 1] > rk);
+    r[at] = rk;
+    v[at] = vk;
+    m[at] = mk;
+    id[at] = ik;
+    const std::size_t moved = k - at;
+    if (moved > budget) return false;
+    budget -= moved;
   }
+  return true;
+}
+
+// LSD radix sort by the upper 32 bits of each radius (sign, exponent and 20 bits of mantissa,
+// flipped so that the unsigned keys order like the numbers, negatives included), 11 bits a
+// pass, stable: O(N) whatever the disorder, in three passes over 8-byte (key, index) pairs
+// into 2048 buckets, whose write positions stay in the L1 cache. A pass whose digit is the
+// same for every key (the high bits, when the radii span less than a factor 2^k) is skipped.
+// Shells whose radii agree in those 32 bits (to 1e-6) keep their previous order; the
+// insertion sort after this one orders them exactly. Then r, v, m and id are gathered in the
+// new order: the permutation moves each shell by a few hundred places at most, so the
+// gathers read memory nearly in order.
+void radix_sort(DarkShells& d) {
+  const std::size_t n = d.size();
+  DarkSortWorkspace& w = d.sort;
+  for (auto* a : {&w.keys, &w.keys_out, &w.index, &w.index_out}) a->resize(n);
+  constexpr unsigned bits = 11, buckets = 1u << bits, passes = 3;
+  std::vector<std::uint32_t> count(passes * buckets, 0);
+  const double* r = d.r.data();
+  std::uint32_t* keys = w.keys.data();
+  std::uint32_t* index = w.index.data();
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto hi = static_cast<std::uint32_t>(std::bit_cast<std::uint64_t>(r[k]) >> 32);
+    const std::uint32_t key = hi ^ ((hi >> 31) != 0 ? 0xFFFFFFFFu : 0x80000000u);
+    keys[k] = key;
+    index[k] = static_cast<std::uint32_t>(k);
+    ++count[key & (buckets - 1)];
+    ++count[buckets + ((key >> bits) & (buckets - 1))];
+    ++count[2 * buckets + (key >> (2 * bits))];
+  }
+  for (unsigned pass = 0; pass < passes; ++pass) {
+    std::uint32_t* c = count.data() + pass * buckets;
+    const unsigned shift = pass * bits;
+    if (c[(w.keys[0] >> shift) & (buckets - 1)] == n) continue;
+    std::uint32_t sum = 0;
+    for (unsigned b = 0; b < buckets; ++b) sum += std::exchange(c[b], sum);
+    const std::uint32_t* key_in = w.keys.data();
+    const std::uint32_t* index_in = w.index.data();
+    std::uint32_t* key_out = w.keys_out.data();
+    std::uint32_t* index_out = w.index_out.data();
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t at = c[(key_in[k] >> shift) & (buckets - 1)]++;
+      key_out[at] = key_in[k];
+      index_out[at] = index_in[k];
+    }
+    w.keys.swap(w.keys_out);
+    w.index.swap(w.index_out);
+  }
+  const std::uint32_t* order = w.index.data();
+  for (std::vector<double>* a : {&d.r, &d.v, &d.m}) {
+    w.swap.resize(n);
+    const double* in = a->data();
+    double* out = w.swap.data();
+    for (std::size_t k = 0; k < n; ++k) out[k] = in[order[k]];
+    a->swap(w.swap);
+  }
+  w.swap_id.resize(n);
+  for (std::size_t k = 0; k < n; ++k) w.swap_id[k] = d.id[order[k]];
+  d.id.swap(w.swap_id);
+}
+
+// Whether r is in increasing order: one branch-free pass (a flag set by a select, the reduction
+// gcc vectorises; see sim/invariants.cpp).
+ONION_MULTIVERSION
+bool is_sorted(const double* __restrict r, std::size_t n) {
+  double descents = 0.0;
+  for (std::size_t k = 1; k < n; ++k) descents = r[k - 1] > r[k] ? 1.0 : descents;
+  return descents == 0.0;
+}
+
+// a = -m_int / r^2 of every dark shell: one vectorised pass.
+ONION_MULTIVERSION
+void dark_accelerations(const double* __restrict m_int, const double* __restrict r,
+                        double* __restrict a, std::size_t n) {
+  for (std::size_t j = 0; j < n; ++j) a[j] = -m_int[j] / (r[j] * r[j]);
 }
 
 }  // namespace
 
-void sort_incrementally(std::span<const double> r, std::vector<std::uint32_t>& order) {
-  const std::size_t n = order.size();
-  // Insertion sort from the previous order costs O(N + inversions), which is O(N) for smooth
-  // motion; where many shells cross in one step (a virialised halo of 1e6 shells), the moves
-  // exceed this budget and the radix sort, O(N) regardless, takes over from where it stands.
-  std::size_t budget = 32 * n + 64;
-  for (std::size_t k = 1; k < n; ++k) {
-    const std::uint32_t j = order[k];
-    const double rj = r[j];
-    std::size_t at = k;
-    while (at > 0 && r[order[at - 1]] > rj) {
-      order[at] = order[at - 1];
-      --at;
-    }
-    order[at] = j;
-    const std::size_t moved = k - at;
-    if (moved > budget) {
-      radix_sort_by_radius(r, order);
-      return;
-    }
-    budget -= moved;
+void sort_by_radius(DarkShells& dark) {
+  const std::size_t n = dark.size();
+  DarkSortWorkspace& w = dark.sort;
+  // Break-even between the sorts, measured with bench_dark_step: the radix sort costs about
+  // 10 ns a shell (more at 1e6 shells, out of cache), the insertion sort about 6 ns per shell
+  // out of place (a mispredicted branch each), so from a fraction of a move per shell on the
+  // radix sort is as cheap. A step that runs out of this budget has cost little more than the
+  // radix sort, and the next 32 steps go straight to it.
+  constexpr std::size_t shells_per_move = 4;
+  constexpr int radix_run = 32;
+  if (w.radix_steps > 0) {
+    --w.radix_steps;
+    if (is_sorted(dark.r.data(), n)) return;  // e.g. the interior masses again after a freeze
+  } else if (insertion_sort(dark, n / shells_per_move + 64)) {
+    return;
+  } else {
+    w.radix_steps = radix_run;
   }
+  radix_sort(dark);
+  insertion_sort(dark, unlimited);
 }
 
 void dark_kick_drift(DarkShells& dark, double dt_n, double dt_next, double r_c) {
@@ -85,15 +166,12 @@ std::size_t absorb_inside(State& state, double r_c) {
   std::size_t first = 0;
   while (first < n && !(d.r[first] < r_c)) ++first;
   if (first == n) return 0;
-  constexpr std::uint32_t gone = std::numeric_limits<std::uint32_t>::max();
-  std::vector<std::uint32_t> new_index(n, gone);
-  std::size_t kept = 0;
-  for (std::size_t j = 0; j < n; ++j) {
+  std::size_t kept = first;
+  for (std::size_t j = first; j < n; ++j) {
     if (d.r[j] < r_c) {
       state.core_mass += d.m[j];
       continue;
     }
-    new_index[j] = static_cast<std::uint32_t>(kept);
     d.r[kept] = d.r[j];
     d.v[kept] = d.v[j];
     d.m[kept] = d.m[j];
@@ -104,10 +182,6 @@ std::size_t absorb_inside(State& state, double r_c) {
   }
   for (auto* a : {&d.r, &d.v, &d.m, &d.m_int, &d.accel}) a->resize(kept);
   d.id.resize(kept);
-  std::size_t k = 0;
-  for (const std::uint32_t j : d.order)
-    if (new_index[j] != gone) d.order[k++] = new_index[j];
-  d.order.resize(kept);
   return n - kept;
 }
 
@@ -126,29 +200,34 @@ void dark_step(State& state, double dt_next, const DarkCentre& centre) {
 void interior_masses(State& state) {
   GasState& gas = state.gas;
   DarkShells& dark = state.dark;
-  sort_incrementally(dark.r, dark.order);
+  sort_by_radius(dark);
   const std::size_t edges = gas.edges();
   const std::size_t nd = dark.size();
+  const double* rd = dark.r.data();
+  const double* md = dark.m.data();
+  double* m_int = dark.m_int.data();
+  const double core = state.core_mass;
   double zones_inside = 0.0;      // gas zones inside the current gas edge: the paper's m_i
   double gas_edges_inside = 0.0;  // edge masses of gas edges inside the current dark shell
   double dark_inside = 0.0;
-  std::size_t i = 0, k = 0;
+  std::size_t k = 0;
   // One merge of the two sorted sequences. At equal radii the gas edge counts as inside the
   // dark shell, not the reverse, so every pair is counted once.
-  while (i < edges || k < nd) {
-    if (k == nd || (i < edges && gas.r[i] <= dark.r[dark.order[k]])) {
-      gas.m[i] = state.core_mass + zones_inside + dark_inside;
-      gas_edges_inside += gas.dm_edge[i];
-      if (i < gas.zones()) zones_inside += gas.dm[i];
-      ++i;
-    } else {
-      const std::uint32_t j = dark.order[k];
-      dark.m_int[j] = state.core_mass + gas_edges_inside + dark_inside + 0.5 * dark.m[j];
-      dark_inside += dark.m[j];
-      ++k;
+  for (std::size_t i = 0; i < edges; ++i) {
+    const double rg = gas.r[i];
+    for (; k < nd && rd[k] < rg; ++k) {
+      m_int[k] = core + gas_edges_inside + dark_inside + 0.5 * md[k];
+      dark_inside += md[k];
     }
+    gas.m[i] = core + zones_inside + dark_inside;
+    gas_edges_inside += gas.dm_edge[i];
+    if (i < gas.zones()) zones_inside += gas.dm[i];
   }
-  for (std::size_t j = 0; j < nd; ++j) dark.accel[j] = -dark.m_int[j] / (dark.r[j] * dark.r[j]);
+  for (; k < nd; ++k) {
+    m_int[k] = core + gas_edges_inside + dark_inside + 0.5 * md[k];
+    dark_inside += md[k];
+  }
+  dark_accelerations(m_int, rd, dark.accel.data(), nd);
 }
 
 double potential_energy(const State& state) {

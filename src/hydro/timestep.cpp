@@ -196,7 +196,10 @@ Timestep dark_timestep(const DarkShells& dark, double c_dyn) {
   Squared best;
   for (std::size_t j = 0; j < dark.size(); ++j)
     keep(best, dynamical_t2(dark.r[j], dark.m_int[j]), j);  // eq (19)
-  return from_squared(best, c_dyn, Limiter::dark_dynamical);
+  Timestep dt = from_squared(best, c_dyn, Limiter::dark_dynamical);
+  // The shell by its id: its place in the arrays changes as the shells cross.
+  if (dark.size() > 0) dt.index = dark.id[dt.index];
+  return dt;
 }
 
 Timestep gas_timestep(const GasState& gas, const TimestepParams& params) {

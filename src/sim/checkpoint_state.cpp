@@ -44,7 +44,6 @@ void pack_state(const State& state, Checkpoint& cp) {
   cp.scalars["dt_prev"] = state.dt_prev;
   cp.scalars["core_mass"] = state.core_mass;
   for_each_array(state, [&](const char* name, const std::vector<double>& a) { cp.arrays[key(name)] = a; });
-  cp.arrays["dark.order"].assign(state.dark.order.begin(), state.dark.order.end());
   cp.arrays["dark.id"].assign(state.dark.id.begin(), state.dark.id.end());
 }
 
@@ -55,11 +54,9 @@ State unpack_state(const Checkpoint& cp) {
   state.dt_prev = cp.scalar("dt_prev");
   state.core_mass = cp.scalar("core_mass");
   for_each_array(state, [&](const char* name, std::vector<double>& a) { a = cp.array(key(name)); });
-  for (auto [name, target] : {std::pair{"dark.order", &state.dark.order}, std::pair{"dark.id", &state.dark.id}}) {
-    const std::vector<double>& values = cp.array(name);
-    target->assign(values.size(), 0);
-    for (std::size_t k = 0; k < values.size(); ++k) (*target)[k] = static_cast<std::uint32_t>(values[k]);
-  }
+  const std::vector<double>& id = cp.array("dark.id");
+  state.dark.id.assign(id.size(), 0);
+  for (std::size_t k = 0; k < id.size(); ++k) state.dark.id[k] = static_cast<std::uint32_t>(id[k]);
   return state;
 }
 

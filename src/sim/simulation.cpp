@@ -37,7 +37,7 @@ double total_mass(const GasState& gas) { return std::accumulate(gas.dm.begin(), 
 // outermost dark shell.
 double outer_radius(const State& state) {
   if (state.gas.edges() > 0) return state.gas.r.back();
-  if (state.dark.size() > 0) return state.dark.r[state.dark.order.back()];
+  if (state.dark.size() > 0) return state.dark.r.back();  // sorted by radius
   return 0.0;
 }
 
@@ -399,8 +399,7 @@ void Simulation::write_snapshot() {
     id[j] = static_cast<double>(dark.id[j]);
   }
   if (has_dark_) {
-    // In the order of the arrays (not sorted by radius); `id` is each shell's index at t = 0,
-    // which an absorbing centre makes differ from the position in the arrays.
+    // In order of radius, as the arrays are kept; `id` is each shell's index at t = 0.
     groups.push_back({"dark",
                       {{"r", dark.r, L},
                        {"v", v_dark, V},

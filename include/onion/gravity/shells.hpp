@@ -18,10 +18,15 @@
 // W = -sum over all shells of (mass x interior mass / r), the same sum for both components.
 namespace onion::gravity {
 
-// Restores `order` to increasing radius: insertion sort from the previous order, O(N + k) for
-// k inversions (one step of smooth motion), handing over to a radix sort, O(N), when the
-// inversions exceed a few per shell.
-void sort_incrementally(std::span<const double> r, std::vector<std::uint32_t>& order);
+// Restores increasing radius by permuting r, v, m and id together (m_int and accel are left
+// for interior_masses to recompute). Shells that keep their order cost one check; a few
+// crossings per shell, the insertion sort from the previous order, O(N + inversions); when a
+// step's inversions exceed a few per shell (a virialised halo of many shells, where a shell
+// passes a number of neighbours per step that grows with N), an LSD radix sort on the upper
+// 32 bits of the radii, O(N) whatever the disorder, then the insertion sort to order the few
+// shells those bits cannot tell apart. Either way the result is the stable sort by radius
+// of the previous order.
+void sort_by_radius(DarkShells& dark);
 
 // eqs (16)-(17): kick with the accelerations of t^n over dt_n (eq 16 misses its dt), drift over
 // dt_next; a shell that would pass inside r_c is reflected off the hard sphere there with its
@@ -38,7 +43,7 @@ struct DarkCentre {
 
 // Absorbing centre: every dark shell with r < r_c is removed and its mass added to
 // State::core_mass, which keeps gravitating at the centre (so nothing outside r_c feels the
-// difference). The survivors keep their relative order, `order` and their `id`. O(N) scan;
+// difference). The survivors keep their relative order and their `id`. O(N) scan;
 // the arrays are compacted only on a step that absorbs something. Returns how many went.
 std::size_t absorb_inside(State& state, double r_c);
 
@@ -50,7 +55,7 @@ void dark_step(State& state, double dt_next, const DarkCentre& centre);
 
 // Interior masses of every gas edge (gas.m) and every dark shell (dark.m_int) by one merge of
 // the sorted gas edges with the sorted dark shells, then the dark accelerations. Sorts the
-// dark shells first.
+// dark shells first (sort_by_radius).
 void interior_masses(State& state);
 
 // The potential energy of the whole system, consistent with the forces (see above).

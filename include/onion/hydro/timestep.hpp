@@ -36,7 +36,7 @@ struct TimestepParams {
 struct Timestep {
   double dt = std::numeric_limits<double>::infinity();
   Limiter limiter = Limiter::maximum;
-  std::size_t index = 0;  // the edge (dyn), zone (courant, cool, vel) or dark shell (dyn_dark)
+  std::size_t index = 0;  // the edge (dyn), zone (courant, cool, vel) or dark shell (dyn_dark: its id)
 };
 
 // Each criterion alone, over all gas edges or zones; infinity where it does not bind.
@@ -48,7 +48,7 @@ Timestep velocity_timestep(const GasState& gas, double c_vel);                 /
 Timestep cooling_timestep(const GasState& gas, std::span<const double> net_heating, double c_cool);
 
 // eq (19) over the dark shells, with each shell's interior mass m_int (always > 0: it holds
-// half of the shell itself). A plain loop: it is cheap next to the sort and the merge.
+// half of the shell itself). A plain loop, about 1 ns a shell (bench_dark_step).
 Timestep dark_timestep(const DarkShells& dark, double c_dyn);
 
 // eq (18) without the cooling criterion, which the energy integrator adds when it needs it.
