@@ -16,17 +16,36 @@ velocity error scaled to v_H(lambda = 1) (V_H = 2/3), the mass error relative, o
 Why the errors are what they are: with each shell at the midpoint in mass of its slice, its M
 is exact, so there is no discreteness error and the profile error does not depend on N_d
 (checked at N_d = 1,000, 3,000, 10,000: the same within a factor 2; N_d only samples the
-curve). What remains is the leapfrog's second-order truncation error, made in the early
-expansion (t_i to a few t_i, where eq 19 gives dt = 0.03 t at c_d = 0.01) and then amplified
-with the growing mode, as t^(2/3), like any perturbation of the Hubble flow: an outer shell is
-off by 3e-4 in r at t = 20 and by 2.7e-3 at t = 464. It therefore falls as c_d^2 (checked:
-ratio 3 to 5 per halving of c_d between 0.02, 0.01 and 0.005) and depends on the time of the
-comparison, which the paper does not give.
+curve). What remains is the truncation error of the leapfrog (eqs 16-17 with eq 12), and
+nothing else: replaying onion's own sequence of dt (/history/dt) on one shell of constant M
+in a few lines of Python gives its final r and v to the last digit; the cycloids agree with
+an ODE integration (DOP853, rtol 1e-12) to 1e-11; the first kick is a half kick (dt^{-1/2} =
+0) and the snapshot velocities are brought to t^n (v^{n+1/2} - a^{n+1} dt^{n+1/2} / 2), so
+r and v are compared at the same time; a time-symmetric choice of dt (dt from the mean of
+eq 19 at both ends of the step, iterated) changes the error by 3%, not its size.
+
+The error is made in the early expansion and then amplified. The leapfrog conserves, for a
+fixed dt = h, a modified energy E + h^2 G(r, v) rather than E; in the Hubble flow eq (19)
+gives h = 0.029 t at c_d = 0.01, so h grows as t and each change of h hands part of h^2 G to
+E: a secular drift that leaves a Hubble-flow shell more bound by 3.5e-4 of M/r_i (measured
+on one shell; by that estimate a quarter from the start and the rest from the growth of h;
+60% of it by t = 4 t_i). The outer shells are
+bound by only delta-bar (M/r) ~ 0.3/64 (M/r) at r_i = 4, so their binding energy is off by
+several per cent; like any perturbation of the Hubble flow this grows as t^(2/3): an outer
+shell is off by 8e-5 in r at t = 4, 4e-4 at t = 32 and 2.7e-3 at t = 464, and the shells now
+turning around collapse early. The error falls as c_d^2 (order 1.98-1.99 over c_d = 0.02 to
+0.0025) and grows with the time of the comparison, which the paper does not give. At the
+time used here (five top-hat masses collapsed) the paper's "better than 0.5%" needs
+c_d <= 0.0053 for V (0.0085 for M): at its c_d = 0.01 eqs (16)-(19) give 1.8% and 0.7%, and
+measuring lambda with each solution's own r_ta (eq 30) still leaves 1.0% and 0.6%.
 
 Checks: the paper's "better than 0.5%" (max |dV| / V_H(1) and max |dM| / M over
-0.05 <= lambda <= 3) at c_d = 0.005, N_d = 10,000; at the paper's c_d = 0.01 the errors are
-reported and must lie below 2% (about 4 times those at c_d = 0.005, as second order predicts);
-second-order convergence in c_d; independence of N_d; the collapsed mass above four top-hat
+0.05 <= lambda <= 3) at c_d = 0.005, N_d = 10,000; second-order convergence in c_d (the
+slope of log error against log c_d over c_d = 0.02, 0.01, 0.005, 0.0025 within 2 +- 0.1,
+which covers the local orders 1.90-2.03 measured); at the paper's c_d = 0.01, the error that
+second order predicts from the finest run, 16 times that at c_d = 0.0025, within 10% (the
+spread of the measured ratios per halving, 3.7-4.1, about 4): an error at c_d = 0.01 that is
+not this truncation error fails; independence of N_d; the collapsed mass above four top-hat
 masses; total mass (shells + central point mass) conserved to 1e-12.
 """
 import os
@@ -95,25 +114,30 @@ def measure(n_shells, c_dyn=0.01, name=None):
 main = measure(10000, name="main")
 coarse_dt = measure(10000, 0.02)
 fine_dt = measure(10000, 0.005)
+finest_dt = measure(10000, 0.0025)
 few = [measure(n) for n in (1000, 3000)]
+study = [coarse_dt, main, fine_dt, finest_dt]
 
 c = ov.Checks("pressureless collapse onto a black hole (§3.3, Fig 5), N_d = 10,000")
 c.less("top-hat mass / collapsed mass < 1/4 (self-similar regime)", 1.0 / main["collapsed"], 0.25)
 c.less("c_d = 0.005: max |dV| / V_H(1) over 0.05 <= lambda <= 3", fine_dt["dV"], 5e-3)
 c.less("c_d = 0.005: max |dM| / M over 0.05 <= lambda <= 3", fine_dt["dM"], 5e-3)
-c.less("c_d = 0.01 (paper): max |dV| / V_H(1)", main["dV"], 2e-2)
-c.less("c_d = 0.01 (paper): max |dM| / M", main["dM"], 2e-2)
 for what in ("dV", "dM"):
-    r1, r2 = coarse_dt[what] / main[what], main[what] / fine_dt[what]
-    c.true(f"{what} falls at 2nd order in c_d: ratio per halving in [3, 5]",
-           3 <= r1 <= 5 and 3 <= r2 <= 5, f"{r1:.2f}, {r2:.2f}")
+    order = np.polyfit(np.log([f["c_dyn"] for f in study]), np.log([f[what] for f in study]), 1)[0]
+    c.within(f"{what}: order of convergence in c_d (0.02 to 0.0025)", order, 2.0, 0.05)
+    predicted = finest_dt[what] * (main["c_dyn"] / finest_dt["c_dyn"]) ** 2
+    c.within(f"c_d = 0.01 (paper): {what} = second-order prediction 16 x {what}(c_d = 0.0025) "
+             f"= {predicted:.2e}", main[what], predicted, 0.1)
 spread = max(f["dV"] for f in few + [main]) / min(f["dV"] for f in few + [main])
 c.true("dV independent of N_d = 1e3, 3e3, 1e4 (within a factor 2)", spread <= 2.0, f"{spread:.2f}")
 m_init = main["m0"] + enclosed(R_C)
 c.less("mass conservation |shells + core - M(t_i)| / M", abs(main["mass"] - m_init) / m_init, 1e-12)
 print(f"  t = {main['t']:.1f}, r_ta = {main['r_ta']:.2f}, collapsed mass = {main['collapsed']:.2f} "
       f"top-hat masses")
-for f in few + [coarse_dt, main, fine_dt]:
+for what, limit in (("dV", 5e-3), ("dM", 5e-3)):
+    print(f"  {what} < 0.5% needs c_d <= {main['c_dyn'] * np.sqrt(limit / main[what]):.4f} "
+          f"(second order from c_d = 0.01)")
+for f in few + study:
     print(f"  N_d = {f['n']}, c_d = {f['c_dyn']:g}: max dV/V_H(1) = {f['dV']:.2e}, "
           f"max dM/M = {f['dM']:.2e}, {f['steps']} steps, {f['wall']:.1f} s")
 
@@ -134,7 +158,7 @@ ax[0, 1].plot(lam_x, lam_x**3, "--", color="gray", label="Hubble flow, M = lambd
 ax[0, 1].set_ylabel("M = m / (4/3 pi rho_H r_ta^3)")
 ax[0, 1].set_ylim(0, 1.1 * M.max())
 ax[0, 1].legend()
-for f, style in ((coarse_dt, ":"), (main, "-"), (fine_dt, "--")):
+for f, style in ((coarse_dt, ":"), (main, "-"), (fine_dt, "--"), (finest_dt, "-.")):
     o = np.argsort(f["lam"])
     ax[1, 0].plot(f["lam"][o], 100 * f["dV_all"][o], style, lw=0.8)
     ax[1, 1].plot(f["lam"][o], 100 * f["dM_all"][o], style, lw=0.8)
@@ -146,7 +170,8 @@ for a in ax[1]:
     a.set_ylim(-2.0, 2.0)
 ax[1, 0].set_ylabel("velocity error dV / V_H(1), %")
 ax[1, 1].set_ylabel("mass error dM / M, %")
-ax[1, 0].legend(["c_d = 0.02", "c_d = 0.01 (paper)", "c_d = 0.005", "0.5% (paper)"], fontsize=8)
+ax[1, 0].legend(["c_d = 0.02", "c_d = 0.01 (paper)", "c_d = 0.005", "c_d = 0.0025", "0.5% (paper)"],
+                fontsize=8)
 for a in ax.flat:
     a.set_xscale("log")
     a.set_xlim(0.02, 3.2)
