@@ -48,7 +48,7 @@ bool insertion_sort(DarkShells& d, std::size_t budget) {
 
 // LSD radix sort by the upper 32 bits of each radius (sign, exponent and 20 bits of mantissa,
 // flipped so that the unsigned keys order like the numbers, negatives included), 11 bits a
-// pass, stable: O(N) whatever the disorder, in three passes over 8-byte (key, index) pairs
+// pass, stable: O(N) whatever the disorder, in three passes over 8-byte (key, index) items
 // into 2048 buckets, whose write positions stay in the L1 cache. A pass whose digit is the
 // same for every key (the high bits, when the radii span less than a factor 2^k) is skipped.
 // Shells whose radii agree in those 32 bits (to 1e-6) keep their previous order; the
@@ -58,49 +58,44 @@ bool insertion_sort(DarkShells& d, std::size_t budget) {
 void radix_sort(DarkShells& d) {
   const std::size_t n = d.size();
   DarkSortWorkspace& w = d.sort;
-  for (auto* a : {&w.keys, &w.keys_out, &w.index, &w.index_out}) a->resize(n);
+  w.items.resize(n);
+  w.items_out.resize(n);
   constexpr unsigned bits = 11, buckets = 1u << bits, passes = 3;
   std::vector<std::uint32_t> count(passes * buckets, 0);
   const double* r = d.r.data();
-  std::uint32_t* keys = w.keys.data();
-  std::uint32_t* index = w.index.data();
+  std::uint64_t* items = w.items.data();
+  // Each item is the key in the upper half and the shell's index in the lower: one load and
+  // one store per shell and pass.
   for (std::size_t k = 0; k < n; ++k) {
     const auto hi = static_cast<std::uint32_t>(std::bit_cast<std::uint64_t>(r[k]) >> 32);
     const std::uint32_t key = hi ^ ((hi >> 31) != 0 ? 0xFFFFFFFFu : 0x80000000u);
-    keys[k] = key;
-    index[k] = static_cast<std::uint32_t>(k);
+    items[k] = (std::uint64_t{key} << 32) | k;
     ++count[key & (buckets - 1)];
     ++count[buckets + ((key >> bits) & (buckets - 1))];
     ++count[2 * buckets + (key >> (2 * bits))];
   }
   for (unsigned pass = 0; pass < passes; ++pass) {
     std::uint32_t* c = count.data() + pass * buckets;
-    const unsigned shift = pass * bits;
-    if (c[(w.keys[0] >> shift) & (buckets - 1)] == n) continue;
+    const unsigned shift = 32 + pass * bits;
+    if (c[(w.items[0] >> shift) & (buckets - 1)] == n) continue;
     std::uint32_t sum = 0;
     for (unsigned b = 0; b < buckets; ++b) sum += std::exchange(c[b], sum);
-    const std::uint32_t* key_in = w.keys.data();
-    const std::uint32_t* index_in = w.index.data();
-    std::uint32_t* key_out = w.keys_out.data();
-    std::uint32_t* index_out = w.index_out.data();
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::uint32_t at = c[(key_in[k] >> shift) & (buckets - 1)]++;
-      key_out[at] = key_in[k];
-      index_out[at] = index_in[k];
-    }
-    w.keys.swap(w.keys_out);
-    w.index.swap(w.index_out);
+    const std::uint64_t* in = w.items.data();
+    std::uint64_t* out = w.items_out.data();
+    for (std::size_t k = 0; k < n; ++k) out[c[(in[k] >> shift) & (buckets - 1)]++] = in[k];
+    w.items.swap(w.items_out);
   }
-  const std::uint32_t* order = w.index.data();
+  const std::uint64_t* order = w.items.data();
+  constexpr std::uint64_t low = 0xFFFFFFFFu;
   for (std::vector<double>* a : {&d.r, &d.v, &d.m}) {
     w.swap.resize(n);
     const double* in = a->data();
     double* out = w.swap.data();
-    for (std::size_t k = 0; k < n; ++k) out[k] = in[order[k]];
+    for (std::size_t k = 0; k < n; ++k) out[k] = in[order[k] & low];
     a->swap(w.swap);
   }
   w.swap_id.resize(n);
-  for (std::size_t k = 0; k < n; ++k) w.swap_id[k] = d.id[order[k]];
+  for (std::size_t k = 0; k < n; ++k) w.swap_id[k] = d.id[order[k] & low];
   d.id.swap(w.swap_id);
 }
 

@@ -8,7 +8,7 @@ namespace onion {
 // Scratch space of the dark shells' sort (gravity/shells.cpp), kept between steps so that a
 // step allocates nothing; none of it is state (a copy or a restart may start it empty).
 struct DarkSortWorkspace {
-  std::vector<std::uint32_t> keys, keys_out, index, index_out;
+  std::vector<std::uint64_t> items, items_out;  // (radix key, shell index)
   std::vector<double> swap;
   std::vector<std::uint32_t> swap_id;
   // Steps left on which the radix sort is taken at once: once a step has shown that the
