@@ -19,13 +19,13 @@
 namespace onion::gravity {
 
 // Restores increasing radius by permuting r, v, m and id together (m_int and accel are left
-// for interior_masses to recompute). Shells that keep their order cost one check; a few
-// crossings per shell, the insertion sort from the previous order, O(N + inversions); when a
-// step's inversions exceed a few per shell (a virialised halo of many shells, where a shell
-// passes a number of neighbours per step that grows with N), an LSD radix sort on the upper
-// 32 bits of the radii, O(N) whatever the disorder, then the insertion sort to order the few
-// shells those bits cannot tell apart. Either way the result is the stable sort by radius
-// of the previous order.
+// for interior_masses to recompute). Shells that keep their order cost one check; while a
+// step's inversions stay below about a quarter per shell, the insertion sort from the previous
+// order, O(N + inversions); beyond (a virialised halo of many shells, where a shell passes a
+// number of neighbours per step that grows with N), an LSD radix sort on the upper 32 bits of
+// the radii, O(N) whatever the disorder, then the insertion sort to order the few shells those
+// bits cannot tell apart. Either way the result is the stable sort by radius of the previous
+// order, so which sort ran never changes a result.
 void sort_by_radius(DarkShells& dark);
 
 // eqs (16)-(17): kick with the accelerations of t^n over dt_n (eq 16 misses its dt), drift over
