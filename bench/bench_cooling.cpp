@@ -10,11 +10,13 @@
 // times (default 5), and the best repetition is reported in ns per evaluation. Table cases
 // are timed through the CoolingModel interface (a virtual call, as an integrator holding any
 // model pays it), through the concrete class, and through its batch interface net_rates over
-// the whole array. Prints JSON on stdout.
+// the whole array (which the step loop's callers use where they evaluate every zone at once).
+// Times are the thread's CPU time. Prints JSON on stdout.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <ctime>
 #include <iostream>
 #include <limits>
 #include <random>
@@ -30,6 +32,14 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// The calling thread's CPU seconds: on a shared machine the wall clock also counts the time
+// other processes hold the core, which made repeated measurements differ by a factor 1.5-2.
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 using namespace onion;
 using namespace onion::cooling;
 
@@ -59,12 +69,12 @@ double time_per_eval(F&& f, const Points& p, double seconds, int repetitions) {
   // Calibrate: how many sweeps take about `seconds`.
   std::size_t sweeps = 1;
   for (;;) {
-    const auto t0 = Clock::now();
+    const double t0 = cpu_seconds();
     double s = 0.0;
     for (std::size_t k = 0; k < sweeps; ++k)
       for (std::size_t i = 0; i < n; ++i) s += f(p.rho[i], p.u[i]);
     sink = sink + s;
-    const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double dt = cpu_seconds() - t0;
     if (dt > 0.1 * seconds || sweeps > (1u << 24)) {
       sweeps = std::max<std::size_t>(
           1, static_cast<std::size_t>(static_cast<double>(sweeps) * seconds / dt));
@@ -74,12 +84,12 @@ double time_per_eval(F&& f, const Points& p, double seconds, int repetitions) {
   }
   double best = std::numeric_limits<double>::infinity();
   for (int r = 0; r < repetitions; ++r) {
-    const auto t0 = Clock::now();
+    const double t0 = cpu_seconds();
     double s = 0.0;
     for (std::size_t k = 0; k < sweeps; ++k)
       for (std::size_t i = 0; i < n; ++i) s += f(p.rho[i], p.u[i]);
     sink = sink + s;
-    const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double dt = cpu_seconds() - t0;
     best = std::min(best, dt * 1e9 / static_cast<double>(sweeps * n));
   }
   return best;
@@ -134,15 +144,14 @@ JsonObject measure_case(const std::string& name, PrimordialGas gas, double z, do
     std::size_t sweeps = std::max<std::size_t>(
         1, static_cast<std::size_t>(seconds * 1e9 / (30.0 * static_cast<double>(n))));
     for (int r = 0; r < repetitions; ++r) {
-      const auto start = Clock::now();
+      const double start = cpu_seconds();
       double s = 0.0;
       for (std::size_t k = 0; k < sweeps; ++k) {
         table.net_rates(points.rho, points.u, rates);
         s += rates[k % n].rate;
       }
       sink = sink + s;
-      best = std::min(best, std::chrono::duration<double>(Clock::now() - start).count() * 1e9 /
-                                static_cast<double>(sweeps * n));
+      best = std::min(best, (cpu_seconds() - start) * 1e9 / static_cast<double>(sweeps * n));
     }
     out.set("table_batch_ns", best);
   }
@@ -177,7 +186,7 @@ int main(int argc, char** argv) {
   out.set("description",
           "ns per net-rate evaluation (Gamma - Lambda and d/du at given rho, u), direct and "
           "tabulated, 4096 points log-uniform in T 1e3-1e8 K and n_H 1e-6-1e2 cm^-3, one core, "
-          "best of repetitions");
+          "thread CPU time, best of repetitions");
   out.set("seconds_per_case", seconds);
   out.set("repetitions", repetitions);
   out.set("build", build);

@@ -229,11 +229,40 @@ TEST_CASE("outside the table: continued from its edges, finite") {
   }
 }
 
+TEST_CASE("the cell-coefficient lookups give the interpolation of the general path") {
+  // net_rate with a background reads per-cell cubic coefficients (one slice, or a pair of
+  // slices interleaved); evaluate() takes Lambda and Gamma from the Hermite form of the
+  // general path. Both are the same interpolant: they differ by rounding only.
+  for (const int kind : {0, 1}) {
+    PrimordialGas gas =
+        gas_with(kind == 0 ? UVBackground::power_law(1.0, 1.0, 6.0, CrossSections::osterbrock)
+                           : synthetic_treecool());
+    CoolingTable table(gas, TableGrid{});
+    table.set_redshift(kind == 0 ? 0.0 : 2.345);  // between two slices for the table
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> log_t(1.0, 9.5), log_n(-10.0, 5.0);
+    double worst = 0.0;
+    for (int i = 0; i < 20000; ++i) {
+      const double rho = rho_of(std::pow(10.0, log_n(rng)));
+      const double u = gas.specific_energy(rho, std::pow(10.0, log_t(rng)));
+      const ThermalSummary s = table.evaluate(rho, u);
+      worst = std::max(worst, std::abs(s.net.rate - (s.heating - s.cooling)) /
+                                  (s.heating + s.cooling));
+    }
+    MESSAGE(std::string(kind == 0 ? "one slice" : "two slices"), ": largest |net - (Gamma - Lambda)| / "
+            "(Lambda + Gamma) ", worst);
+    CHECK(worst < 1e-12);  // rounding of sums of ~10 terms of size ~60 (the logarithms)
+  }
+}
+
 TEST_CASE("the batch interface gives the same rates") {
-  for (const bool uv : {false, true}) {
-    const PrimordialGas gas = gas_with(
-        uv ? UVBackground::power_law(1.0, 1.0, 6.0, CrossSections::osterbrock) : UVBackground{});
-    const CoolingTable table(gas, TableGrid{});
+  for (const int uv : {0, 1, 2}) {
+    PrimordialGas gas = gas_with(
+        uv == 1   ? UVBackground::power_law(1.0, 1.0, 6.0, CrossSections::osterbrock)
+        : uv == 2 ? synthetic_treecool()
+                  : UVBackground{});
+    CoolingTable table(gas, TableGrid{});
+    if (uv == 2) table.set_redshift(2.345);
     std::vector<double> rho, u;
     for (int i = 0; i < 100; ++i) {
       rho.push_back(rho_of(std::pow(10.0, -6.0 + 0.08 * i)));

@@ -4,6 +4,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <utility>
 
@@ -55,7 +56,34 @@ inline ValueSlope hermite(double t, double h, double inv_h, double f0, double m0
   return {f0 + t * (b + t * (c + t * d)), (b + t * (2.0 * c + 3.0 * t * d)) * inv_h};
 }
 
+// The cubic in t on one cell, f0 + t (b + t (c + t d)), as 4 coefficients (see hermite).
+inline std::array<double, 4> cubic(double h, double f0, double m0, double f1, double m1) {
+  return {f0, h * m0, 3.0 * (f1 - f0) - h * (2.0 * m0 + m1), 2.0 * (f0 - f1) + h * (m0 + m1)};
+}
+
 }  // namespace
+
+// A run of doubles starting on a 64-byte boundary, so that 8 of them are one cache line.
+class AlignedDoubles {
+ public:
+  AlignedDoubles() = default;
+  explicit AlignedDoubles(std::size_t n) : storage_(n + 7, 0.0) {
+    const auto address = reinterpret_cast<std::uintptr_t>(storage_.data());
+    offset_ = ((64 - address % 64) % 64) / sizeof(double);
+  }
+  AlignedDoubles(const AlignedDoubles&) = delete;
+  AlignedDoubles& operator=(const AlignedDoubles&) = delete;
+  AlignedDoubles(AlignedDoubles&&) noexcept = default;
+  AlignedDoubles& operator=(AlignedDoubles&&) noexcept = default;
+  ~AlignedDoubles() = default;
+  [[nodiscard]] double* data() { return storage_.data() + offset_; }
+  [[nodiscard]] const double* data() const { return storage_.data() + offset_; }
+  [[nodiscard]] std::size_t size() const { return storage_.empty() ? 0 : storage_.size() - 7; }
+
+ private:
+  std::vector<double> storage_;  // moved, never copied: the offset stays valid
+  std::size_t offset_ = 0;
+};
 
 // One slice: the channels at every node of one redshift's photoionization rates. Channel c
 // holds, for node (iy, ix), its value at [2 (iy nx + ix)] and its derivative d/dx next to it,
@@ -65,11 +93,21 @@ struct CoolingTable::Slice {
   std::size_t ny = 1, nx = 0;
   std::array<std::vector<double>, n_channels> vd;
   bool photoionized = false;
+  // With more than one row: per cell (iy, ix < nx - 1) the cubic coefficients in t of ln_cool
+  // then ln_heat, 8 doubles from cells() on (64-byte aligned: one cache line per cell).
+  AlignedDoubles cell_coefficients;
 
   [[nodiscard]] std::size_t nodes() const { return ny * nx; }
   [[nodiscard]] const double* row(std::size_t channel, std::size_t iy) const {
     return vd[channel].data() + 2 * iy * nx;
   }
+  [[nodiscard]] const double* cells() const { return cell_coefficients.data(); }
+};
+
+// Slices (node, node + 1) interleaved per cell: 8 coefficients of the first, then the 8 of the
+// second minus the first (two cache lines per cell).
+struct CoolingTable::Pair {
+  AlignedDoubles cells;
 };
 
 namespace {
@@ -228,7 +266,52 @@ std::shared_ptr<const CoolingTable::Slice> CoolingTable::build_slice(
       slope_prev = slice->vd[ln_T][at + 1];
     }
   }
+  if (slice->ny > 1) {
+    const std::size_t cells = nx_ - 1;
+    slice->cell_coefficients = AlignedDoubles(8 * slice->ny * cells);
+    double* out = slice->cell_coefficients.data();
+    for (std::size_t iy = 0; iy < slice->ny; ++iy) {
+      for (std::size_t ix = 0; ix < cells; ++ix, out += 8) {
+        for (const std::size_t c : {ln_cool, ln_heat}) {
+          const double* n = slice->row(c, iy) + 2 * ix;  // f0, m0, f1, m1
+          const auto k = cubic(dx_, n[0], n[1], n[2], n[3]);
+          std::copy(k.begin(), k.end(), out + (c == ln_cool ? 0 : 4));
+        }
+      }
+    }
+  }
   return slice;
+}
+
+void CoolingTable::select_pair(int node) {
+  if (const auto it = pairs_.find(node); it != pairs_.end()) {
+    pair_ = it->second;
+    return;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  auto pair = std::make_shared<Pair>();
+  const std::size_t cells = ny_ * (nx_ - 1);
+  pair->cells = AlignedDoubles(16 * cells);
+  const double* a = a_->cells();
+  const double* b = b_->cells();
+  double* out = pair->cells.data();
+  for (std::size_t i = 0; i < cells; ++i, a += 8, b += 8, out += 16) {
+    for (std::size_t j = 0; j < 8; ++j) {
+      out[j] = a[j];
+      out[8 + j] = b[j] - a[j];
+    }
+  }
+  build_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // A run moves monotonically in z, and a step may ask for two redshifts: keep two pairs.
+  while (pairs_.size() >= 2) {
+    auto far =
+        std::max_element(pairs_.begin(), pairs_.end(), [node](const auto& p, const auto& q) {
+          return std::abs(p.first - node) < std::abs(q.first - node);
+        });
+    pairs_.erase(far);
+  }
+  pairs_.emplace(node, pair);
+  pair_ = std::move(pair);
 }
 
 std::shared_ptr<const CoolingTable::Slice> CoolingTable::slice_for(int node) {
@@ -259,7 +342,16 @@ std::shared_ptr<const CoolingTable::Slice> CoolingTable::slice_for(int node) {
 void CoolingTable::set_redshift(double z) {
   select_slices(z);
   const bool extra = gas_.physics().compton || gas_.physics().he_excitation;
-  mode_ = b_ || extra ? Mode::general : a_->ny == 1 ? Mode::one_row : Mode::two_d;
+  pair_.reset();
+  if (extra)
+    mode_ = Mode::general;
+  else if (!b_)
+    mode_ = a_->ny == 1 ? Mode::one_row : Mode::two_d;
+  else if (a_->ny > 1 && b_->ny > 1)  // both photoionized: blended in the logarithms
+    mode_ = Mode::pair;
+  else  // the background switching on: blended in the rates themselves
+    mode_ = Mode::general;
+  if (mode_ == Mode::pair) select_pair(a_node_);
 }
 
 void CoolingTable::select_slices(double z) {
@@ -295,6 +387,7 @@ void CoolingTable::select_slices(double z) {
   }
   const auto node = static_cast<int>(upper - node_log1pz_.begin()) - 1;
   a_ = slice_for(node);
+  a_node_ = node;
   if (upper != node_log1pz_.end()) {
     const double la = node_log1pz_[static_cast<std::size_t>(node)], lb = *upper;
     w_ = std::clamp((l - la) / (lb - la), 0.0, 1.0);
@@ -411,28 +504,119 @@ inline NetRate CoolingTable::one_row_rate(double rho, double u) const {
   return {-cool, -cool * c.d / u};
 }
 
-// One slice with a background, nothing else: Lambda_2 and Gamma in (x, y).
+namespace {
+
+// Where x falls among the cells: cell ix, t in [0, 1], and x - x_edge beyond the table (0
+// inside), where each channel continues linearly from its edge node.
+struct CellX {
+  std::size_t ix;
+  double t, beyond;
+};
+inline CellX cell_x(double x, double x0, double inv_dx, double dx, std::size_t nx) {
+  const double s = (x - x0) * inv_dx;
+  const double last = static_cast<double>(nx - 1);
+  if (s >= 0.0 && s < last) [[likely]] {
+    const auto i = static_cast<std::size_t>(s);  // s >= 0: truncation is floor
+    return {i, s - static_cast<double>(i), 0.0};
+  }
+  if (s < 0.0) return {0, 0.0, x - x0};
+  return {nx - 2, 1.0, (s - last) * dx};
+}
+
+// Always 4 rows from `first`: the 4-point Lagrange stencil inside, and outside the linear
+// continuation from the two edge rows (the other two weighted 0), as locate_y.
+struct YStencil {
+  std::size_t first;
+  std::array<double, 4> w;
+};
+inline YStencil stencil_y(double y, double y0, double inv_dy, std::size_t ny) {
+  const double s = (y - y0) * inv_dy;
+  const double last = static_cast<double>(ny - 1);
+  if (s <= 0.0) return {0, {1.0 - s, s, 0.0, 0.0}};
+  if (s >= last) {
+    const double e = s - (last - 1.0);
+    return {ny - 4, {0.0, 0.0, 1.0 - e, e}};
+  }
+  long i = static_cast<long>(s) - 1;  // s > 0: truncation is floor
+  i = std::clamp(i, 0L, static_cast<long>(ny) - 4);
+  const double r = s - static_cast<double>(i);
+  // The weights of locate_y, multiplied out without its divisions (on the critical path).
+  const double r1 = r - 1.0, r2 = r - 2.0, r3 = r - 3.0;
+  const double r01 = r * r1, r23 = r2 * r3;
+  constexpr double sixth = 1.0 / 6.0;
+  return {static_cast<std::size_t>(i),
+          {-sixth * r1 * r23, 0.5 * r * r23, -0.5 * r01 * r3, sixth * r01 * r2}};
+}
+
+// From the cubic coefficients of ln_cool (k[0..3]) and ln_heat (k[4..7]) on one cell, the net
+// rate n_H^2 (Gamma - Lambda) and its d/du.
+inline NetRate net_from_cubics(const double* k, const CellX& at, double inv_dx, double n2,
+                               double inv_u) {
+  const double t = at.t;
+  const double dc = (k[1] + t * (2.0 * k[2] + 3.0 * t * k[3])) * inv_dx;
+  const double dh = (k[5] + t * (2.0 * k[6] + 3.0 * t * k[7])) * inv_dx;
+  const double lc = k[0] + t * (k[1] + t * (k[2] + t * k[3])) + dc * at.beyond;
+  const double lh = k[4] + t * (k[5] + t * (k[6] + t * k[7])) + dh * at.beyond;
+  const double cool = n2 * detail::fast_exp(lc), heat = n2 * detail::fast_exp(lh);
+  return {heat - cool, (heat * dh - cool * dc) * inv_u};
+}
+
+// The 4 rows of a stencil, weighted, summed in pairs (the latency of two additions, not four):
+// k[j] = sum_r w[r] c[r stride + j], and with `delta` (a pair) also w_z w[r] c[r stride + 8 + j].
+template <bool delta>
+inline std::array<double, 8> combine_rows(const double* c, std::size_t stride,
+                                          const std::array<double, 4>& w, double w_z) {
+  std::array<double, 8> k;
+  const double* c1 = c + stride;
+  const double* c2 = c1 + stride;
+  const double* c3 = c2 + stride;
+  for (std::size_t j = 0; j < 8; ++j) {
+    double lo = w[0] * c[j] + w[1] * c1[j];
+    double hi = w[2] * c2[j] + w[3] * c3[j];
+    if constexpr (delta) {
+      lo += w_z * (w[0] * c[8 + j] + w[1] * c1[8 + j]);
+      hi += w_z * (w[2] * c2[8 + j] + w[3] * c3[8 + j]);
+    }
+    k[j] = lo + hi;
+  }
+  return k;
+}
+
+}  // namespace
+
+// One slice with a background, nothing else: Lambda_2 and Gamma in (x, y), from the cell
+// coefficients of the 4 rows of the y stencil combined first (8 multiply-adds per row, one
+// cache line), then one cubic per channel.
 inline NetRate CoolingTable::two_d_rate(double rho, double u) const {
   check_density_and_energy(rho, u);
   const double n_H = n_H_per_rho_ * rho;
-  const XLocation xa = locate_x(detail::fast_log(u), x0_, inv_dx_, dx_, nx_);
-  const YLocation ya = locate_y(detail::fast_log(n_H), y0_, inv_dy_, ny_);
-  double lc = 0.0, dc = 0.0, lh = 0.0, dh = 0.0;
-  for (int k = 0; k < ya.count; ++k) {
-    const std::size_t iy = ya.first + static_cast<std::size_t>(k);
-    const ValueSlope c = along_row(a_->row(ln_cool, iy), xa, dx_);
-    const ValueSlope h = along_row(a_->row(ln_heat, iy), xa, dx_);
-    const double w = ya.w[static_cast<std::size_t>(k)];
-    lc += w * c.v, dc += w * c.d, lh += w * h.v, dh += w * h.d;
-  }
-  const double n2 = n_H * n_H;
-  const double cool = n2 * detail::fast_exp(lc), heat = n2 * detail::fast_exp(lh);
-  return {heat - cool, (heat * dh - cool * dc) / u};
+  const CellX xa = cell_x(detail::fast_log(u), x0_, inv_dx_, dx_, nx_);
+  const YStencil ya = stencil_y(detail::fast_log(n_H), y0_, inv_dy_, ny_);
+  const double inv_u = 1.0 / u;  // off the critical path, unlike a division at the end
+  const std::size_t stride = 8 * (nx_ - 1);
+  const double* c = a_->cells() + ya.first * stride + 8 * xa.ix;
+  const auto k = combine_rows<false>(c, stride, ya.w, 0.0);
+  return net_from_cubics(k.data(), xa, inv_dx_, n_H * n_H, inv_u);
+}
+
+// Two photoionized slices blended in z at weight w_: the same from the interleaved pair, whose
+// second 8 coefficients per cell are (b - a), weighted by w_ times the row's weight.
+inline NetRate CoolingTable::pair_rate(double rho, double u) const {
+  check_density_and_energy(rho, u);
+  const double n_H = n_H_per_rho_ * rho;
+  const CellX xa = cell_x(detail::fast_log(u), x0_, inv_dx_, dx_, nx_);
+  const YStencil ya = stencil_y(detail::fast_log(n_H), y0_, inv_dy_, ny_);
+  const double inv_u = 1.0 / u;
+  const std::size_t stride = 16 * (nx_ - 1);
+  const double* c = pair_->cells.data() + ya.first * stride + 16 * xa.ix;
+  const auto k = combine_rows<true>(c, stride, ya.w, w_);
+  return net_from_cubics(k.data(), xa, inv_dx_, n_H * n_H, inv_u);
 }
 
 NetRate CoolingTable::net_rate(double rho, double u) const {
   if (mode_ == Mode::one_row) return one_row_rate(rho, u);
   if (mode_ == Mode::two_d) return two_d_rate(rho, u);
+  if (mode_ == Mode::pair) return pair_rate(rho, u);
   return general_rate(rho, u);
 }
 
@@ -444,9 +628,47 @@ void CoolingTable::net_rates(std::span<const double> rho, std::span<const double
   if (mode_ == Mode::one_row) {
     for (std::size_t i = 0; i < n; ++i) out[i] = one_row_rate(rho[i], u[i]);
   } else if (mode_ == Mode::two_d) {
-    for (std::size_t i = 0; i < n; ++i) out[i] = two_d_rate(rho[i], u[i]);
+    staged_rates<false>(rho, u, out);
+  } else if (mode_ == Mode::pair) {
+    staged_rates<true>(rho, u, out);
   } else {
     for (std::size_t i = 0; i < n; ++i) out[i] = general_rate(rho[i], u[i]);
+  }
+}
+
+// two_d_rate or pair_rate over many zones, the same arithmetic in the same order (the same
+// results, bit for bit), in stages over blocks of zones: the logarithms, the cells and
+// weights, the stencil and cubics, the exponentials. One evaluation is a long dependent chain
+// (log, locate, load, combine, cubic, exp) of some 200 instructions, too long for the core to
+// overlap the next zone's; a stage is short, and its zones are independent.
+template <bool pair>
+void CoolingTable::staged_rates(std::span<const double> rho, std::span<const double> u,
+                                std::span<NetRate> out) const {
+  constexpr std::size_t block = 16;
+  const std::size_t n = u.size();
+  const std::size_t cell_size = pair ? 16 : 8;
+  const std::size_t stride = cell_size * (nx_ - 1);
+  const double* cells = pair ? pair_->cells.data() : a_->cells();
+  std::array<CellX, block> xa;
+  std::array<YStencil, block> ya;
+  std::array<std::array<double, 8>, block> k;
+  for (std::size_t i0 = 0; i0 < n; i0 += block) {
+    const std::size_t m = std::min(block, n - i0);
+    const double* r = rho.data() + i0;
+    const double* e = u.data() + i0;
+    for (std::size_t j = 0; j < m; ++j) check_density_and_energy(r[j], e[j]);
+    for (std::size_t j = 0; j < m; ++j) {
+      xa[j] = cell_x(detail::fast_log(e[j]), x0_, inv_dx_, dx_, nx_);
+      ya[j] = stencil_y(detail::fast_log(n_H_per_rho_ * r[j]), y0_, inv_dy_, ny_);
+    }
+    for (std::size_t j = 0; j < m; ++j)
+      k[j] = combine_rows<pair>(cells + ya[j].first * stride + cell_size * xa[j].ix, stride,
+                                ya[j].w, w_);
+    for (std::size_t j = 0; j < m; ++j) {
+      const double inv_u = 1.0 / e[j];
+      const double n_H = n_H_per_rho_ * r[j];
+      out[i0 + j] = net_from_cubics(k[j].data(), xa[j], inv_dx_, n_H * n_H, inv_u);
+    }
   }
 }
 

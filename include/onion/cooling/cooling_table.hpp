@@ -25,6 +25,16 @@
 // no rate changes by more than a factor exp(max_dln_rate) from one to the next, each built when
 // the run first reaches it. Outside the table's range each channel continues
 // linearly in x and y from its edge (T > t_max: bremsstrahlung; T < t_min: no cooling).
+//
+// Speed with a background. The net rate needs only the cooling and heating channels, so each
+// photoionized slice also holds, per cell (iy, ix), the cubic coefficients in t of both (8
+// doubles, one 64-byte cache line): a lookup reads 4 lines (the 4 rows of the y stencil),
+// where the Hermite form of two separate channels read 8-12. Between two redshift slices the
+// pair of the two slices is interleaved per cell as (a, b - a) once per pair of slices (at
+// set_redshift, when the pair changes), so that the blend in z costs 8 lines and a few
+// multiply-adds, not a second lookup. Every zone of a hydro step is at the same z, but folding
+// the blend into one 2D slice per step would cost more than all of that step's lookups
+// (3.5 MB per slice against a few thousand evaluations per step), hence the pair.
 // The accuracy against the direct evaluation is measured in tests/test_cooling_table.cpp and
 // validation/cooling/table_accuracy.py.
 namespace onion::cooling {
@@ -53,8 +63,10 @@ class CoolingTable final : public CoolingModel {
   void set_redshift(double z) override;
   [[nodiscard]] double redshift() const override { return z_; }
   [[nodiscard]] NetRate net_rate(double rho, double u) const override;
-  // The same for many zones at once: out[i] = net_rate(rho[i], u[i]), with the choice of
-  // interpolation made once for the batch (as fast per zone as single calls, measured).
+  // The same for many zones at once: out[i] = net_rate(rho[i], u[i]) bit for bit, with the
+  // choice of interpolation made once for the batch; with a background, in stages over blocks
+  // of zones (staged_rates), which costs some 40% less per zone than single calls (measured,
+  // bench_cooling).
   void net_rates(std::span<const double> rho, std::span<const double> u,
                  std::span<NetRate> out) const;
   [[nodiscard]] double temperature(double rho, double u) const override;
@@ -79,7 +91,12 @@ class CoolingTable final : public CoolingModel {
   void select_slices(double z);
   NetRate one_row_rate(double rho, double u) const;
   NetRate two_d_rate(double rho, double u) const;
+  NetRate pair_rate(double rho, double u) const;
+  template <bool pair>
+  void staged_rates(std::span<const double> rho, std::span<const double> u,
+                    std::span<NetRate> out) const;
   NetRate general_rate(double rho, double u) const;
+  void select_pair(int node);
   std::shared_ptr<const Slice> slice_for(int node);
   std::shared_ptr<const Slice> build_slice(const PhotoRates& photo) const;
   std::vector<double> node_log1pz_;  // redshift nodes of a table background, log10(1 + z)
@@ -93,17 +110,23 @@ class CoolingTable final : public CoolingModel {
   double n_H_per_rho_ = 0.0;
   double z_ = 0.0;
   // What net_rate needs at this redshift: one row (no background, nothing else), one 2D slice
-  // (a background, nothing else), or everything (two slices, Compton, He excitation).
-  enum class Mode { one_row, two_d, general };
+  // (a background, nothing else), two photoionized slices blended in z (nothing else), or
+  // everything (the background switching on between two slices, Compton, He excitation).
+  enum class Mode { one_row, two_d, pair, general };
   Mode mode_ = Mode::general;
   double compton_coefficient_ = 0.0;  // 4 sigma_T a T_CMB^4 k_B / (m_e c) at z, erg s^-1 K^-1
   double t_cmb_ = 0.0;
   // The active slices and the weight of the second (0 when only one applies).
   std::shared_ptr<const Slice> a_, b_;
   double w_ = 0.0;
+  int a_node_ = -1;  // a table background: the redshift node of a_ (b_ is the next)
   std::shared_ptr<const Slice> neutral_;                 // no photoionization
   std::shared_ptr<const Slice> constant_;                // a power-law background below z_reion
   std::map<int, std::shared_ptr<const Slice>> by_node_;  // a table background
+  // The interleaved cell coefficients of slices (node, node + 1), the last two pairs used.
+  struct Pair;
+  std::shared_ptr<const Pair> pair_;
+  std::map<int, std::shared_ptr<const Pair>> pairs_;
   std::size_t slices_built_ = 0, nodes_built_ = 0;
   double build_seconds_ = 0.0;
 };
