@@ -147,6 +147,20 @@ TEST_CASE("bad input gives a clear error, not NaN") {
     CHECK(m.find("/nonexistent/TREECOOL") != std::string::npos);
     CHECK(m.find('\n') == std::string::npos);
   }
+  for (const bool spectrum : {true, false}) {  // a spectrum table, a J_21 history
+    o = CoolingOptions{};
+    o.uvb = spectrum ? "spectrum" : "powerlaw";
+    (spectrum ? o.uvb_file : o.j21_file) = "/nonexistent/uvb.txt";
+    try {
+      (void)make_cooling_model(o, 5.0 / 3.0);
+      FAIL("no error for a missing UV background file");
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      CHECK(m.find(spectrum ? "[cooling] uvb_file" : "[cooling] j21_file") != std::string::npos);
+      CHECK(m.find("/nonexistent/uvb.txt") != std::string::npos);
+      CHECK(m.find('\n') == std::string::npos);
+    }
+  }
   o = CoolingOptions{};
   o.method = "magic";
   CHECK_THROWS_WITH_AS((void)make_cooling_model(o, 5.0 / 3.0),
@@ -186,7 +200,9 @@ TEST_CASE("[cooling] keys: checked ranges and consistency, one-line errors") {
   };
   CHECK(error({"cooling.uvb=table"}).find("[cooling] uvb = \"table\" needs [cooling] uvb_file") !=
         std::string::npos);
-  CHECK(error({"cooling.uvb=tabel"}).find("must be one of none, powerlaw, table") !=
+  CHECK(error({"cooling.uvb=spectrum"})
+            .find("[cooling] uvb = \"spectrum\" needs [cooling] uvb_file") != std::string::npos);
+  CHECK(error({"cooling.uvb=tabel"}).find("must be one of none, powerlaw, table, spectrum") !=
         std::string::npos);
   CHECK(error({"cooling.hydrogen_fraction=0"}).find("must be in (0, 1]") != std::string::npos);
   CHECK(error({"cooling.alpha=-2"}).find("must be > -1") != std::string::npos);

@@ -52,7 +52,10 @@ void write_cooling_curve(std::ostream& out, const CoolingCurveRequest& r) {
       "# onion cooling-curve: n_H = {} cm^-3 (rho = {} g cm^-3), z = {}, X = {}, uvb = {}{}, "
       "compton = {}, he_excitation = {}, method = {}\n",
       number(r.n_H), number(rho), number(r.z), number(r.cooling.hydrogen_fraction), r.cooling.uvb,
-      r.cooling.uvb == "table" ? " (" + r.cooling.uvb_file + ")"
+      r.cooling.uvb == "table" || r.cooling.uvb == "spectrum" ? " (" + r.cooling.uvb_file + ")"
+      : r.cooling.uvb == "powerlaw" && !r.cooling.j21_file.empty()
+          ? fmt::format(" (j21_file = {}, alpha = {}, {})", r.cooling.j21_file,
+                        number(r.cooling.alpha), r.cooling.cross_sections)
       : r.cooling.uvb == "powerlaw"
           ? fmt::format(" (j21 = {}, alpha = {}, z_reion = {}, {})", number(r.cooling.j21),
                         number(r.cooling.alpha), number(r.cooling.z_reion),

@@ -25,9 +25,25 @@ PrimordialGas make_gas(const CoolingOptions& o, double gamma) {
   physics.t_cmb0 = o.t_cmb;
   physics.he_excitation = o.he_excitation;
   UVBackground uvb;
-  if (o.uvb == "powerlaw") {
+  if (o.uvb == "powerlaw" && !o.j21_file.empty()) {
+    try {
+      uvb = UVBackground::table(
+          read_j21_history(o.j21_file, o.alpha, cross_sections_from_name(o.cross_sections)));
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("[cooling] j21_file: {}", e.what()));
+    }
+  } else if (o.uvb == "powerlaw") {
     uvb = UVBackground::power_law(o.j21, o.alpha, o.z_reion,
                                   cross_sections_from_name(o.cross_sections));
+  } else if (o.uvb == "spectrum") {
+    if (o.uvb_file.empty())
+      throw InputError("[cooling] uvb = \"spectrum\" needs [cooling] uvb_file, a spectrum table");
+    try {
+      uvb = UVBackground::table(
+          read_spectrum(o.uvb_file, cross_sections_from_name(o.cross_sections)));
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("[cooling] uvb_file: {}", e.what()));
+    }
   } else if (o.uvb == "table") {
     if (o.uvb_file.empty())
       throw InputError(
@@ -39,7 +55,8 @@ PrimordialGas make_gas(const CoolingOptions& o, double gamma) {
     }
   } else if (o.uvb != "none") {
     throw InputError(
-        fmt::format("[cooling] uvb = \"{}\": must be one of none, powerlaw, table", o.uvb));
+        fmt::format("[cooling] uvb = \"{}\": must be one of none, powerlaw, table, spectrum",
+                    o.uvb));
   }
   return PrimordialGas(physics, std::move(uvb));
 }

@@ -1,5 +1,6 @@
 #include "onion/cooling/photoionization.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <stdexcept>
@@ -61,9 +62,9 @@ double simpson_step(const std::function<double(double)>& f, double a, double b, 
          simpson_step(f, m, b, fm, frm, fb, right, 0.5 * tol, depth - 1);
 }
 
-double integrate(const std::function<double(double)>& f, double a, double b, double rel_tol) {
+double integrate(const std::function<double(double)>& f, double a, double b, double rel_tol,
+                 int pieces = 64) {
   // A first coarse pass sets the absolute tolerance from the size of the integral.
-  constexpr int pieces = 64;
   double coarse = 0.0;
   const double h = (b - a) / pieces;
   for (int i = 0; i < pieces; ++i) {
@@ -155,6 +156,66 @@ PhotoRates power_law_photo_rates(double j21, double alpha, CrossSections set) {
     const double gamma =
         4.0 * pi * j_th / cgs::h_planck * integrate(gamma_integrand, 0.0, 1.0, 1e-12);
     const double heat = 4.0 * pi * j_th * nu_th * integrate(heat_integrand, 0.0, 1.0, 1e-12);
+    switch (ion) {
+      case Ion::HI:
+        rates.gamma_HI = gamma;
+        rates.heat_HI = heat;
+        break;
+      case Ion::HeI:
+        rates.gamma_HeI = gamma;
+        rates.heat_HeI = heat;
+        break;
+      case Ion::HeII:
+        rates.gamma_HeII = gamma;
+        rates.heat_HeII = heat;
+        break;
+    }
+  }
+  return rates;
+}
+
+PhotoRates spectrum_photo_rates(std::span<const double> nu_over_nu_L, std::span<const double> j21,
+                                CrossSections set) {
+  const std::size_t n = nu_over_nu_L.size();
+  if (n < 2 || j21.size() != n)
+    throw std::invalid_argument("spectrum: needs at least 2 nodes, one J per frequency");
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(nu_over_nu_L[i] > 0.0) || !std::isfinite(nu_over_nu_L[i]) ||
+        (i > 0 && !(nu_over_nu_L[i] > nu_over_nu_L[i - 1])))
+      throw std::invalid_argument("spectrum: frequencies must be finite, > 0 and increasing");
+    if (!(j21[i] >= 0.0) || !std::isfinite(j21[i]))
+      throw std::invalid_argument("spectrum: J must be finite and >= 0");
+  }
+  const double e_lyman = threshold_ev(Ion::HI);
+  const double nu_lyman = e_lyman * cgs::eV / cgs::h_planck;
+  PhotoRates rates;
+  for (const Ion ion : {Ion::HI, Ion::HeI, Ion::HeII}) {
+    const double x_th = threshold_ev(ion) / e_lyman;  // threshold in units of nu_L
+    double gamma = 0.0, heat = 0.0;
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      const double xa = nu_over_nu_L[i], xb = nu_over_nu_L[i + 1];
+      const double lo = std::max(xa, x_th);
+      if (!(xb > lo) || (j21[i] == 0.0 && j21[i + 1] == 0.0)) continue;
+      const bool power = j21[i] > 0.0 && j21[i + 1] > 0.0;
+      const double slope = power ? std::log(j21[i + 1] / j21[i]) / std::log(xb / xa) : 0.0;
+      const auto j_at = [&](double x) {  // J_nu / (1e-21 erg s^-1 cm^-2 Hz^-1 sr^-1)
+        return power ? j21[i] * std::pow(x / xa, slope)
+                     : j21[i] + (j21[i + 1] - j21[i]) * (x - xa) / (xb - xa);
+      };
+      // In l = ln(nu / nu_L), dnu / (h nu) = dl / h (KWH eqs 29 and 31).
+      const auto gamma_integrand = [&](double l) {
+        const double x = std::exp(l);
+        return j_at(x) * cross_section(ion, x * e_lyman, set);
+      };
+      const auto heat_integrand = [&](double l) {
+        const double x = std::exp(l);
+        return j_at(x) * cross_section(ion, x * e_lyman, set) * (x - x_th);
+      };
+      gamma += integrate(gamma_integrand, std::log(lo), std::log(xb), 1e-10, 4);
+      heat += integrate(heat_integrand, std::log(lo), std::log(xb), 1e-10, 4);
+    }
+    gamma *= 4.0 * pi * 1e-21 / cgs::h_planck;
+    heat *= 4.0 * pi * 1e-21 * nu_lyman;
     switch (ion) {
       case Ion::HI:
         rates.gamma_HI = gamma;

@@ -81,12 +81,14 @@ auto& field(Rates& r, std::size_t i) {
   }
 }
 
-}  // namespace
-
-std::vector<TreecoolRow> read_treecool(const fs::path& file) {
-  const std::string name = file.string();
-  const std::string text = read_text(file);
-  std::vector<TreecoolRow> rows;
+// The whitespace-separated fields of each line that has any ('#' starts a comment), with its
+// line number; views into `text`.
+struct Fields {
+  std::size_t line;
+  std::vector<std::string_view> fields;
+};
+std::vector<Fields> split_rows(const std::string& text) {
+  std::vector<Fields> out;
   std::size_t line_number = 0;
   std::size_t start = 0;
   while (start <= text.size()) {
@@ -104,10 +106,29 @@ std::vector<TreecoolRow> read_treecool(const fs::path& file) {
       while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i]))) ++i;
       if (i > s) fields.push_back(line.substr(s, i - s));
     }
-    if (fields.empty()) {
-      if (end == text.size()) break;
-      continue;
-    }
+    if (!fields.empty()) out.push_back({line_number, std::move(fields)});
+    if (end == text.size()) break;
+  }
+  return out;
+}
+
+// A finite number, or InputError naming the file, line, column and what it holds.
+double finite_field(const std::string& name, std::size_t line, std::size_t column,
+                    std::string_view what, std::string_view text) {
+  const auto value = parse_number(text);
+  if (!value || !std::isfinite(*value))
+    throw InputError(fmt::format("{}:{}: column {} ({}) = {}: expected a finite number", name, line,
+                                 column, what, text));
+  return *value;
+}
+
+}  // namespace
+
+std::vector<TreecoolRow> read_treecool(const fs::path& file) {
+  const std::string name = file.string();
+  const std::string text = read_text(file);
+  std::vector<TreecoolRow> rows;
+  for (const auto& [line_number, fields] : split_rows(text)) {
     if (fields.size() != column_names.size())
       throw InputError(
           fmt::format("{}:{}: {} columns; a TREECOOL row has 7: log10(1+z), Gamma_HI, Gamma_HeI, "
@@ -132,12 +153,101 @@ std::vector<TreecoolRow> read_treecool(const fs::path& file) {
           "{}:{}: column 1 (log10(1+z)) = {}: must increase from row to row (previous {})", name,
           line_number, row.log1pz, rows.back().log1pz));
     rows.push_back(row);
-    if (end == text.size()) break;
   }
   if (rows.size() < 2)
     throw InputError(
         fmt::format("{}: {} rows; a UV background table needs at least 2", name, rows.size()));
   return rows;
+}
+
+std::vector<TreecoolRow> read_spectrum(const fs::path& file, CrossSections set) {
+  const std::string name = file.string();
+  const std::string text = read_text(file);  // the fields are views into it
+  const std::vector<Fields> rows = split_rows(text);
+  if (rows.empty() || rows.front().fields.front() != "z")
+    throw InputError(fmt::format(
+        "{}:{}: a spectrum table starts with a row of the word z and the redshifts, e.g. "
+        "'z 0 1 2'", name, rows.empty() ? 1 : rows.front().line));
+  const Fields& head = rows.front();
+  std::vector<double> z;
+  for (std::size_t c = 1; c < head.fields.size(); ++c) {
+    const double value = finite_field(name, head.line, c + 1, "z", head.fields[c]);
+    if (value < 0.0)
+      throw InputError(fmt::format("{}:{}: column {} (z) = {}: must be >= 0", name, head.line,
+                                   c + 1, head.fields[c]));
+    if (!z.empty() && !(value > z.back()))
+      throw InputError(fmt::format("{}:{}: column {} (z) = {}: must increase from column to "
+                                   "column (previous {})", name, head.line, c + 1, head.fields[c],
+                                   z.back()));
+    z.push_back(value);
+  }
+  if (z.size() < 2)
+    throw InputError(fmt::format("{}:{}: {} redshifts; a spectrum table needs at least 2", name,
+                                 head.line, z.size()));
+  std::vector<double> nu;
+  std::vector<std::vector<double>> j(z.size());  // j[iz][inu]
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    const auto& [line, fields] = rows[r];
+    if (fields.size() != z.size() + 1)
+      throw InputError(fmt::format("{}:{}: {} columns; each row has nu/nu_L and J_nu at each of "
+                                   "the {} redshifts", name, line, fields.size(), z.size()));
+    const double x = finite_field(name, line, 1, "nu/nu_L", fields[0]);
+    if (!(x > 0.0))
+      throw InputError(
+          fmt::format("{}:{}: column 1 (nu/nu_L) = {}: must be > 0", name, line, fields[0]));
+    if (!nu.empty() && !(x > nu.back()))
+      throw InputError(fmt::format("{}:{}: column 1 (nu/nu_L) = {}: must increase from row to "
+                                   "row (previous {})", name, line, fields[0], nu.back()));
+    if (nu.empty() && x > 1.0)
+      throw InputError(fmt::format("{}:{}: column 1 (nu/nu_L) = {}: the first frequency must be "
+                                   "<= 1, the H ionization threshold (J_nu is not extrapolated)",
+                                   name, line, fields[0]));
+    nu.push_back(x);
+    for (std::size_t c = 0; c < z.size(); ++c) {
+      const std::string what = fmt::format("J_nu at z = {}", z[c]);
+      const double value = finite_field(name, line, c + 2, what, fields[c + 1]);
+      if (value < 0.0)
+        throw InputError(fmt::format("{}:{}: column {} ({}) = {}: must be >= 0", name, line,
+                                     c + 2, what, fields[c + 1]));
+      j[c].push_back(value);
+    }
+  }
+  if (nu.size() < 2)
+    throw InputError(fmt::format("{}: {} frequency rows; a spectrum table needs at least 2", name,
+                                 nu.size()));
+  std::vector<TreecoolRow> out;
+  for (std::size_t c = 0; c < z.size(); ++c)
+    out.push_back({std::log10(1.0 + z[c]), spectrum_photo_rates(nu, j[c], set)});
+  return out;
+}
+
+std::vector<TreecoolRow> read_j21_history(const fs::path& file, double alpha, CrossSections set) {
+  const std::string name = file.string();
+  const PhotoRates unit = power_law_photo_rates(1.0, alpha, set);
+  std::vector<TreecoolRow> out;
+  double z_previous = 0.0;
+  const std::string text = read_text(file);  // the fields are views into it
+  for (const auto& [line, fields] : split_rows(text)) {
+    if (fields.size() != 2)
+      throw InputError(fmt::format("{}:{}: {} columns; a J_21 history row has 2: z, J_21", name,
+                                   line, fields.size()));
+    const double z = finite_field(name, line, 1, "z", fields[0]);
+    const double j21 = finite_field(name, line, 2, "J_21", fields[1]);
+    if (z < 0.0)
+      throw InputError(fmt::format("{}:{}: column 1 (z) = {}: must be >= 0", name, line, fields[0]));
+    if (!out.empty() && !(z > z_previous))
+      throw InputError(fmt::format("{}:{}: column 1 (z) = {}: must increase from row to row "
+                                   "(previous {})", name, line, fields[0], z_previous));
+    if (j21 < 0.0)
+      throw InputError(
+          fmt::format("{}:{}: column 2 (J_21) = {}: must be >= 0", name, line, fields[1]));
+    out.push_back({std::log10(1.0 + z), unit.scaled(j21)});
+    z_previous = z;
+  }
+  if (out.size() < 2)
+    throw InputError(
+        fmt::format("{}: {} rows; a J_21 history needs at least 2", name, out.size()));
+  return out;
 }
 
 UVBackground UVBackground::power_law(double j21, double alpha, double z_reion, CrossSections set) {

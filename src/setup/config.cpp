@@ -202,11 +202,12 @@ std::vector<KeySpec> make_registry() {
     cooling.key(&C::compton, "compton", anything(), "-", "", "Compton cooling off the CMB"),
     cooling.key(&C::t_cmb, "t_cmb", above(0), "K", "", "CMB temperature at z = 0, T_CMB = t_cmb (1 + z)"),
     cooling.key(&C::he_excitation, "he_excitation", anything(), "-", "", "collisional excitation of He (2^3S, Cen 1992), absent from KWH Table 2"),
-    cooling.key(&C::uvb, "uvb", one_of({"none", "powerlaw", "table"}), "-", "", "UV background: none, a power law J21 (nu/nu_L)^-alpha, or a TREECOOL-layout table"),
-    cooling.path(&C::uvb_file, "uvb_file", "TREECOOL-layout table of log10(1+z) and the six photo rates, when uvb = \"table\"; relative to the input file"),
+    cooling.key(&C::uvb, "uvb", one_of({"none", "powerlaw", "table", "spectrum"}), "-", "", "UV background: none, a power law J21 (nu/nu_L)^-alpha, a TREECOOL-layout table of the six photo rates, or a spectrum table J_nu(z) (see README, UV background)"),
+    cooling.path(&C::uvb_file, "uvb_file", "when uvb = \"table\": TREECOOL-layout table of log10(1+z) and the six photo rates; when \"spectrum\": table of J_nu against nu/nu_L and z; relative to the input file"),
     cooling.key(&C::j21, "j21", at_least(0), "1e-21 erg s^-1 cm^-2 Hz^-1 sr^-1", "J_21", "power-law background: intensity at the H Lyman limit"),
     cooling.key(&C::alpha, "alpha", above(-1), "-", "alpha", "power-law background: spectral index, J ~ nu^-alpha"),
     cooling.key(&C::z_reion, "z_reion", at_least(0), "-", "", "power-law background: zero above this redshift"),
+    cooling.path(&C::j21_file, "j21_file", "power-law background: table of z and J_21(z) replacing j21 and z_reion (zero above its last z); empty: j21 up to z_reion; relative to the input file"),
     cooling.key(&C::cross_sections, "cross_sections", one_of({"osterbrock", "verner"}), "-", "", "photoionization cross-sections: Osterbrock 1989 (as KWH) or Verner et al. 1996 fits"),
     cooling.key(&C::table_t_min, "table_t_min", above(0), "K", "", "cooling table: lowest temperature (of neutral gas)"),
     cooling.key(&C::table_t_max, "table_t_max", above(0), "K", "", "cooling table: highest temperature (of ionized gas)"),
@@ -714,6 +715,8 @@ void check_consistency(const Options& options, const std::string& origin) {
   const auto& cooling = options.cooling;
   if (cooling.uvb == "table" && cooling.uvb_file.empty())
     fail(origin + ": [cooling] uvb = \"table\" needs [cooling] uvb_file, a TREECOOL-layout table");
+  if (cooling.uvb == "spectrum" && cooling.uvb_file.empty())
+    fail(origin + ": [cooling] uvb = \"spectrum\" needs [cooling] uvb_file, a spectrum table");
   if (cooling.table_t_min >= cooling.table_t_max)
     fail(fmt::format("{}: [cooling] table_t_min = {} must be < table_t_max = {}", origin,
                      format_real(cooling.table_t_min), format_real(cooling.table_t_max)));

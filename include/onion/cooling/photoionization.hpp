@@ -1,4 +1,5 @@
 #pragma once
+#include <span>
 #include <string_view>
 
 // Photoionization by a uniform ultraviolet background: cross-sections of H, He and He+, and
@@ -46,5 +47,13 @@ struct PhotoRates {
 // accuracy of 1e-12. Requires j21 >= 0 and alpha > -1 (so that the He heating integral, with
 // sigma_He ~ nu^-2.05 far above threshold, converges).
 PhotoRates power_law_photo_rates(double j21, double alpha, CrossSections set);
+
+// The rates of a tabulated spectrum: J_nu = j21[i] 1e-21 erg s^-1 cm^-2 Hz^-1 sr^-1 at
+// nu = nu_over_nu_L[i] nu_L, a power law in nu between neighbouring nodes (J linear in nu
+// where one of the two is 0), zero above the last node; each segment integrated in ln nu to a
+// relative accuracy of 1e-10. Requires at least 2 nodes, nu_over_nu_L > 0 and increasing,
+// j21 finite and >= 0 (throws std::invalid_argument otherwise; read_spectrum checks the file).
+PhotoRates spectrum_photo_rates(std::span<const double> nu_over_nu_L, std::span<const double> j21,
+                                CrossSections set);
 
 }  // namespace onion::cooling

@@ -132,11 +132,12 @@ struct CoolingOptions {
   bool compton = false;              // Compton cooling off the CMB
   double t_cmb = 2.726;              // K, CMB temperature at z = 0
   bool he_excitation = false;        // He (2^3S) collisional excitation, Cen 1992 (not in KWH)
-  std::string uvb = "none";          // "none", "powerlaw" or "table"
-  std::string uvb_file;              // TREECOOL-layout table when uvb = "table"
+  std::string uvb = "none";          // "none", "powerlaw", "table" or "spectrum"
+  std::string uvb_file;              // TREECOOL-layout table ("table") or J_nu(z) ("spectrum")
   double j21 = 1.0;                  // power law: J at the Lyman limit, 1e-21 erg/s/cm^2/Hz/sr
   double alpha = 1.0;                // power law: J ~ nu^-alpha
   double z_reion = 6.0;              // power law: zero at z > z_reion
+  std::string j21_file;              // power law: a table J_21(z) instead of j21 and z_reion
   std::string cross_sections = "osterbrock";  // "osterbrock" (KWH) or "verner"
   double table_t_min = 10.0;         // K
   double table_t_max = 1e9;          // K
