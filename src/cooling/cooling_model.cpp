@@ -103,6 +103,13 @@ void throw_bad_density_or_energy(double rho, double u) {
       rho, u));
 }
 
+void CoolingModel::net_rates(std::span<const double> rho, std::span<const double> u,
+                             std::span<NetRate> out) const {
+  if (rho.size() != u.size() || out.size() != u.size())
+    throw std::invalid_argument("CoolingModel::net_rates: rho, u and out differ in length");
+  for (std::size_t i = 0; i < u.size(); ++i) out[i] = net_rate(rho[i], u[i]);
+}
+
 double CoolingModel::cooling_time(double rho, double u) const {
   const double net = std::abs(net_rate(rho, u).rate);
   return net > 0.0 ? rho * u / net : std::numeric_limits<double>::infinity();

@@ -64,6 +64,11 @@ class ArkodeImexIntegrator final : public EnergyIntegrator {
   // Evaluates the cooling of every system zone at (t, y) into `out` (rate or derivative);
   // returns the callback's return code (0, or -1 failed).
   int cooling_of_all(sunrealtype t, N_Vector y, double* out, bool derivative);
+  // The same zone by zone, which names the zone whose evaluation throws.
+  int cooling_one_by_one(sunrealtype t, const double* u, double* out, bool derivative);
+  // The batch of cooling_of_all: the model's arguments and answers (CoolingModel::net_rates).
+  std::vector<double> batch_rho_, batch_u_, batch_vol_;
+  std::vector<cooling::NetRate> batch_rates_;
 
   // The active zones (indices into the step's arrays), their plans and equations; what the
   // callbacks see.
@@ -260,9 +265,51 @@ int ArkodeImexIntegrator::jacobian(sunrealtype t, N_Vector y, N_Vector /*fy*/, S
                                                                   true);
 }
 
-// A non-finite value or a throwing model fails the solve (recorded for the message).
+// A non-finite value or a throwing model fails the solve (recorded for the message). The
+// zones go to the model in one batch, which a table evaluates some 40% faster per zone than
+// one call each (bench_cooling), with the same bits as ZoneEquation::cooling: zones with
+// u <= 0 radiate nothing and stay out, a NaN goes in and the model rejects it; if the batch
+// throws, the zone-by-zone loop finds and names the zone.
 int ArkodeImexIntegrator::cooling_of_all(sunrealtype t, N_Vector y, double* out, bool derivative) {
   const double* u = N_VGetArrayPointer(y);
+  const std::size_t n = equations_.size();
+  try {  // nothing may escape into SUNDIALS' C code
+    batch_rho_.clear();
+    batch_u_.clear();
+    batch_vol_.clear();
+    for (std::size_t k = 0; k < n; ++k) {
+      if (u[k] <= 0.0) continue;
+      const ZoneEquation::ModelInput in = equations_[k].model_input(t, u[k]);
+      batch_rho_.push_back(in.rho);
+      batch_u_.push_back(in.u);
+      batch_vol_.push_back(in.vol);
+    }
+    batch_rates_.resize(batch_u_.size());
+    model_.net_rates(batch_rho_, batch_u_, batch_rates_);
+  } catch (...) {
+    return cooling_one_by_one(t, u, out, derivative);
+  }
+  std::size_t j = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    CoolingTerm c;
+    if (!(u[k] <= 0.0)) {
+      c = equations_[k].from_net_rate(batch_rates_[j], batch_vol_[j]);
+      ++j;
+    }
+    ++stats_.rate_evals;
+    out[k] = derivative ? c.d_rate_du : c.rate;
+    if (!std::isfinite(out[k])) {
+      failure_.record(
+          zones_[k], t, u[k],
+          fmt::format("{}(Gamma - Lambda)/rho = {}", derivative ? "d/du " : "", out[k]));
+      return -1;
+    }
+  }
+  return 0;
+}
+
+int ArkodeImexIntegrator::cooling_one_by_one(sunrealtype t, const double* u, double* out,
+                                             bool derivative) {
   std::size_t k = 0;
   try {
     for (; k < equations_.size(); ++k) {

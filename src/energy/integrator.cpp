@@ -78,13 +78,22 @@ hydro::Timestep EnergyIntegrator::cooling_timestep(const GasState& gas, double r
                                                    std::span<const std::uint8_t> active) {
   if (model_.redshift() != redshift) model_.set_redshift(redshift);
   heating_.assign(gas.zones(), 0.0);  // an inactive zone has no cooling time
+  // One batch for the model (CoolingModel::net_rates): the same bits as a call per zone, and
+  // the same error (the zones go in order), faster for a table with a background.
+  batch_zones_.clear();
+  batch_rho_.clear();
+  batch_u_.clear();
   for (std::size_t i = 0; i < gas.zones(); ++i) {
     if ((!active.empty() && active[i] == 0) || gas.u[i] == 0.0) continue;  // cold: no cooling
-    heating_[i] =
-        model_.net_rate(gas.rho[i] * scales_.density, gas.u[i] * scales_.specific_energy).rate /
-        scales_.rate;
-    ++stats_.rate_evals;
+    batch_zones_.push_back(i);
+    batch_rho_.push_back(gas.rho[i] * scales_.density);
+    batch_u_.push_back(gas.u[i] * scales_.specific_energy);
   }
+  batch_rates_.resize(batch_zones_.size());
+  model_.net_rates(batch_rho_, batch_u_, batch_rates_);
+  for (std::size_t k = 0; k < batch_zones_.size(); ++k)
+    heating_[batch_zones_[k]] = batch_rates_[k].rate / scales_.rate;
+  stats_.rate_evals += static_cast<long>(batch_zones_.size());
   return hydro::cooling_timestep(gas, heating_, c_cool);
 }
 

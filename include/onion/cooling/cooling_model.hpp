@@ -1,6 +1,7 @@
 #pragma once
 #include <limits>
 #include <memory>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -48,6 +49,11 @@ class CoolingModel {
 
   // Both throw NumericalError unless rho and u are finite and > 0.
   [[nodiscard]] virtual NetRate net_rate(double rho, double u) const = 0;
+  // The same for many zones at once, out[i] = net_rate(rho[i], u[i]) bit for bit (spans of one
+  // length, else std::invalid_argument): a model may overlap the zones' work (the table does,
+  // CoolingTable::net_rates); this default calls net_rate in turn.
+  virtual void net_rates(std::span<const double> rho, std::span<const double> u,
+                         std::span<NetRate> out) const;
   [[nodiscard]] virtual double temperature(double rho, double u) const = 0;
   [[nodiscard]] virtual ThermalSummary evaluate(double rho, double u) const = 0;
 

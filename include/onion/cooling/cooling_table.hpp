@@ -68,7 +68,7 @@ class CoolingTable final : public CoolingModel {
   // of zones (staged_rates), which costs some 40% less per zone than single calls (measured,
   // bench_cooling).
   void net_rates(std::span<const double> rho, std::span<const double> u,
-                 std::span<NetRate> out) const;
+                 std::span<NetRate> out) const override;
   [[nodiscard]] double temperature(double rho, double u) const override;
   [[nodiscard]] ThermalSummary evaluate(double rho, double u) const override;
   [[nodiscard]] std::string_view name() const override { return "table"; }

@@ -205,7 +205,10 @@ class EnergyIntegrator {
 
  private:
   std::vector<double> u_start_;  // u^n of the step being advanced (for the radiated energy)
-  std::vector<double> heating_;  // scratch of cooling_timestep
+  std::vector<double> heating_;  // scratch of cooling_timestep, and its batch for the model
+  std::vector<std::size_t> batch_zones_;
+  std::vector<double> batch_rho_, batch_u_;
+  std::vector<cooling::NetRate> batch_rates_;
   std::vector<std::uint8_t> radiating_;  // active zones with u^n > 0: the ones integrated
 };
 

@@ -52,8 +52,21 @@ class ZoneEquation {
   // Positivity). Throws what the model throws (NumericalError for a non-finite u).
   [[nodiscard]] CoolingTerm cooling(double t, double u) const {
     if (u <= 0.0) return {};
+    const ModelInput in = model_input(t, u);
+    return from_net_rate(model_->net_rate(in.rho, in.u), in.vol);
+  }
+
+  // cooling() in two halves, for callers that ask the model about many zones in one batch
+  // (CoolingModel::net_rates): what the model is asked at (t, u), in cgs, and the term that
+  // its answer gives, the same arithmetic as cooling() (the same bits).
+  struct ModelInput {
+    double rho, u, vol;  // g cm^-3, erg g^-1, and the code specific volume 1/rho(t)
+  };
+  [[nodiscard]] ModelInput model_input(double t, double u) const {
     const double vol = specific_volume(t);
-    const cooling::NetRate r = model_->net_rate(density_ / vol, u * energy_);
+    return {density_ / vol, u * energy_, vol};
+  }
+  [[nodiscard]] CoolingTerm from_net_rate(const cooling::NetRate& r, double vol) const {
     const double to_code = vol * per_rate_;  // erg cm^-3 s^-1 -> code energy per mass per time
     return {r.rate * to_code, r.d_rate_du * energy_ * to_code};
   }
