@@ -22,7 +22,8 @@ for target in fuzz_input_file fuzz_profile_table fuzz_uvb_table; do
     fuzz_input_file) find "$src/examples" "$src/validation" "$src/tests/regression" -name '*.toml' \
                        -exec cp {} "$corpus/" \; ;;
     fuzz_profile_table) find "$src/tests/regression" -name '*.txt' -exec cp {} "$corpus/" \; ;;
-    fuzz_uvb_table) cp "$src/fuzz/seeds/treecool.txt" "$corpus/" ;;
+    fuzz_uvb_table) cp "$src/fuzz/seeds/treecool.txt" "$src/fuzz/seeds/spectrum.txt" \
+                      "$src/fuzz/seeds/j21.txt" "$corpus/" ;;
   esac
   echo "fuzzing $target: $runs runs, seed $seed"
   "$build/fuzz/$target" -runs="$runs" -seed="$seed" -max_len=4096 -timeout=10 \

@@ -175,7 +175,8 @@ std::vector<TreecoolRow> read_spectrum(const fs::path& file, CrossSections set) 
     if (value < 0.0)
       throw InputError(fmt::format("{}:{}: column {} (z) = {}: must be >= 0", name, head.line,
                                    c + 1, head.fields[c]));
-    if (!z.empty() && !(value > z.back()))
+    // In log10(1 + z), as the rates are interpolated: redshifts closer than rounding are equal.
+    if (!z.empty() && !(std::log10(1.0 + value) > std::log10(1.0 + z.back())))
       throw InputError(fmt::format("{}:{}: column {} (z) = {}: must increase from column to "
                                    "column (previous {})", name, head.line, c + 1, head.fields[c],
                                    z.back()));
@@ -216,8 +217,14 @@ std::vector<TreecoolRow> read_spectrum(const fs::path& file, CrossSections set) 
     throw InputError(fmt::format("{}: {} frequency rows; a spectrum table needs at least 2", name,
                                  nu.size()));
   std::vector<TreecoolRow> out;
-  for (std::size_t c = 0; c < z.size(); ++c)
-    out.push_back({std::log10(1.0 + z[c]), spectrum_photo_rates(nu, j[c], set)});
+  for (std::size_t c = 0; c < z.size(); ++c) {
+    const PhotoRates r = spectrum_photo_rates(nu, j[c], set);
+    for (const double v : {r.gamma_HI, r.gamma_HeI, r.gamma_HeII, r.heat_HI, r.heat_HeI, r.heat_HeII})
+      if (!std::isfinite(v))
+        throw InputError(fmt::format("{}:{}: column {} (J_nu at z = {}): the photo rates overflow; "
+                                     "J_nu must be far below 1e300", name, head.line, c + 2, z[c]));
+    out.push_back({std::log10(1.0 + z[c]), r});
+  }
   return out;
 }
 
@@ -235,12 +242,15 @@ std::vector<TreecoolRow> read_j21_history(const fs::path& file, double alpha, Cr
     const double j21 = finite_field(name, line, 2, "J_21", fields[1]);
     if (z < 0.0)
       throw InputError(fmt::format("{}:{}: column 1 (z) = {}: must be >= 0", name, line, fields[0]));
-    if (!out.empty() && !(z > z_previous))
+    if (!out.empty() && !(std::log10(1.0 + z) > std::log10(1.0 + z_previous)))
       throw InputError(fmt::format("{}:{}: column 1 (z) = {}: must increase from row to row "
                                    "(previous {})", name, line, fields[0], z_previous));
     if (j21 < 0.0)
       throw InputError(
           fmt::format("{}:{}: column 2 (J_21) = {}: must be >= 0", name, line, fields[1]));
+    if (!std::isfinite(unit.heat_HeI * j21))
+      throw InputError(fmt::format("{}:{}: column 2 (J_21) = {}: the photo rates overflow", name,
+                                   line, fields[1]));
     out.push_back({std::log10(1.0 + z), unit.scaled(j21)});
     z_previous = z;
   }
