@@ -25,9 +25,25 @@ PrimordialGas make_gas(const CoolingOptions& o, double gamma) {
   physics.t_cmb0 = o.t_cmb;
   physics.he_excitation = o.he_excitation;
   UVBackground uvb;
-  if (o.uvb == "powerlaw") {
+  if (o.uvb == "powerlaw" && !o.j21_file.empty()) {
+    try {
+      uvb = UVBackground::table(
+          read_j21_history(o.j21_file, o.alpha, cross_sections_from_name(o.cross_sections)));
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("[cooling] j21_file: {}", e.what()));
+    }
+  } else if (o.uvb == "powerlaw") {
     uvb = UVBackground::power_law(o.j21, o.alpha, o.z_reion,
                                   cross_sections_from_name(o.cross_sections));
+  } else if (o.uvb == "spectrum") {
+    if (o.uvb_file.empty())
+      throw InputError("[cooling] uvb = \"spectrum\" needs [cooling] uvb_file, a spectrum table");
+    try {
+      uvb = UVBackground::table(
+          read_spectrum(o.uvb_file, cross_sections_from_name(o.cross_sections)));
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("[cooling] uvb_file: {}", e.what()));
+    }
   } else if (o.uvb == "table") {
     if (o.uvb_file.empty())
       throw InputError(
@@ -39,7 +55,8 @@ PrimordialGas make_gas(const CoolingOptions& o, double gamma) {
     }
   } else if (o.uvb != "none") {
     throw InputError(
-        fmt::format("[cooling] uvb = \"{}\": must be one of none, powerlaw, table", o.uvb));
+        fmt::format("[cooling] uvb = \"{}\": must be one of none, powerlaw, table, spectrum",
+                    o.uvb));
   }
   return PrimordialGas(physics, std::move(uvb));
 }
@@ -84,6 +101,13 @@ void throw_bad_density_or_energy(double rho, double u) {
       "cooling: rho = {} g cm^-3, u = {} erg g^-1: density and specific energy must be finite "
       "and > 0",
       rho, u));
+}
+
+void CoolingModel::net_rates(std::span<const double> rho, std::span<const double> u,
+                             std::span<NetRate> out) const {
+  if (rho.size() != u.size() || out.size() != u.size())
+    throw std::invalid_argument("CoolingModel::net_rates: rho, u and out differ in length");
+  for (std::size_t i = 0; i < u.size(); ++i) out[i] = net_rate(rho[i], u[i]);
 }
 
 double CoolingModel::cooling_time(double rho, double u) const {
