@@ -134,6 +134,34 @@ TEST_CASE("stiff integrators on du/dt = -k u + w/dt hold their tolerance at any 
   }
 }
 
+TEST_CASE("slow cooling takes the explicit 3(2) step, held to rtol of the cooling change") {
+  // integrator.hpp, Slow cooling: on du/dt = -k u the pair's estimate is z^3 (1 + z)/48 u0
+  // (z = -k dt) against the tolerance rtol k dt u0, so at rtol = 1e-6 the step is kept up to
+  // k dt = 6.9e-3 and its error is then below the tolerance; above, the solver takes the zone;
+  // at k dt >= 1/4 the step is not tried (at k dt = 1 the estimate vanishes while the result
+  // is 3% off).
+  for (const std::string& name : stiff) {
+    for (const double k_dt : {1e-6, 1e-4, 5e-3, 1e-2, 1.0}) {
+      for (const double w_frac : {0.0, 1e-3, -1e-3}) {
+        INFO(name, ": k dt = ", k_dt, ", w = ", w_frac, " u0");
+        const double dt = 2.0, k = k_dt / dt, u0 = 3.0, w = w_frac * u0;
+        TestCooling model = linear_cooling(k);
+        const IntegratorOptions o = options_for(name);
+        auto integrator = make_energy_integrator(o, model, CodeUnitScales{});
+        Zones z;
+        z.add(u0, 1.0, 1.0, w);
+        integrator->advance(z.step(dt));
+        CHECK(integrator->stats().explicit_zones == (k_dt <= 5e-3 ? 1 : 0));
+        // The zone's tolerance (integrator.hpp, Tolerances): rtol and atol times the cooling
+        // change c = dt max |rate| over the step's ends, relative to u.
+        const double change = k_dt * std::max(u0, u0 + w);
+        const double exact = linear_solution(u0, w, k, dt);
+        CHECK(std::abs(z.u[0] - exact) <= o.rtol * change + o.atol_rel * change);
+      }
+    }
+  }
+}
+
 TEST_CASE("the density moves linearly in 1/rho through the step") {
   // Gamma - Lambda = -k rho^2 u: du/dt = -k rho(t) u, u(dt) = u0 exp(-k int rho dt), and
   // with 1/rho = (1 - s)/rho^n + s/rho^{n+1}, int_0^dt rho dt = dt ln(v1/v0)/(v1 - v0).
@@ -332,7 +360,7 @@ TEST_CASE("statistics are counted, and a restored integrator continues bit for b
     const SolverStats& s = first->stats();
     CHECK(s.advances == 2);
     CHECK(s.zone_steps == 10);
-    CHECK(s.negligible == 0);
+    CHECK(s.explicit_zones == 0);
     CHECK(s.steps > 0);
     CHECK(s.rate_evals > 0);
     if (name == "explicit") {

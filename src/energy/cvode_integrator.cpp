@@ -104,9 +104,8 @@ void CvodeIntegrator::integrate(const EnergyStep& step) {
   for (std::size_t i = 0; i < step.u.size(); ++i) {
     if (!is_active(step, i)) continue;
     const ZonePlan plan = plan_zone(step, i);
-    if (plan.negligible) {
-      step.u[i] = *plan.negligible;
-      ++stats_.negligible;
+    if (plan.explicit_step) {
+      step.u[i] = *plan.explicit_step;
       continue;
     }
     solve_zone(step, i, plan);

@@ -15,7 +15,7 @@ namespace onion::energy {
 std::array<std::pair<std::string_view, long>, SolverStats::count> SolverStats::named() const {
   return {{{"advances", advances},
            {"zone_steps", zone_steps},
-           {"negligible", negligible},
+           {"explicit_zones", explicit_zones},
            {"steps", steps},
            {"rate_evals", rate_evals},
            {"rhs_evals", rhs_evals},
@@ -89,9 +89,10 @@ hydro::Timestep EnergyIntegrator::cooling_timestep(const GasState& gas, double r
 }
 
 // Along the adiabatic path of the step, from (rho^n, u^n) to (rho^{n+1}, u^n + w), cooling
-// changes u by about c = dt (Gamma - Lambda)/rho; its size sets the zone's tolerances, and if
-// it is below them no solve can improve on the trapezoidal rule, whose own error is a small
-// fraction of c. A non-finite rate is not negligible: the solver meets it and reports it.
+// changes u by about c = dt (Gamma - Lambda)/rho; its size sets the zone's tolerances. Then one
+// step of the Bogacki-Shampine 3(2) pair over the whole hydro step (integrator.hpp, Slow
+// cooling), kept if its error estimate passes the test the solvers would apply. A non-finite
+// rate goes to the solver, which meets it and reports it.
 EnergyIntegrator::ZonePlan EnergyIntegrator::plan_zone(const EnergyStep& step, std::size_t i) {
   constexpr double min_rtol = 100.0 * std::numeric_limits<double>::epsilon();
   const double u0 = step.u[i];
@@ -101,23 +102,44 @@ EnergyIntegrator::ZonePlan EnergyIntegrator::plan_zone(const EnergyStep& step, s
   if (!(u_low > 0.0)) return plan;  // expansion beyond the energy there is: the solver says so
   ZoneEquation eq(model_, scales_);
   eq.set_zone(step.rho_old[i], step.rho_new[i], step.work[i], step.dt);
-  CoolingTerm start, end;
-  try {
-    start = eq.cooling(0.0, u0);
-    end = eq.cooling(step.dt, u_adiabatic);
-  } catch (const NumericalError& e) {
-    throw NumericalError(fmt::format("{}: {}", describe_zone(step, i, u0), e.what()));
-  }
-  stats_.rate_evals += 2;
-  const double change = step.dt * std::max(std::abs(start.rate), std::abs(end.rate));
+  const double dt = step.dt, w = step.work[i];
+  auto cooling = [&](double t, double u) {
+    try {
+      ++stats_.rate_evals;
+      return eq.cooling(t, u);
+    } catch (const NumericalError& e) {
+      throw NumericalError(fmt::format("{}: {}", describe_zone(step, i, u0), e.what()));
+    }
+  };
+  const CoolingTerm start = cooling(0.0, u0);
+  const double end = cooling(dt, u_adiabatic).rate;
+  const double change = dt * std::max(std::abs(start.rate), std::abs(end));
   if (!std::isfinite(change)) return plan;
-  if (change <= options_.rtol * u_low + options_.atol_rel * u0) {
-    plan.negligible = u_adiabatic + 0.5 * step.dt * (start.rate + end.rate);
-    return plan;
-  }
   const double phi = std::min(1.0, change / u_low);
   plan.rtol = std::max(options_.rtol * phi, min_rtol);
   plan.atol = options_.atol_rel * u0 * phi;
+  // Where the step is not short against the time over which the rate changes with u, the
+  // pair's estimate stops bounding its error (integrator.hpp, Slow cooling): to the solver.
+  constexpr double max_stiffness = 0.25;
+  if (!(dt * std::abs(start.d_rate_du) <= max_stiffness)) return plan;
+  // The work enters each stage at its uniform rate w/dt, and the weights of the 3rd-order
+  // solution sum to 1 exactly in (u^n + w): without cooling it is the gas scheme's u^n + w
+  // bit for bit. The work cancels from the error estimate (its weights sum to 0).
+  const double k1 = start.rate;
+  const double k2 = cooling(0.5 * dt, u0 + 0.5 * w + 0.5 * dt * k1).rate;
+  const double k3 = cooling(0.75 * dt, u0 + 0.75 * w + 0.75 * dt * k2).rate;
+  const double u3 = u_adiabatic + dt * (2.0 / 9.0 * k1 + 1.0 / 3.0 * k2 + 4.0 / 9.0 * k3);
+  if (!(u3 > 0.0)) return plan;
+  const CoolingTerm last = cooling(dt, u3);
+  if (!(dt * std::abs(last.d_rate_du) <= max_stiffness)) return plan;
+  const double k4 = last.rate;
+  const double error =
+      dt * (-5.0 / 72.0 * k1 + 1.0 / 12.0 * k2 + 1.0 / 9.0 * k3 - 1.0 / 8.0 * k4);
+  if (std::abs(error) <= plan.rtol * std::min(u0, u3) + plan.atol) {
+    plan.explicit_step = u3;
+    ++stats_.explicit_zones;
+    ++stats_.steps;
+  }
   return plan;
 }
 

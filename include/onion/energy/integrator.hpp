@@ -71,11 +71,25 @@
 // comes from the cooling timestep (eq 21 with c_c <= 1 bounds the cooling of a step by
 // c_c u^n), and a step that drives u <= 0 throws.
 //
-// Negligible cooling: when a zone's cooling change c_i (above) is below the tolerance that
-// the solver would hold it to, rtol u_i + atol_rel u^n, the stiff integrators take the
-// trapezoidal estimate of that change instead of a solve: no solve could improve on it.
-// Cold neutral gas (no cooling below 1e4 K) then costs two rate evaluations, and a zero rate
-// returns u^n + w bit for bit.
+// Slow cooling: most warm zones of a collapse cool on times far longer than the hydro step
+// (which the dynamical time and the Courant condition of the zones next to the wall set), and
+// a stiff solve of them is wasted work: CVODE held to rtol of the cooling change restarts at
+// first order each hydro step and needed about 9 internal steps per zone there. So before a
+// solve each zone tries one step of the explicit Bogacki-Shampine 3(2) pair (ARKODE's
+// Bogacki-Shampine-4-2-3) over the whole hydro step, and keeps its 3rd-order result if the
+// pair's error estimate, the local error of the 2nd-order solution to leading order, is within
+// the zone's tolerance above, rtol_i min(u^n, u^{n+1}) + atol_i: the test that CVODE and
+// ARKODE apply to each of their own steps, with the same tolerances, so the errors add up over
+// the steps as theirs do (to rtol of the total cooling change). Why the estimate bounds the
+// error of the kept result: on du/dt = lambda u, z = lambda dt, the 3rd-order result is off
+// by z^4/24 + O(z^5) and the estimate is z^3 (1 + z)/48, so the error is below the estimate
+// by the factor 2|z|/(1 - |z|) <= 2/3 for |z| <= 1/4 (and the estimate vanishes at z = -1,
+// where it says nothing). So the trial is made only where dt |d/du (Gamma - Lambda)/rho| <= 1/4
+// at both ends of the step; a stiffer zone goes to the solver. Cost: five rate
+// evaluations (two for the tolerances, three more for the step), against some 20 of a CVODE
+// solve. Only the zones that fail go to the solver: cvode solves them alone, arkode-imex
+// takes them alone into its system (the others' rows are left out of it). Without cooling the
+// step returns u^n + w bit for bit.
 //
 // Cold gas: a zone with u^n = 0 exactly (cold initial conditions) has nothing to radiate and
 // takes u^n + w, the viscous heating of a shock or nothing; it cools from its next step on.
@@ -117,8 +131,9 @@ struct EnergyStep {
 struct SolverStats {
   long advances = 0;              // calls of advance()
   long zone_steps = 0;            // active zones advanced, summed over calls
-  long negligible = 0;            // of those, zones whose cooling was below tolerance (no solve)
-  long steps = 0;                 // internal steps (explicit: one per zone-step)
+  long explicit_zones = 0;        // of those, zones advanced by the explicit 3(2) step (no solve)
+  long steps = 0;                 // internal steps (explicit: one per zone-step; and one per
+                                  // explicit_zones)
   long rate_evals = 0;            // net-rate evaluations of the cooling model
   long rhs_evals = 0;             // right-hand-side evaluations as the solver counts them
   long jac_evals = 0;             // Jacobian evaluations
@@ -177,12 +192,11 @@ class EnergyIntegrator {
   // Advances u of the active zones (the step is checked already); adds to stats().
   virtual void integrate(const EnergyStep& step) = 0;
 
-  // What a stiff integrator does with zone i (see Tolerances and Negligible cooling above):
-  // u^{n+1} by the trapezoidal rule if its cooling is negligible, else the tolerances to
-  // solve it to. Two rate evaluations.
+  // What a stiff integrator does with zone i (see Tolerances and Slow cooling above): its
+  // tolerances, and u^{n+1} if the explicit 3(2) step met them. Two to five rate evaluations.
   struct ZonePlan {
-    std::optional<double> negligible;  // u^{n+1}, when the cooling is below tolerance
-    double rtol = 0.0, atol = 0.0;     // rtol_i and atol_i otherwise
+    std::optional<double> explicit_step;  // u^{n+1}, when the explicit step passed
+    double rtol = 0.0, atol = 0.0;        // rtol_i and atol_i, to solve the zone to otherwise
   };
   ZonePlan plan_zone(const EnergyStep& step, std::size_t i);
 
