@@ -6,19 +6,14 @@
 // ionization species of each zone as a block on the diagonal. Its diagonal is stored even
 // where it is zero, so that ARKODE can form I - gamma J in place.
 //
-// One adaptive step size serves the whole system, set by the zone that changes fastest; the
+// The system holds only the zones that the explicit 3(2) step did not advance (integrator.hpp,
+// Slow cooling): in a collapse a few of the hundreds of warm zones, which would otherwise pay
+// for every other zone's rate evaluations at each stage, and for vector operations over them
+// all. One adaptive step size serves the system, set by the zone that changes fastest; the
 // next step size of the last hydro step starts the next one (state() for checkpoints). The
-// system is rebuilt when the number of active zones changes.
-//
-// Zones that the explicit 3(2) step advanced (integrator.hpp, Slow cooling) are left out of
-// the solve without rebuilding the system, whose size would then change every hydro step:
-// their rows of fe, fi and the Jacobian are zero, so that they cost no rate evaluation and do
-// not move, and their error weights are zero; the weights of the solved zones are scaled by
-// sqrt(n / n_solved), so that the RMS norm over all n rows is the one over the solved zones
-// alone, as if they made the system by themselves.
+// system is rebuilt when the number of solved zones changes.
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <exception>
 #include <vector>
 
@@ -72,12 +67,10 @@ class ArkodeImexIntegrator final : public EnergyIntegrator {
   // returns the callback's return code (0, or -1 failed).
   int cooling_of_all(sunrealtype t, N_Vector y, double* out, bool derivative);
 
-  // The active zones (indices into the step's arrays), their plans, which of them are solved
-  // and their equations; what the callbacks see.
+  // The solved zones (indices into the step's arrays), their plans and equations; what the
+  // callbacks see.
   std::vector<std::size_t> zones_;
   std::vector<ZonePlan> plans_;
-  std::vector<std::uint8_t> solved_;
-  std::size_t n_solved_ = 0;
   std::vector<ZoneEquation> equations_;
   sundials::CallbackFailure failure_;
   sundials::ErrorLog log_;
@@ -94,22 +87,20 @@ class ArkodeImexIntegrator final : public EnergyIntegrator {
 
 void ArkodeImexIntegrator::integrate(const EnergyStep& step) {
   zones_.clear();
-  for (std::size_t i = 0; i < step.u.size(); ++i)
-    if (is_active(step, i)) zones_.push_back(i);
-  if (zones_.empty()) return;
   plans_.clear();
-  solved_.clear();
-  for (const std::size_t i : zones_) {
-    plans_.push_back(plan_zone(step, i));
-    solved_.push_back(plans_.back().explicit_step ? 0 : 1);
+  for (std::size_t i = 0; i < step.u.size(); ++i) {
+    if (!is_active(step, i)) continue;
+    const ZonePlan plan = plan_zone(step, i);
+    if (plan.explicit_step) {
+      step.u[i] = *plan.explicit_step;
+    } else {
+      zones_.push_back(i);
+      plans_.push_back(plan);
+    }
   }
-  n_solved_ = static_cast<std::size_t>(std::count(solved_.begin(), solved_.end(), 1));
-  if (n_solved_ > 0) {
-    if (zones_.size() != size_) build(zones_.size());
-    solve(step);
-  }
-  for (std::size_t k = 0; k < zones_.size(); ++k)
-    if (!solved_[k]) step.u[zones_[k]] = *plans_[k].explicit_step;
+  if (zones_.empty()) return;
+  if (zones_.size() != size_) build(zones_.size());
+  solve(step);
 }
 
 void ArkodeImexIntegrator::build(std::size_t size) {
@@ -173,7 +164,7 @@ void ArkodeImexIntegrator::solve(const EnergyStep& step) {
   check(ARKStepGetCurrentStep(mem, &h_next_), "ARKStepGetCurrentStep");
   for (std::size_t k = 0; k < zones_.size(); ++k) {
     const std::size_t i = zones_[k];
-    if (solved_[k]) step.u[i] = positive_result(step, i, step.u[i], y[k], steps, plans_[k].atol);
+    step.u[i] = positive_result(step, i, step.u[i], y[k], steps, plans_[k].atol);
   }
 }
 
@@ -181,8 +172,7 @@ void ArkodeImexIntegrator::solve(const EnergyStep& step) {
 // error estimate: the zone that the step size could not be made to fit.
 void ArkodeImexIntegrator::fail(const EnergyStep& step, int flag, double t_reached) {
   void* mem = arkode_.get();
-  std::size_t k = static_cast<std::size_t>(std::find(solved_.begin(), solved_.end(), 1) -
-                                           solved_.begin());
+  std::size_t k = 0;
   std::string which = "where the right-hand side failed";
   if (failure_.failed) {
     k = static_cast<std::size_t>(std::find(zones_.begin(), zones_.end(), failure_.zone) -
@@ -193,15 +183,15 @@ void ArkodeImexIntegrator::fail(const EnergyStep& step, int flag, double t_reach
         ARKStepGetErrWeights(mem, weights_.get()) == ARK_SUCCESS) {
       const double* err = N_VGetArrayPointer(errors_.get());
       const double* weight = N_VGetArrayPointer(weights_.get());
-      for (std::size_t j = k + 1; j < zones_.size(); ++j)
-        if (solved_[j] && std::abs(err[j] * weight[j]) > std::abs(err[k] * weight[k])) k = j;
+      for (std::size_t j = 1; j < zones_.size(); ++j)
+        if (std::abs(err[j] * weight[j]) > std::abs(err[k] * weight[k])) k = j;
     }
   }
   const std::size_t i = zones_[k];
   throw NumericalError(
       fmt::format("{}: ARKStep stopped at t^n + {} with u = {} (the zone {} of {} solved): {}{}{}",
                   describe_zone(step, i, step.u[i]), t_reached, N_VGetArrayPointer(y_.get())[k],
-                  which, n_solved_, sundials::flag_name(ARKStepGetReturnFlagName(flag)),
+                  which, zones_.size(), sundials::flag_name(ARKStepGetReturnFlagName(flag)),
                   log_.last.empty() ? "" : ": " + log_.last, failure_.describe()));
 }
 
@@ -229,8 +219,7 @@ int ArkodeImexIntegrator::explicit_rhs(sunrealtype /*t*/, N_Vector /*y*/, N_Vect
                                        void* self) {
   const auto& s = *static_cast<ArkodeImexIntegrator*>(self);
   double* out = N_VGetArrayPointer(ydot);
-  for (std::size_t k = 0; k < s.equations_.size(); ++k)
-    out[k] = s.solved_[k] ? s.equations_[k].work_rate() : 0.0;
+  for (std::size_t k = 0; k < s.equations_.size(); ++k) out[k] = s.equations_[k].work_rate();
   return 0;
 }
 
@@ -245,14 +234,10 @@ int ArkodeImexIntegrator::error_weights(N_Vector y, N_Vector weights, void* self
   const auto& s = *static_cast<ArkodeImexIntegrator*>(self);
   const double* u = N_VGetArrayPointer(y);
   double* w = N_VGetArrayPointer(weights);
-  const double scale =
-      std::sqrt(static_cast<double>(s.plans_.size()) / static_cast<double>(s.n_solved_));
   for (std::size_t k = 0; k < s.plans_.size(); ++k) {
-    w[k] = 0.0;
-    if (!s.solved_[k]) continue;
     const double tolerance = s.plans_[k].rtol * std::abs(u[k]) + s.plans_[k].atol;
     if (!(tolerance > 0.0)) return -1;
-    w[k] = scale / tolerance;
+    w[k] = 1.0 / tolerance;
   }
   return 0;
 }
@@ -275,10 +260,6 @@ int ArkodeImexIntegrator::cooling_of_all(sunrealtype t, N_Vector y, double* out,
   std::size_t k = 0;
   try {
     for (; k < equations_.size(); ++k) {
-      if (!solved_[k]) {
-        out[k] = 0.0;
-        continue;
-      }
       const CoolingTerm c = equations_[k].cooling(t, u[k]);
       ++stats_.rate_evals;
       out[k] = derivative ? c.d_rate_du : c.rate;

@@ -87,9 +87,8 @@
 // where it says nothing). So the trial is made only where dt |d/du (Gamma - Lambda)/rho| <= 1/4
 // at both ends of the step; a stiffer zone goes to the solver. Cost: five rate
 // evaluations (two for the tolerances, three more for the step), against some 20 of a CVODE
-// solve. Only the zones that fail go to the solver: cvode solves them alone, arkode-imex
-// takes them alone into its system (the others' rows are left out of it). Without cooling the
-// step returns u^n + w bit for bit.
+// solve. Only the zones that fail go to the solver: cvode solves them one by one, arkode-imex
+// makes its system of them alone. Without cooling the step returns u^n + w bit for bit.
 //
 // Cold gas: a zone with u^n = 0 exactly (cold initial conditions) has nothing to radiate and
 // takes u^n + w, the viscous heating of a shock or nothing; it cools from its next step on.
