@@ -88,18 +88,19 @@ hydro::Timestep EnergyIntegrator::cooling_timestep(const GasState& gas, double r
   return hydro::cooling_timestep(gas, heating_, c_cool);
 }
 
-// Along the adiabatic path of the step, from (rho^n, u^n) to (rho^{n+1}, u^n + w), cooling
-// changes u by about c = dt (Gamma - Lambda)/rho; its size sets the zone's tolerances. Then one
-// step of the Bogacki-Shampine 3(2) pair over the whole hydro step (integrator.hpp, Slow
-// cooling), kept if its error estimate passes the test the solvers would apply. A non-finite
-// rate goes to the solver, which meets it and reports it.
+// Cooling changes u over the step by about c = dt (Gamma - Lambda)/rho, largest of the two
+// ends of the zone's path: the size of c sets the zone's tolerances (integrator.hpp). First
+// one step of the Bogacki-Shampine 3(2) pair over the whole hydro step (Slow cooling), whose
+// own path ends at its result; kept if its error estimate passes the test the solvers would
+// apply. Otherwise the zone is solved, its path ending near the adiabatic (rho^{n+1}, u^n + w)
+// as far as the tolerances need to know. A non-finite rate goes to the solver, which meets it
+// and reports it.
 EnergyIntegrator::ZonePlan EnergyIntegrator::plan_zone(const EnergyStep& step, std::size_t i) {
   constexpr double min_rtol = 100.0 * std::numeric_limits<double>::epsilon();
   const double u0 = step.u[i];
   const double u_adiabatic = u0 + step.work[i];
-  const double u_low = std::min(u0, u_adiabatic);
   ZonePlan plan{std::nullopt, options_.rtol, options_.atol_rel * u0};
-  if (!(u_low > 0.0)) return plan;  // expansion beyond the energy there is: the solver says so
+  if (!(std::min(u0, u_adiabatic) > 0.0)) return plan;  // expansion beyond the energy there is
   ZoneEquation eq(model_, scales_);
   eq.set_zone(step.rho_old[i], step.rho_new[i], step.work[i], step.dt);
   const double dt = step.dt, w = step.work[i];
@@ -111,35 +112,43 @@ EnergyIntegrator::ZonePlan EnergyIntegrator::plan_zone(const EnergyStep& step, s
       throw NumericalError(fmt::format("{}: {}", describe_zone(step, i, u0), e.what()));
     }
   };
+  // The tolerances for a path from u0 to u_end with the rates k_start and k_end at its ends.
+  auto tolerances = [&](double u_end, double k_start, double k_end) {
+    const double change = dt * std::max(std::abs(k_start), std::abs(k_end));
+    if (!std::isfinite(change)) return false;
+    const double phi = std::min(1.0, change / std::min(u0, u_end));
+    plan.rtol = std::max(options_.rtol * phi, min_rtol);
+    plan.atol = options_.atol_rel * u0 * phi;
+    return true;
+  };
+  auto solve = [&](double k_start) {
+    tolerances(u_adiabatic, k_start, cooling(dt, u_adiabatic).rate);
+    return plan;
+  };
   const CoolingTerm start = cooling(0.0, u0);
-  const double end = cooling(dt, u_adiabatic).rate;
-  const double change = dt * std::max(std::abs(start.rate), std::abs(end));
-  if (!std::isfinite(change)) return plan;
-  const double phi = std::min(1.0, change / u_low);
-  plan.rtol = std::max(options_.rtol * phi, min_rtol);
-  plan.atol = options_.atol_rel * u0 * phi;
+  const double k1 = start.rate;
   // Where the step is not short against the time over which the rate changes with u, the
   // pair's estimate stops bounding its error (integrator.hpp, Slow cooling): to the solver.
   constexpr double max_stiffness = 0.25;
-  if (!(dt * std::abs(start.d_rate_du) <= max_stiffness)) return plan;
+  if (!(std::isfinite(k1) && dt * std::abs(start.d_rate_du) <= max_stiffness)) return solve(k1);
   // The work enters each stage at its uniform rate w/dt, and the weights of the 3rd-order
   // solution sum to 1 exactly in (u^n + w): without cooling it is the gas scheme's u^n + w
   // bit for bit. The work cancels from the error estimate (its weights sum to 0).
-  const double k1 = start.rate;
   const double k2 = cooling(0.5 * dt, u0 + 0.5 * w + 0.5 * dt * k1).rate;
+  if (!std::isfinite(k2)) return solve(k1);
   const double k3 = cooling(0.75 * dt, u0 + 0.75 * w + 0.75 * dt * k2).rate;
   const double u3 = u_adiabatic + dt * (2.0 / 9.0 * k1 + 1.0 / 3.0 * k2 + 4.0 / 9.0 * k3);
-  if (!(u3 > 0.0)) return plan;
+  if (!(u3 > 0.0)) return solve(k1);
   const CoolingTerm last = cooling(dt, u3);
-  if (!(dt * std::abs(last.d_rate_du) <= max_stiffness)) return plan;
   const double k4 = last.rate;
+  if (!(dt * std::abs(last.d_rate_du) <= max_stiffness) || !tolerances(u3, k1, k4))
+    return solve(k1);
   const double error =
       dt * (-5.0 / 72.0 * k1 + 1.0 / 12.0 * k2 + 1.0 / 9.0 * k3 - 1.0 / 8.0 * k4);
-  if (std::abs(error) <= plan.rtol * std::min(u0, u3) + plan.atol) {
-    plan.explicit_step = u3;
-    ++stats_.explicit_zones;
-    ++stats_.steps;
-  }
+  if (!(std::abs(error) <= plan.rtol * std::min(u0, u3) + plan.atol)) return solve(k1);
+  plan.explicit_step = u3;
+  ++stats_.explicit_zones;
+  ++stats_.steps;
   return plan;
 }
 

@@ -39,9 +39,10 @@
 //
 //   rtol_i = rtol phi_i,  atol_i = atol_rel u_i^n phi_i,  phi_i = min(1, c_i / u_i),
 //
-// c_i = dt max(|(Gamma - Lambda)/rho|) at the two ends of the zone's adiabatic path, from
-// (rho^n, u^n) to (rho^{n+1}, u^n + w), the change that cooling makes over the step, and u_i
-// the smaller of u^n and u^n + w. So rtol is the relative accuracy of what cooling does to
+// c_i = dt max(|(Gamma - Lambda)/rho|) at the two ends of the zone's path, the change that
+// cooling makes over the step, and u_i the smaller of u at the two ends: for a solved zone the
+// path from (rho^n, u^n) to the adiabatic (rho^{n+1}, u^n + w), for a zone that the explicit
+// step below advances its own, to (rho^{n+1}, u^{n+1}). So rtol is the relative accuracy of what cooling does to
 // the zone, and the errors of many short steps add up to rtol of the total change, not to
 // rtol per step: restarting at first order every hydro step, as CVodeReInit does, CVODE held
 // to a plain rtol |u| accepted one backward-Euler step per hydro step with an error just
@@ -85,9 +86,8 @@
 // by z^4/24 + O(z^5) and the estimate is z^3 (1 + z)/48, so the error is below the estimate
 // by the factor 2|z|/(1 - |z|) <= 2/3 for |z| <= 1/4 (and the estimate vanishes at z = -1,
 // where it says nothing). So the trial is made only where dt |d/du (Gamma - Lambda)/rho| <= 1/4
-// at both ends of the step; a stiffer zone goes to the solver. Cost: five rate
-// evaluations (two for the tolerances, three more for the step), against some 20 of a CVODE
-// solve. Only the zones that fail go to the solver: cvode solves them one by one, arkode-imex
+// at both ends of the step; a stiffer zone goes to the solver. Cost: four rate evaluations,
+// against some 20 of a CVODE solve (and one more, at the adiabatic end, for a zone that fails). Only the zones that fail go to the solver: cvode solves them one by one, arkode-imex
 // makes its system of them alone. Without cooling the step returns u^n + w bit for bit.
 //
 // Cold gas: a zone with u^n = 0 exactly (cold initial conditions) has nothing to radiate and
