@@ -46,6 +46,7 @@ double EnergyIntegrator::advance(const EnergyStep& step) {
   if (model_.redshift() != step.redshift) model_.set_redshift(step.redshift);
 
   u_start_.assign(step.u.begin(), step.u.end());
+  end_rates_.assign(n, std::numeric_limits<double>::quiet_NaN());
   ++stats_.advances;
   // Cold gas (u^n = 0, the paper's cold initial conditions) has no thermal energy to radiate:
   // it takes the work alone (the viscous heating of a shock, or nothing), and radiates from
@@ -147,6 +148,7 @@ EnergyIntegrator::ZonePlan EnergyIntegrator::plan_zone(const EnergyStep& step, s
       dt * (-5.0 / 72.0 * k1 + 1.0 / 12.0 * k2 + 1.0 / 9.0 * k3 - 1.0 / 8.0 * k4);
   if (!(std::abs(error) <= plan.rtol * std::min(u0, u3) + plan.atol)) return solve(k1);
   plan.explicit_step = u3;
+  end_rates_[i] = k4;
   ++stats_.explicit_zones;
   ++stats_.steps;
   return plan;

@@ -240,6 +240,7 @@ void Simulation::make_energy_solver() {
 
 void Simulation::freeze_shells() {
   GasState& gas = state_.gas;
+  const std::span<const double> end_rates = integrator_->end_rates();
   for (std::size_t i = 0; i < gas.zones(); ++i) {
     double& pending = freeze_pending_[i + zone_offset_];
     if (pending != 0.0 || !(gas.u[i] > 0.0)) continue;
@@ -252,10 +253,18 @@ void Simulation::freeze_shells() {
       pending = 1.0;
       continue;
     }
-    const cooling::NetRate net =
-        cooling_->net_rate(gas.rho[i] * scales_.density, gas.u[i] * scales_.specific_energy);
-    if (!(net.rate < 0.0)) continue;
-    const double t_cool = gas.rho[i] * gas.u[i] / (-net.rate / scales_.rate);  // eq (21) without c_c
+    // eq (21) without c_c, from the rate at the state the step ended in: the integrator's,
+    // where it evaluated it on the way (per mass), else evaluated here.
+    double t_cool = 0.0;
+    if (const double rate = end_rates[i]; !std::isnan(rate)) {
+      if (!(rate < 0.0)) continue;
+      t_cool = gas.u[i] / -rate;
+    } else {
+      const cooling::NetRate net =
+          cooling_->net_rate(gas.rho[i] * scales_.density, gas.u[i] * scales_.specific_energy);
+      if (!(net.rate < 0.0)) continue;
+      t_cool = gas.rho[i] * gas.u[i] / (-net.rate / scales_.rate);
+    }
     const double r = gas.r[i + 1];
     const double t_dyn = std::sqrt(pi * pi * r * r * r / (4.0 * gas.m[i + 1]));  // eq (19) without c_d
     if (t_cool < opts_.energy.c_f * t_dyn) pending = 1.0;

@@ -169,6 +169,12 @@ class EnergyIntegrator {
 
   [[nodiscard]] const SolverStats& stats() const { return stats_; }
 
+  // (Gamma - Lambda)/rho at the end of the last advance(), at (rho^{n+1}, u^{n+1}) and the
+  // step's redshift, in code units, per zone where the integrator evaluated it on the way (the
+  // last stage of the explicit 3(2) step, which ends there), NaN elsewhere: the freezing test
+  // that follows the step needs this rate, and need not evaluate it again.
+  [[nodiscard]] std::span<const double> end_rates() const { return end_rates_; }
+
   // The integrator's state that affects later results (cvode: each zone's first internal step
   // of its last hydro step; arkode-imex: the system's next step size; explicit: none), for
   // checkpoints. restore() takes what state() gave, with the statistics to continue from; a
@@ -215,6 +221,7 @@ class EnergyIntegrator {
   cooling::CodeUnitScales scales_;
   IntegratorOptions options_;
   SolverStats stats_;
+  std::vector<double> end_rates_;  // see end_rates(); plan_zone fills it
 
  private:
   std::vector<double> u_start_;  // u^n of the step being advanced (for the radiated energy)
