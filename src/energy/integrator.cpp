@@ -144,8 +144,7 @@ EnergyIntegrator::ZonePlan EnergyIntegrator::plan_zone(const EnergyStep& step, s
   const double k4 = last.rate;
   if (!(dt * std::abs(last.d_rate_du) <= max_stiffness) || !tolerances(u3, k1, k4))
     return solve(k1);
-  const double error =
-      dt * (-5.0 / 72.0 * k1 + 1.0 / 12.0 * k2 + 1.0 / 9.0 * k3 - 1.0 / 8.0 * k4);
+  const double error = dt * (-5.0 / 72.0 * k1 + 1.0 / 12.0 * k2 + 1.0 / 9.0 * k3 - 1.0 / 8.0 * k4);
   if (!(std::abs(error) <= plan.rtol * std::min(u0, u3) + plan.atol)) return solve(k1);
   plan.explicit_step = u3;
   end_rates_[i] = k4;

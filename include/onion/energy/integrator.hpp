@@ -42,17 +42,17 @@
 // c_i = dt max(|(Gamma - Lambda)/rho|) at the two ends of the zone's path, the change that
 // cooling makes over the step, and u_i the smaller of u at the two ends: for a solved zone the
 // path from (rho^n, u^n) to the adiabatic (rho^{n+1}, u^n + w), for a zone that the explicit
-// step below advances its own, to (rho^{n+1}, u^{n+1}). So rtol is the relative accuracy of what cooling does to
-// the zone, and the errors of many short steps add up to rtol of the total change, not to
-// rtol per step: restarting at first order every hydro step, as CVodeReInit does, CVODE held
-// to a plain rtol |u| accepted one backward-Euler step per hydro step with an error just
-// below it, and the error grew with the number of steps (2e-4 after 1300 steps at
-// rtol = 1e-6, measured in validation/energy/isochoric.py). Where a zone cools by more than its
-// energy in a step (phi = 1) this is the usual rtol |u|. The absolute part, atol_rel u^n, is
-// per zone because energies span many decades between zones; scaled with u^n it floors the
-// relative accuracy once a zone has cooled to atol_rel/rtol of its starting energy, where the
-// solvers would otherwise chase digits the cold gas no longer carries. rtol_i is kept above
-// 100 machine epsilons.
+// step below advances its own, to (rho^{n+1}, u^{n+1}). So rtol is the relative accuracy of
+// what cooling does to the zone, and the errors of many short steps add up to rtol of the
+// total change, not to rtol per step: restarting at first order every hydro step, as
+// CVodeReInit does, CVODE held to a plain rtol |u| accepted one backward-Euler step per hydro
+// step with an error just below it, and the error grew with the number of steps (2e-4 after
+// 1300 steps at rtol = 1e-6, measured in validation/energy/isochoric.py). Where a zone cools
+// by more than its energy in a step (phi = 1) this is the usual rtol |u|. The absolute part,
+// atol_rel u^n, is per zone because energies span many decades between zones; scaled with u^n
+// it floors the relative accuracy once a zone has cooled to atol_rel/rtol of its starting
+// energy, where the solvers would otherwise chase digits the cold gas no longer carries.
+// rtol_i is kept above 100 machine epsilons.
 //
 // Positivity: the stiff solvers integrate u itself (so that without cooling (*) is integrated
 // exactly, and the work stays the explicit, u-independent term of the IMEX split). Gas with
@@ -75,7 +75,8 @@
 // Slow cooling: most warm zones of a collapse cool on times far longer than the hydro step
 // (which the dynamical time and the Courant condition of the zones next to the wall set), and
 // a stiff solve of them is wasted work: CVODE held to rtol of the cooling change restarts at
-// first order each hydro step and needed about 9 internal steps per zone there. So before a
+// first order each hydro step and needed about 9 internal steps and 13 rate evaluations per
+// zone there (the 1e12 collapse of examples/collapse.toml, measured). So before a
 // solve each zone tries one step of the explicit Bogacki-Shampine 3(2) pair (ARKODE's
 // Bogacki-Shampine-4-2-3) over the whole hydro step, and keeps its 3rd-order result if the
 // pair's error estimate, the local error of the 2nd-order solution to leading order, is within
@@ -86,9 +87,10 @@
 // by z^4/24 + O(z^5) and the estimate is z^3 (1 + z)/48, so the error is below the estimate
 // by the factor 2|z|/(1 - |z|) <= 2/3 for |z| <= 1/4 (and the estimate vanishes at z = -1,
 // where it says nothing). So the trial is made only where dt |d/du (Gamma - Lambda)/rho| <= 1/4
-// at both ends of the step; a stiffer zone goes to the solver. Cost: four rate evaluations,
-// against some 20 of a CVODE solve (and one more, at the adiabatic end, for a zone that fails). Only the zones that fail go to the solver: cvode solves them one by one, arkode-imex
-// makes its system of them alone. Without cooling the step returns u^n + w bit for bit.
+// at both ends of the step; a stiffer zone goes to the solver. Cost: four rate evaluations
+// (and one more, at the adiabatic end, for a zone that fails). Only the zones that fail go to
+// the solver: cvode solves them one by one, arkode-imex makes its system of them alone.
+// Without cooling the step returns u^n + w bit for bit.
 //
 // Cold gas: a zone with u^n = 0 exactly (cold initial conditions) has nothing to radiate and
 // takes u^n + w, the viscous heating of a shock or nothing; it cools from its next step on.
