@@ -6,9 +6,12 @@
 // ionization species of each zone as a block on the diagonal. Its diagonal is stored even
 // where it is zero, so that ARKODE can form I - gamma J in place.
 //
-// One adaptive step size serves the whole system, set by the zone that changes fastest; the
+// The system holds only the zones that the explicit 3(2) step did not advance (integrator.hpp,
+// Slow cooling): in a collapse a few of the hundreds of warm zones, which would otherwise pay
+// for every other zone's rate evaluations at each stage, and for vector operations over them
+// all. One adaptive step size serves the system, set by the zone that changes fastest; the
 // next step size of the last hydro step starts the next one (state() for checkpoints). The
-// system is rebuilt when the number of active zones changes.
+// system is rebuilt when the number of solved zones changes.
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -50,7 +53,6 @@ class ArkodeImexIntegrator final : public EnergyIntegrator {
 
  private:
   void integrate(const EnergyStep& step) override;
-  bool plan_all(const EnergyStep& step);
   void build(std::size_t size);
   void solve(const EnergyStep& step);
   [[noreturn]] void fail(const EnergyStep& step, int flag, double t_reached);
@@ -70,7 +72,7 @@ class ArkodeImexIntegrator final : public EnergyIntegrator {
   std::vector<double> batch_rho_, batch_u_, batch_vol_;
   std::vector<cooling::NetRate> batch_rates_;
 
-  // The active zones (indices into the step's arrays), their plans and equations; what the
+  // The solved zones (indices into the step's arrays), their plans and equations; what the
   // callbacks see.
   std::vector<std::size_t> zones_;
   std::vector<ZonePlan> plans_;
@@ -90,28 +92,20 @@ class ArkodeImexIntegrator final : public EnergyIntegrator {
 
 void ArkodeImexIntegrator::integrate(const EnergyStep& step) {
   zones_.clear();
-  for (std::size_t i = 0; i < step.u.size(); ++i)
-    if (is_active(step, i)) zones_.push_back(i);
-  if (zones_.empty()) return;
-  if (plan_all(step)) {
-    for (std::size_t k = 0; k < zones_.size(); ++k) step.u[zones_[k]] = *plans_[k].negligible;
-    stats_.negligible += static_cast<long>(zones_.size());
-    return;
+  plans_.clear();
+  for (std::size_t i = 0; i < step.u.size(); ++i) {
+    if (!is_active(step, i)) continue;
+    const ZonePlan plan = plan_zone(step, i);
+    if (plan.explicit_step) {
+      step.u[i] = *plan.explicit_step;
+    } else {
+      zones_.push_back(i);
+      plans_.push_back(plan);
+    }
   }
+  if (zones_.empty()) return;
   if (zones_.size() != size_) build(zones_.size());
   solve(step);
-}
-
-// The system is solved as a whole, so zones are left out of it only when all of them are
-// negligible; returns whether they are.
-bool ArkodeImexIntegrator::plan_all(const EnergyStep& step) {
-  plans_.clear();
-  bool all_negligible = true;
-  for (const std::size_t i : zones_) {
-    plans_.push_back(plan_zone(step, i));
-    all_negligible = all_negligible && plans_.back().negligible;
-  }
-  return all_negligible;
 }
 
 void ArkodeImexIntegrator::build(std::size_t size) {
@@ -200,7 +194,7 @@ void ArkodeImexIntegrator::fail(const EnergyStep& step, int flag, double t_reach
   }
   const std::size_t i = zones_[k];
   throw NumericalError(
-      fmt::format("{}: ARKStep stopped at t^n + {} with u = {} (the zone {} of {} active): {}{}{}",
+      fmt::format("{}: ARKStep stopped at t^n + {} with u = {} (the zone {} of {} solved): {}{}{}",
                   describe_zone(step, i, step.u[i]), t_reached, N_VGetArrayPointer(y_.get())[k],
                   which, zones_.size(), sundials::flag_name(ARKStepGetReturnFlagName(flag)),
                   log_.last.empty() ? "" : ": " + log_.last, failure_.describe()));

@@ -39,19 +39,20 @@
 //
 //   rtol_i = rtol phi_i,  atol_i = atol_rel u_i^n phi_i,  phi_i = min(1, c_i / u_i),
 //
-// c_i = dt max(|(Gamma - Lambda)/rho|) at the two ends of the zone's adiabatic path, from
-// (rho^n, u^n) to (rho^{n+1}, u^n + w), the change that cooling makes over the step, and u_i
-// the smaller of u^n and u^n + w. So rtol is the relative accuracy of what cooling does to
-// the zone, and the errors of many short steps add up to rtol of the total change, not to
-// rtol per step: restarting at first order every hydro step, as CVodeReInit does, CVODE held
-// to a plain rtol |u| accepted one backward-Euler step per hydro step with an error just
-// below it, and the error grew with the number of steps (2e-4 after 1300 steps at
-// rtol = 1e-6, measured in validation/energy/isochoric.py). Where a zone cools by more than its
-// energy in a step (phi = 1) this is the usual rtol |u|. The absolute part, atol_rel u^n, is
-// per zone because energies span many decades between zones; scaled with u^n it floors the
-// relative accuracy once a zone has cooled to atol_rel/rtol of its starting energy, where the
-// solvers would otherwise chase digits the cold gas no longer carries. rtol_i is kept above
-// 100 machine epsilons.
+// c_i = dt max(|(Gamma - Lambda)/rho|) at the two ends of the zone's path, the change that
+// cooling makes over the step, and u_i the smaller of u at the two ends: for a solved zone the
+// path from (rho^n, u^n) to the adiabatic (rho^{n+1}, u^n + w), for a zone that the explicit
+// step below advances its own, to (rho^{n+1}, u^{n+1}). So rtol is the relative accuracy of
+// what cooling does to the zone, and the errors of many short steps add up to rtol of the
+// total change, not to rtol per step: restarting at first order every hydro step, as
+// CVodeReInit does, CVODE held to a plain rtol |u| accepted one backward-Euler step per hydro
+// step with an error just below it, and the error grew with the number of steps (2e-4 after
+// 1300 steps at rtol = 1e-6, measured in validation/energy/isochoric.py). Where a zone cools
+// by more than its energy in a step (phi = 1) this is the usual rtol |u|. The absolute part,
+// atol_rel u^n, is per zone because energies span many decades between zones; scaled with u^n
+// it floors the relative accuracy once a zone has cooled to atol_rel/rtol of its starting
+// energy, where the solvers would otherwise chase digits the cold gas no longer carries.
+// rtol_i is kept above 100 machine epsilons.
 //
 // Positivity: the stiff solvers integrate u itself (so that without cooling (*) is integrated
 // exactly, and the work stays the explicit, u-independent term of the IMEX split). Gas with
@@ -71,11 +72,25 @@
 // comes from the cooling timestep (eq 21 with c_c <= 1 bounds the cooling of a step by
 // c_c u^n), and a step that drives u <= 0 throws.
 //
-// Negligible cooling: when a zone's cooling change c_i (above) is below the tolerance that
-// the solver would hold it to, rtol u_i + atol_rel u^n, the stiff integrators take the
-// trapezoidal estimate of that change instead of a solve: no solve could improve on it.
-// Cold neutral gas (no cooling below 1e4 K) then costs two rate evaluations, and a zero rate
-// returns u^n + w bit for bit.
+// Slow cooling: most warm zones of a collapse cool on times far longer than the hydro step
+// (which the dynamical time and the Courant condition of the zones next to the wall set), and
+// a stiff solve of them is wasted work: CVODE held to rtol of the cooling change restarts at
+// first order each hydro step and needed about 9 internal steps and 13 rate evaluations per
+// zone there (the 1e12 collapse of examples/collapse.toml, measured). So before a
+// solve each zone tries one step of the explicit Bogacki-Shampine 3(2) pair (ARKODE's
+// Bogacki-Shampine-4-2-3) over the whole hydro step, and keeps its 3rd-order result if the
+// pair's error estimate, the local error of the 2nd-order solution to leading order, is within
+// the zone's tolerance above, rtol_i min(u^n, u^{n+1}) + atol_i: the test that CVODE and
+// ARKODE apply to each of their own steps, with the same tolerances, so the errors add up over
+// the steps as theirs do (to rtol of the total cooling change). Why the estimate bounds the
+// error of the kept result: on du/dt = lambda u, z = lambda dt, the 3rd-order result is off
+// by z^4/24 + O(z^5) and the estimate is z^3 (1 + z)/48, so the error is below the estimate
+// by the factor 2|z|/(1 - |z|) <= 2/3 for |z| <= 1/4 (and the estimate vanishes at z = -1,
+// where it says nothing). So the trial is made only where dt |d/du (Gamma - Lambda)/rho| <= 1/4
+// at both ends of the step; a stiffer zone goes to the solver. Cost: four rate evaluations
+// (and one more, at the adiabatic end, for a zone that fails). Only the zones that fail go to
+// the solver: cvode solves them one by one, arkode-imex makes its system of them alone.
+// Without cooling the step returns u^n + w bit for bit.
 //
 // Cold gas: a zone with u^n = 0 exactly (cold initial conditions) has nothing to radiate and
 // takes u^n + w, the viscous heating of a shock or nothing; it cools from its next step on.
@@ -117,8 +132,9 @@ struct EnergyStep {
 struct SolverStats {
   long advances = 0;              // calls of advance()
   long zone_steps = 0;            // active zones advanced, summed over calls
-  long negligible = 0;            // of those, zones whose cooling was below tolerance (no solve)
-  long steps = 0;                 // internal steps (explicit: one per zone-step)
+  long explicit_zones = 0;        // of those, zones advanced by the explicit 3(2) step (no solve)
+  long steps = 0;                 // internal steps (explicit: one per zone-step; and one per
+                                  // explicit_zones)
   long rate_evals = 0;            // net-rate evaluations of the cooling model
   long rhs_evals = 0;             // right-hand-side evaluations as the solver counts them
   long jac_evals = 0;             // Jacobian evaluations
@@ -155,6 +171,12 @@ class EnergyIntegrator {
 
   [[nodiscard]] const SolverStats& stats() const { return stats_; }
 
+  // (Gamma - Lambda)/rho at the end of the last advance(), at (rho^{n+1}, u^{n+1}) and the
+  // step's redshift, in code units, per zone where the integrator evaluated it on the way (the
+  // last stage of the explicit 3(2) step, which ends there), NaN elsewhere: the freezing test
+  // that follows the step needs this rate, and need not evaluate it again.
+  [[nodiscard]] std::span<const double> end_rates() const { return end_rates_; }
+
   // The integrator's state that affects later results (cvode: each zone's first internal step
   // of its last hydro step; arkode-imex: the system's next step size; explicit: none), for
   // checkpoints. restore() takes what state() gave, with the statistics to continue from; a
@@ -177,12 +199,11 @@ class EnergyIntegrator {
   // Advances u of the active zones (the step is checked already); adds to stats().
   virtual void integrate(const EnergyStep& step) = 0;
 
-  // What a stiff integrator does with zone i (see Tolerances and Negligible cooling above):
-  // u^{n+1} by the trapezoidal rule if its cooling is negligible, else the tolerances to
-  // solve it to. Two rate evaluations.
+  // What a stiff integrator does with zone i (see Tolerances and Slow cooling above): its
+  // tolerances, and u^{n+1} if the explicit 3(2) step met them. Two to five rate evaluations.
   struct ZonePlan {
-    std::optional<double> negligible;  // u^{n+1}, when the cooling is below tolerance
-    double rtol = 0.0, atol = 0.0;     // rtol_i and atol_i otherwise
+    std::optional<double> explicit_step;  // u^{n+1}, when the explicit step passed
+    double rtol = 0.0, atol = 0.0;        // rtol_i and atol_i, to solve the zone to otherwise
   };
   ZonePlan plan_zone(const EnergyStep& step, std::size_t i);
 
@@ -202,6 +223,7 @@ class EnergyIntegrator {
   cooling::CodeUnitScales scales_;
   IntegratorOptions options_;
   SolverStats stats_;
+  std::vector<double> end_rates_;  // see end_rates(); plan_zone fills it
 
  private:
   std::vector<double> u_start_;  // u^n of the step being advanced (for the radiated energy)
