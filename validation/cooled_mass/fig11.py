@@ -27,10 +27,14 @@ The paper's findings, checked point by point (README, "Figs 11-12"):
 6. "The agreement between our numerical results and the White & Frenk analysis" (§5) at high
    mass: the pure fluid's M_c within a factor 2 of White & Frenk's for M_s > 10^12 (both
    are estimates of the same order; the paper shows them close on a log-log plot).
+7. "The same series of calculations for z_c = 1 ... the trend of M_c/M_s versus M_s is very
+   similar" (pure_fluid_zc1.toml, 0.5 dex apart): its transition within 0.25 dex (one step of
+   the z_c = 2 grid) of the z_c = 2 one, and M_c/M_s within 0.15 of the z_c = 2 series
+   (interpolated at the same M_s) over the z_c = 1 runs above its transition.
 Robustness (onion's own addition, §4.2 item 5 of the issue): the pure-fluid series again with
 ARKODE IMEX, no freezing and the wall absorbing settled cooled gas (pure_fluid_stiff.toml):
 findings 1-3 must hold for it too, and M_c is compared with the paper's scheme mass by mass.
-Label `long`: 123 collapses, about 15 minutes on 2 cores.
+Label `long`: 144 collapses, about 20 minutes on 2 cores.
 """
 import csv
 import io
@@ -84,6 +88,7 @@ class Series:
 pure = Series("pure_fluid", 1.0)
 mixed = Series("mixed", 0.1)
 stiff = Series("pure_fluid_stiff", 1.0)
+zc1 = Series("pure_fluid_zc1", 1.0)
 wf_csv = subprocess.run([args.onion, "white-frenk", "--from", "7", "--to", "18.5", "--step", "0.05"],
                         check=True, capture_output=True, text=True).stdout
 wf = list(csv.DictReader(io.StringIO("".join(line + "\n" for line in wf_csv.splitlines() if not line.startswith("#")))))
@@ -120,22 +125,29 @@ wf_at = np.interp(pure.log_m[high], np.log10(wf_m), wf_c)
 c.true("6. pure: M_c within x2 of White & Frenk's for M_s > 10^12 (§5: they agree)",
        high.any() and np.all((pure.m_c[high] / wf_at > 0.5) & (pure.m_c[high] / wf_at < 2.0)),
        f"ratio {np.min(pure.m_c[high] / wf_at):.2f} ... {np.max(pure.m_c[high] / wf_at):.2f}")
+t_zc1 = zc1.transition()
+c.less("7. z_c = 1: |transition - the z_c = 2 transition|, dex", abs(t_zc1 - t_pure), 0.25 + 1e-9)
+above_zc1 = zc1.log_m > t_zc1
+diff = np.abs(zc1.ratio[above_zc1] - np.interp(zc1.log_m[above_zc1], pure.log_m, pure.ratio))
+c.less("7. z_c = 1: max |M_c/M_s - the z_c = 2 series at the same M_s| above the transition",
+       diff.max() if len(diff) else np.inf, 0.15)
 both = np.intersect1d(pure.m_f, stiff.m_f)
 for mf in both:
     a, b = pure.m_c[pure.m_f == mf][0], stiff.m_c[stiff.m_f == mf][0]
     print(f"robustness: M_f = {mf:9.3g}: M_c explicit+freezing {a:9.3g}, arkode-imex+accretion {b:9.3g}"
           + (f" (ratio {b / a:.3f})" if a > 0 else ""))
-for s in (pure, mixed, stiff):
+for s in (pure, mixed, stiff, zc1):
     print(f"benchmark: {s.name}: {len(s.steps)} runs, {s.steps.sum():.3g} steps, {s.wall.sum():.1f} s of run wall time")
 
 fig, ax = plt.subplots(1, 2, figsize=(12, 4.8))
 for s, style, label in ((pure, "ko", r"pure fluid, $N_g$ = 1000"), (mixed, "s", r"$\Omega_b$ = 0.1, $N_g$ = 500, $N_d$ = 10$^4$"),
-                        (stiff, "^", r"pure fluid, arkode-imex, no freezing")):
+                        (stiff, "^", r"pure fluid, arkode-imex, no freezing"), (zc1, "d", r"pure fluid, z$_c$ = 1")):
     kw = {"mfc": "none", "color": "C3", "ms": 4} if s is mixed else (
-        {"mfc": "none", "color": "C4", "ms": 3} if s is stiff else {"ms": 4})
+        {"mfc": "none", "color": "C4", "ms": 3} if s is stiff else (
+            {"mfc": "none", "color": "C2", "ms": 4} if s is zc1 else {"ms": 4}))
     ax[0].plot(s.log_m, s.ratio, style, label=label, **kw)
     ax[1].loglog(s.m_s / s.omega_b, np.maximum(s.m_c, 1e4), style, label=label + r": $M_c$", **kw)
-    if s is not stiff:
+    if s in (pure, mixed):
         ax[1].loglog(s.m_s / s.omega_b, np.maximum(s.m_cd, 1e4), "x", color="C0" if s is pure else "C1", ms=4,
                      label=label.split(",")[0] + r": cooled within one $t_{dyn}$")
 ax[0].axvline(8.5, color="grey", lw=0.6, ls=":")
