@@ -18,10 +18,11 @@ The paper's findings, checked point by point (README, "Figs 11-12"):
 2. Pure fluid, from 0.25 dex above the transition to 10^11: M_c/M_s > 0.8.
 3. Above 10^11 M_c/M_s falls, but much less rapidly than M_s^-1, so M_c increases with M_s
    (both series; allowing 10% dips, the freezing noise of §2.4).
-4. "Five orders of magnitude above the transition mass, the fraction of shocked gas that is
-   able to cool is still ~20% in the pure fluid case and ~5% in the mixed": M_c/M_s
-   (interpolated) at the transition + 5 dex within a factor 2 of 0.2 and of 0.05 (a "~" read
-   off a log figure).
+4. "the transition from the intermediate-mass regime to the high-mass regime [M_s ~ 10^11]
+   is not a sharp one. Five orders of magnitude above the transition mass, the fraction of
+   shocked gas that is able to cool is still ~20% in the pure fluid case and ~5% in the
+   mixed" (§5): M_c/M_s (interpolated) at M_s/Omega_b = 10^16 within a factor 2 of 0.2 and
+   of 0.05 (a "~" read off a log figure).
 5. "The mixed transition at a lower total mass": the mixed transition in log(M_s/Omega_b)
    below the pure fluid's.
 6. "The agreement between our numerical results and the White & Frenk analysis" (§5) at high
@@ -115,10 +116,10 @@ for s, t in ((pure, t_pure), (mixed, t_mixed), (stiff, t_stiff)):
     c.true(f"3. {s.name}: M_c increases with M_s above 10^11 (within 10% dips), M_c/M_s falls",
            len(mc) >= 2 and np.all(mc[1:] > 0.9 * np.maximum.accumulate(mc)[:-1]) and s.ratio[high][-1] < 0.5,
            f"M_c {mc[0]:.3g} -> {mc[-1]:.3g}, M_c/M_s -> {s.ratio[high][-1]:.3f}" if len(mc) else "no runs")
-for s, t, paper in ((pure, t_pure, 0.2), (mixed, t_mixed, 0.05)):
-    r5 = s.ratio_at(t + 5.0)
-    c.true(f"4. {s.name}: M_c/M_s at the transition + 5 dex within 2x of the paper's ~{paper}", paper / 2 <= r5 <= 2 * paper,
-           f"{r5:.3f} at 10^{t + 5:.2f}")
+for s, paper in ((pure, 0.2), (mixed, 0.05)):
+    r5 = s.ratio_at(16.0)
+    c.true(f"4. {s.name}: M_c/M_s at M_s/Omega_b = 10^16 within 2x of the paper's ~{paper}", paper / 2 <= r5 <= 2 * paper,
+           f"{r5:.3f}")
 c.less("5. mixed transition in log(M_s/Omega_b) - the pure fluid's (paper: lower)", t_mixed - t_pure, 0.0)
 high = pure.log_m > 12.0
 wf_at = np.interp(pure.log_m[high], np.log10(wf_m), wf_c)

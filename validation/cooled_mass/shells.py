@@ -148,7 +148,7 @@ fig.savefig(os.path.join(args.out, "fig8.png"), dpi=120, bbox_inches="tight")
 
 fig, ax = plt.subplots(figsize=(6.5, 6))
 log_n = np.linspace(-6, 2, 161)
-log_t = np.linspace(3.5, 9.5, 241)
+log_t = np.linspace(3.3, 9.5, 249)
 nn, tt = np.meshgrid(10**log_n, 10**log_t)
 rho_bar = nn * sh.M_P / curve.hydrogen_fraction
 mu_grid = np.interp(np.log10(tt), curve.log_t, curve.mu)
@@ -169,7 +169,7 @@ for name, h in hist.items():
     marks = np.arange(h.t_shock, h.t[post][-1], step)
     ax.plot(np.interp(marks, h.t[post], np.log10(h.n_h_mean[post])),
             np.interp(marks, h.t[post], np.log10(h.T[post])), "o", ms=3, color=colours[name])
-ax.set(xlabel="log $\\bar n_H$ (cm$^{-3}$)", ylabel="log T (K)", xlim=(-5, 1), ylim=(3.5, 9.5),
+ax.set(xlabel="log $\\bar n_H$ (cm$^{-3}$)", ylabel="log T (K)", xlim=(-5, 1), ylim=(3.3, 9.5),
        title="Fig 9: post-shock tracks; dotted t$_{cool}$/t$_{dyn}$ = 0.01-100, dashed = t$_0$, solid M$_J$")
 ax.legend(loc="upper left")
 fig.savefig(os.path.join(args.out, "fig9.png"), dpi=120, bbox_inches="tight")
