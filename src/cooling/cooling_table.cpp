@@ -17,6 +17,18 @@ namespace onion::cooling {
 
 namespace {
 
+// Drops the entries of a cache keyed by redshift node farthest from `node` until `keep` are
+// left (room for the one about to be added).
+template <class Cache>
+void keep_nearest(Cache& cache, int node, std::size_t keep) {
+  while (cache.size() > keep) {
+    auto far = std::max_element(cache.begin(), cache.end(), [node](const auto& p, const auto& q) {
+      return std::abs(p.first - node) < std::abs(q.first - node);
+    });
+    cache.erase(far);
+  }
+}
+
 constexpr double floor_value = 1e-300;  // added before each logarithm
 constexpr double fd_step = 1e-4;        // central differences in ln T for the node derivatives
 
@@ -303,13 +315,7 @@ void CoolingTable::select_pair(int node) {
   }
   build_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // A run moves monotonically in z, and a step may ask for two redshifts: keep two pairs.
-  while (pairs_.size() >= 2) {
-    auto far =
-        std::max_element(pairs_.begin(), pairs_.end(), [node](const auto& p, const auto& q) {
-          return std::abs(p.first - node) < std::abs(q.first - node);
-        });
-    pairs_.erase(far);
-  }
+  keep_nearest(pairs_, node, 1);
   pairs_.emplace(node, pair);
   pair_ = std::move(pair);
 }
@@ -328,13 +334,7 @@ std::shared_ptr<const CoolingTable::Slice> CoolingTable::slice_for(int node) {
   ++slices_built_;
   nodes_built_ += slice->nodes();
   // Keep the few slices about the current redshift; a run moves monotonically in z.
-  while (by_node_.size() >= 4) {
-    auto far =
-        std::max_element(by_node_.begin(), by_node_.end(), [node](const auto& p, const auto& q) {
-          return std::abs(p.first - node) < std::abs(q.first - node);
-        });
-    by_node_.erase(far);
-  }
+  keep_nearest(by_node_, node, 3);
   by_node_.emplace(node, slice);
   return slice;
 }

@@ -81,6 +81,24 @@ double integrate(const std::function<double(double)>& f, double a, double b, dou
   return sum;
 }
 
+// One ion's photoionization and photoheating rates into their fields.
+void set_rates(PhotoRates& rates, Ion ion, double gamma, double heat) {
+  switch (ion) {
+    case Ion::HI:
+      rates.gamma_HI = gamma;
+      rates.heat_HI = heat;
+      break;
+    case Ion::HeI:
+      rates.gamma_HeI = gamma;
+      rates.heat_HeI = heat;
+      break;
+    case Ion::HeII:
+      rates.gamma_HeII = gamma;
+      rates.heat_HeII = heat;
+      break;
+  }
+}
+
 }  // namespace
 
 double threshold_ev(Ion ion) {
@@ -156,20 +174,7 @@ PhotoRates power_law_photo_rates(double j21, double alpha, CrossSections set) {
     const double gamma =
         4.0 * pi * j_th / cgs::h_planck * integrate(gamma_integrand, 0.0, 1.0, 1e-12);
     const double heat = 4.0 * pi * j_th * nu_th * integrate(heat_integrand, 0.0, 1.0, 1e-12);
-    switch (ion) {
-      case Ion::HI:
-        rates.gamma_HI = gamma;
-        rates.heat_HI = heat;
-        break;
-      case Ion::HeI:
-        rates.gamma_HeI = gamma;
-        rates.heat_HeI = heat;
-        break;
-      case Ion::HeII:
-        rates.gamma_HeII = gamma;
-        rates.heat_HeII = heat;
-        break;
-    }
+    set_rates(rates, ion, gamma, heat);
   }
   return rates;
 }
@@ -216,20 +221,7 @@ PhotoRates spectrum_photo_rates(std::span<const double> nu_over_nu_L, std::span<
     }
     gamma *= 4.0 * pi * 1e-21 / cgs::h_planck;
     heat *= 4.0 * pi * 1e-21 * nu_lyman;
-    switch (ion) {
-      case Ion::HI:
-        rates.gamma_HI = gamma;
-        rates.heat_HI = heat;
-        break;
-      case Ion::HeI:
-        rates.gamma_HeI = gamma;
-        rates.heat_HeI = heat;
-        break;
-      case Ion::HeII:
-        rates.gamma_HeII = gamma;
-        rates.heat_HeII = heat;
-        break;
-    }
+    set_rates(rates, ion, gamma, heat);
   }
   return rates;
 }

@@ -68,6 +68,10 @@ class ArkodeImexIntegrator final : public EnergyIntegrator {
   int cooling_of_all(sunrealtype t, N_Vector y, double* out, bool derivative);
   // The same zone by zone, which names the zone whose evaluation throws.
   int cooling_one_by_one(sunrealtype t, const double* u, double* out, bool derivative);
+  // Stores zone k's rate or derivative in out[k]; a non-finite one is recorded as the
+  // failure and gives -1, the callback's return code, else 0.
+  int store_cooling(std::size_t k, sunrealtype t, double u, const CoolingTerm& c, bool derivative,
+                    double* out);
   // The batch of cooling_of_all: the model's arguments and answers (CoolingModel::net_rates).
   std::vector<double> batch_rho_, batch_u_, batch_vol_;
   std::vector<cooling::NetRate> batch_rates_;
@@ -290,16 +294,19 @@ int ArkodeImexIntegrator::cooling_of_all(sunrealtype t, N_Vector y, double* out,
       c = equations_[k].from_net_rate(batch_rates_[j], batch_vol_[j]);
       ++j;
     }
-    ++stats_.rate_evals;
-    out[k] = derivative ? c.d_rate_du : c.rate;
-    if (!std::isfinite(out[k])) {
-      failure_.record(
-          zones_[k], t, u[k],
-          fmt::format("{}(Gamma - Lambda)/rho = {}", derivative ? "d/du " : "", out[k]));
-      return -1;
-    }
+    if (store_cooling(k, t, u[k], c, derivative, out) != 0) return -1;
   }
   return 0;
+}
+
+int ArkodeImexIntegrator::store_cooling(std::size_t k, sunrealtype t, double u,
+                                        const CoolingTerm& c, bool derivative, double* out) {
+  ++stats_.rate_evals;
+  out[k] = derivative ? c.d_rate_du : c.rate;
+  if (std::isfinite(out[k])) return 0;
+  failure_.record(zones_[k], t, u,
+                  fmt::format("{}(Gamma - Lambda)/rho = {}", derivative ? "d/du " : "", out[k]));
+  return -1;
 }
 
 int ArkodeImexIntegrator::cooling_one_by_one(sunrealtype t, const double* u, double* out,
@@ -308,14 +315,7 @@ int ArkodeImexIntegrator::cooling_one_by_one(sunrealtype t, const double* u, dou
   try {
     for (; k < equations_.size(); ++k) {
       const CoolingTerm c = equations_[k].cooling(t, u[k]);
-      ++stats_.rate_evals;
-      out[k] = derivative ? c.d_rate_du : c.rate;
-      if (!std::isfinite(out[k])) {
-        failure_.record(
-            zones_[k], t, u[k],
-            fmt::format("{}(Gamma - Lambda)/rho = {}", derivative ? "d/du " : "", out[k]));
-        return -1;
-      }
+      if (store_cooling(k, t, u[k], c, derivative, out) != 0) return -1;
     }
     return 0;
   } catch (const std::exception& e) {

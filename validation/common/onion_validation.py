@@ -21,6 +21,12 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 
 
+def code_unit(attr):
+    """The cgs value in a dataset's units attribute, 'code length unit = X cm'."""
+    text = attr.decode() if isinstance(attr, bytes) else attr
+    return float(text.split("=")[1].split()[0])
+
+
 def arguments(description):
     """--onion (the program) and --out (a working folder for runs and figures)."""
     p = argparse.ArgumentParser(description=description)

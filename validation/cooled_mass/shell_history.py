@@ -23,16 +23,13 @@ import tempfile
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from onion_validation import code_unit  # noqa: E402
+
 G_CGS = 6.6743e-8
 M_P = 1.67262192e-24
 K_B = 1.380649e-16
 KPC = 3.0856775814913673e21
-
-
-def code_unit(attr):
-    """The cgs value in a dataset's units attribute, 'code length unit = X cm'."""
-    text = attr.decode() if isinstance(attr, bytes) else attr
-    return float(text.split("=")[1].split()[0])
 
 
 class CoolingCurve:

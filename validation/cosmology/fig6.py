@@ -58,12 +58,6 @@ def mean_f_over_sigma(s):
                                                epsabs=0, epsrel=1e-13, limit=200)[0] for x in s])
 
 
-def code_unit(attr):
-    """The cgs value in a dataset's units attribute, 'code length unit = X cm'."""
-    text = attr.decode() if isinstance(attr, bytes) else attr
-    return float(text.split("=")[1].split()[0])
-
-
 run = ov.run(args.onion, os.path.join(ov.ROOT, "examples", "peak_adiabatic.toml"), os.path.join(args.out, "peak1000"),
              ["initial.n_shells=1000", "run.max_steps=1"])
 r0 = ov.Run(run)
@@ -71,7 +65,7 @@ snap = r0.snapshot(0)
 t_i = r0.times[0]
 import h5py  # noqa: E402
 with h5py.File(os.path.join(run, "run.h5"), "r") as f:
-    length_cm = code_unit(f["snapshots"][r0.snapshot_names[0]]["gas"]["r"].attrs["units"])
+    length_cm = ov.code_unit(f["snapshots"][r0.snapshot_names[0]]["gas"]["r"].attrs["units"])
 cosmo = r0.summary["cosmology"]
 R_F = cosmo["filter_radius_kpc"] * KPC / length_cm
 DELTA_P = cosmo["delta_p"]
