@@ -29,7 +29,8 @@ struct OneZone {
     gas.rho = {rho};
     gas.q = {q};
     const std::vector<double> temperature{T}, lost{radiated};
-    e.update(gas, rho_old, temperature, lost, t, 0);
+    const std::vector<std::size_t> ids{0};
+    e.update(gas, rho_old, temperature, lost, t, ids);
   }
 };
 

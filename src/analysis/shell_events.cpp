@@ -22,9 +22,9 @@ ShellEvents::ShellEvents(std::size_t zones)
 
 void ShellEvents::update(const GasState& gas, std::span<const double> rho_old,
                          std::span<const double> T, std::span<const double> radiated, double t,
-                         std::size_t offset) {
+                         std::span<const std::size_t> ids) {
   for (std::size_t i = 0; i < gas.zones(); ++i) {
-    const std::size_t z = i + offset;
+    const std::size_t z = ids[i];
     const double v = 0.5 * (gas.v[i] + gas.v[i + 1]);
     if (v < 0.0) kin_max_[z] = std::max(kin_max_[z], 0.5 * v * v);
     heat_q_[z] -= gas.q[i] * (1.0 / gas.rho[i] - 1.0 / rho_old[i]);

@@ -43,6 +43,11 @@ class CvodeIntegrator final : public EnergyIntegrator {
     if (h_first_.empty()) return;
     h_first_.erase(h_first_.begin(), h_first_.begin() + static_cast<std::ptrdiff_t>(count));
   }
+  void move_zone_to_front(std::size_t j) override {
+    if (j >= h_first_.size()) return;
+    std::rotate(h_first_.begin(), h_first_.begin() + static_cast<std::ptrdiff_t>(j),
+                h_first_.begin() + static_cast<std::ptrdiff_t>(j) + 1);
+  }
   [[nodiscard]] std::vector<double> state() const override { return h_first_; }
   void restore(std::span<const double> state, const SolverStats& stats) override {
     h_first_.assign(state.begin(), state.end());

@@ -145,6 +145,7 @@ std::vector<KeySpec> make_registry() {
     boundary.key(&B::p_ext, "p_ext", at_least(0), "code pressure", "", "external pressure when outer = \"pressure\""),
     boundary.key(&B::accrete, "accrete", anything(), "-", "", "the wall absorbs gas that has cooled (after its shock, to below 1.2e4 K) once it has settled on it: its innermost zone joins the core mass when thinner than accrete_width r_min; for cooling runs without freezing"),
     boundary.key(&B::accrete_width, "accrete_width", between(excl(0), excl(1)), "-", "", "thickness below which a cooled zone on the wall is absorbed, in units of r_min"),
+    boundary.key(&B::cushion, "cushion", at_least(0), "zones", "", "gas that is to freeze (or, with accrete, has cooled) sinks to the wall through at most this many innermost zones of lighter gas beneath it (they move out by its volume), where 1D would keep it waiting on them; 0: off, as in the paper"),
 
     initial.key(&I::profile, "profile", one_of({"polytrope", "table", "tophat", "gaussian", "peak"}), "-", "", "initial profile: a relaxed polytrope, a table file, or a perturbation of an Einstein-de Sitter background (gas, dark matter or both): the top hat of eq 35, the Gaussian of eq 23 or the mean peak of eqs 36-41"),
     initial.key(&I::n_shells, "n_shells", between(incl(0), incl(1e8)), "-", "N_g", "number of gas shells; 0: no gas (a pure dark-matter top hat), else at least 2"),

@@ -55,6 +55,8 @@ Simulation::Simulation(Options opts)
   has_dark_ = state_.dark.size() > 0;
   events_ = analysis::ShellEvents(state_.gas.zones());
   dm0_ = state_.gas.dm;
+  zone_id_.resize(dm0_.size());
+  std::iota(zone_id_.begin(), zone_id_.end(), std::size_t{0});
   make_energy_solver();
   e0_ = analysis::energies(state_, scheme_.gravity, scheme_.p_ext);
   s0_ = analysis::entropy(state_.gas, scheme_.gamma);
@@ -63,6 +65,19 @@ Simulation::Simulation(Options opts)
 }
 
 namespace {
+double cube(double x) { return x * x * x; }
+
+// Zone j rests on the gas beneath it: both its edges move at under 5% of the free-fall speed
+// (2 G m / r)^(1/2) (G = 1). Sheets held up by a hot cushion sink at 1-3% of it (1e16 M_sun);
+// cooled gas still falling onto the cushion moves at up to 60% (1e10 M_sun), and is left to
+// land, so that the cushion takes its impact.
+bool resting(const GasState& gas, std::size_t j) {
+  constexpr double kResting = 0.05;
+  for (const std::size_t e : {j, j + 1})
+    if (!(gas.v[e] * gas.v[e] < kResting * kResting * 2.0 * gas.m[e] / gas.r[e])) return false;
+  return true;
+}
+
 // The loop's own scalars in a checkpoint, beside those of State (sim/checkpoint_state.cpp).
 std::string limiter_key(std::size_t k) { return "limiter_steps." + std::string(hydro::limiter_names[k]); }
 }  // namespace
@@ -83,7 +98,14 @@ Simulation::Simulation(Options opts, const Checkpoint& cp)
   make_energy_solver();
   radiated_ = cp.scalar("radiated");
   frozen_energy_ = cp.scalar("frozen_energy");
-  zone_offset_ = static_cast<std::size_t>(cp.scalar("zone_offset"));
+  if (const auto sunk = cp.scalars.find("sunk_zones"); sunk != cp.scalars.end())
+    sunk_zones_ = static_cast<long>(sunk->second);
+  if (const auto ids = cp.arrays.find("zone_id"); ids != cp.arrays.end()) {
+    for (const double id : ids->second) zone_id_.push_back(static_cast<std::size_t>(id));
+  } else {  // checkpoints from before the cushion: the zones left from the wall inwards only
+    zone_id_.resize(state_.gas.zones());
+    std::iota(zone_id_.begin(), zone_id_.end(), static_cast<std::size_t>(cp.scalar("zone_offset")));
+  }
   freeze_pending_ = cp.array("freeze_pending");
   if (integrator_) {
     const std::vector<double>& values = cp.array("integrator.stats");
@@ -119,7 +141,8 @@ void Simulation::save_checkpoint(const std::filesystem::path& out_dir) {
   cp.arrays["shells.dm0"] = dm0_;
   cp.scalars["radiated"] = radiated_;
   cp.scalars["frozen_energy"] = frozen_energy_;
-  cp.scalars["zone_offset"] = static_cast<double>(zone_offset_);
+  cp.scalars["sunk_zones"] = static_cast<double>(sunk_zones_);
+  cp.arrays["zone_id"].assign(zone_id_.begin(), zone_id_.end());
   cp.arrays["freeze_pending"] = freeze_pending_;
   if (integrator_) {
     cp.arrays["integrator.state"] = integrator_->state();
@@ -244,14 +267,14 @@ void Simulation::freeze_shells() {
   GasState& gas = state_.gas;
   const std::span<const double> end_rates = integrator_->end_rates();
   for (std::size_t i = 0; i < gas.zones(); ++i) {
-    double& pending = freeze_pending_[i + zone_offset_];
+    double& pending = freeze_pending_[zone_id_[i]];
     if (pending != 0.0 || !(gas.u[i] > 0.0)) continue;
     // Gas that has cooled (analysis/shell_events.hpp) qualifies too: cooling to the 1e4 K edge
     // of the curve takes it through t_cool << t_dyn, but a step can cross that phase (a stiff
     // integrator cools a shocked zone within one step), and at the edge t_cool is infinite, so
     // a check at the ends of steps alone leaves such gas to pile up on the wall in a sheet
     // whose Courant step goes to zero (design.md).
-    if (!std::isnan(events_.t_cool()[i + zone_offset_])) {
+    if (!std::isnan(events_.t_cool()[zone_id_[i]])) {
       pending = 1.0;
       continue;
     }
@@ -272,12 +295,14 @@ void Simulation::freeze_shells() {
     if (t_cool < opts_.energy.c_f * t_dyn) pending = 1.0;
   }
   const double r_min = gas.r.front();
-  while (gas.zones() > 1 && freeze_pending_[zone_offset_] != 0.0 && gas.r[1] < 1.1 * r_min)
-    freeze_innermost_zone();
+  const auto pending = [this](std::size_t i) { return freeze_pending_[zone_id_[i]] != 0.0; };
+  do {
+    while (gas.zones() > 1 && pending(0) && gas.r[1] < 1.1 * r_min) freeze_innermost_zone();
+  } while (sink_through_cushion());
 }
 
 void Simulation::freeze_innermost_zone() {
-  events_.freeze(zone_offset_, state_.t);
+  events_.freeze(zone_id_[0], state_.t);
   remove_innermost_zone();
 }
 
@@ -290,9 +315,61 @@ void Simulation::freeze_innermost_zone() {
 void Simulation::accrete_onto_wall() {
   GasState& gas = state_.gas;
   const double r_min = gas.r.front();
-  while (gas.zones() > 1 && !std::isnan(events_.t_cool()[zone_offset_]) &&
-         gas.r[1] - r_min < opts_.boundary.accrete_width * r_min)
-    remove_innermost_zone();
+  const auto cooled = [this](std::size_t i) { return !std::isnan(events_.t_cool()[zone_id_[i]]); };
+  do {
+    while (gas.zones() > 1 && cooled(0) && gas.r[1] - r_min < opts_.boundary.accrete_width * r_min)
+      remove_innermost_zone();
+  } while (sink_through_cushion());
+}
+
+// Gas can reach the wall hot (the first shells, heated further by the compressions at the
+// wall) and stay hot at low density while the gas above it cools: a dense cold sheet then
+// rests on a light hot cushion, which in three dimensions would be Rayleigh-Taylor unstable
+// and let the cold gas through, but in one keeps it off the wall, so that it neither freezes
+// nor accretes, and its Courant step (eq 20, a sheet 1e-7 of r_min thick) binds the run until
+// the cushion cools: 96% of the 2.3 million steps of a 1e16 M_sun collapse. The interchange
+// puts the cold zone at the wall below the cushion: each zone keeps its mass, density and u
+// (so its volume and pressure), the cushion moves out by the sheet's volume, and the energy
+// released (the sheet's fall through the cushion) is booked in E_frozen with the freezing it
+// leads to. Only a sheet thinner than accrete_width r_min sinks, so that the cushion moves
+// by no more than that: a thicker cooled zone is not a sheet, and moving the gas beneath it
+// out by its volume would launch a pressure wave (at 1e10 M_sun it doubled the shocked mass).
+bool Simulation::sink_through_cushion() {
+  GasState& gas = state_.gas;
+  // Only gas that has cooled after its shock sinks: gas flagged to freeze before its shock
+  // (t_cool < c_f t_dyn in the infall) is still falling. The cushion may itself be flagged
+  // (it met that condition on its way in, before its shock heated it).
+  if (gas.zones() < 2) return false;
+  const std::size_t limit = std::min(static_cast<std::size_t>(opts_.boundary.cushion), gas.zones() - 1);
+  double densest_below = 0.0;  // of zones 0 .. j-1
+  std::size_t j = 1;
+  for (; j <= limit; ++j) {
+    densest_below = std::max(densest_below, gas.rho[j - 1]);
+    if (!std::isnan(events_.t_cool()[zone_id_[j]]) && temperature_[j] < analysis::kCooledTemperature &&
+        densest_below < gas.rho[j] && gas.r[j + 1] - gas.r[j] < opts_.boundary.accrete_width * gas.r.front() &&
+        resting(gas, j))
+      break;
+  }
+  if (j > limit) return false;
+  const analysis::Energies before = analysis::energies(state_, scheme_.gravity, scheme_.p_ext);
+  const double sheet = cube(gas.r[j + 1]) - cube(gas.r[j]);  // its volume over 4 pi / 3
+  for (auto* zone : {&gas.dm, &gas.rho, &gas.u, &gas.p, &gas.q})
+    std::rotate(zone->begin(), zone->begin() + static_cast<std::ptrdiff_t>(j),
+                zone->begin() + static_cast<std::ptrdiff_t>(j) + 1);
+  std::rotate(zone_id_.begin(), zone_id_.begin() + static_cast<std::ptrdiff_t>(j),
+              zone_id_.begin() + static_cast<std::ptrdiff_t>(j) + 1);
+  if (integrator_) integrator_->move_zone_to_front(j);
+  for (std::size_t k = j; k >= 1; --k) gas.r[k] = std::cbrt(cube(gas.r[k - 1]) + sheet);  // outside in
+  hydro::edge_masses(gas.dm, gas.dm_edge);
+  if (has_dark_)
+    gravity::interior_masses(state_);
+  else
+    gravity::interior_mass_gas_only(state_);
+  hydro::edge_acceleration(gas, scheme_, gas.accel);
+  const analysis::Energies after = analysis::energies(state_, scheme_.gravity, scheme_.p_ext);
+  frozen_energy_ += before.total() - after.total();
+  ++sunk_zones_;
+  return true;
 }
 
 void Simulation::remove_innermost_zone() {
@@ -303,7 +380,7 @@ void Simulation::remove_innermost_zone() {
   state_.core_mass += gas.dm.front();
   for (auto* edge : {&gas.r, &gas.v, &gas.m, &gas.dm_edge, &gas.accel}) edge->erase(edge->begin());
   for (auto* zone : {&gas.dm, &gas.rho, &gas.u, &gas.p, &gas.q}) zone->erase(zone->begin());
-  ++zone_offset_;
+  zone_id_.erase(zone_id_.begin());
   gas.r.front() = r_min;  // the outer edge moves to the wall and stops there
   gas.v.front() = 0.0;
   gas.rho.front() = gas.dm.front() / (4.0 * pi / 3.0 * (gas.r[1] * gas.r[1] * gas.r[1] - r_min * r_min * r_min));
@@ -356,7 +433,7 @@ void Simulation::hold_preheated(GasState& gas) {
   const std::vector<double>& t_shock = events_.t_shock();
   double added = 0.0;
   for (std::size_t i = 0; i < gas.zones(); ++i) {
-    if (!std::isnan(t_shock[i + zone_offset_])) continue;
+    if (!std::isnan(t_shock[zone_id_[i]])) continue;
     added += gas.dm[i] * (u_hold - gas.u[i]);
     gas.u[i] = u_hold;
   }
@@ -395,7 +472,7 @@ void Simulation::compute_temperatures() {
 void Simulation::track_shells() {
   if (state_.gas.zones() == 0) return;
   compute_temperatures();
-  events_.update(state_.gas, work_.rho_old, temperature_, zone_radiated_, state_.t, zone_offset_);
+  events_.update(state_.gas, work_.rho_old, temperature_, zone_radiated_, state_.t, zone_id_);
 }
 
 void Simulation::write_shells() {
@@ -433,7 +510,7 @@ void Simulation::write_snapshot() {
   const std::string E = unit_label("specific energy", units_.specific_energy_cgs(), "erg/g");
   const std::string P = unit_label("pressure", units_.pressure_cgs(), "erg/cm^3");
   std::vector<double> zone_id(gas.zones());
-  for (std::size_t i = 0; i < zone_id.size(); ++i) zone_id[i] = static_cast<double>(i + zone_offset_);
+  for (std::size_t i = 0; i < zone_id.size(); ++i) zone_id[i] = static_cast<double>(zone_id_[i]);
   std::vector<Field> fields = {
       {"r", gas.r, L},         {"v", v, V},           {"m", gas.m, M},
       {"dm", gas.dm, M},       {"rho", gas.rho, D},   {"u", gas.u, E},
@@ -588,10 +665,11 @@ void Simulation::write_summary(const std::filesystem::path& out_dir) const {
   s.set("frozen_energy", frozen_energy_);
   // The zones removed at the wall were frozen (§2.4) or, with [boundary] accrete, absorbed.
   const auto t_frozen = events_.t_frozen();
-  const auto frozen = std::count_if(t_frozen.begin(), t_frozen.begin() + static_cast<long>(zone_offset_),
-                                    [](double t) { return !std::isnan(t); });
+  const auto frozen = std::count_if(t_frozen.begin(), t_frozen.end(), [](double t) { return !std::isnan(t); });
+  const auto removed = static_cast<long>(dm0_.size() - zone_id_.size());
   s.set("frozen_zones", static_cast<long>(frozen));
-  s.set("accreted_zones", static_cast<long>(zone_offset_) - static_cast<long>(frozen));
+  s.set("accreted_zones", removed - static_cast<long>(frozen));
+  s.set("sunk_zones", sunk_zones_);
   if (integrator_) {
     JsonObject stats;
     for (const auto& [name, value] : integrator_->stats().named()) stats.set(std::string(name), value);
@@ -618,8 +696,12 @@ void Simulation::write_summary(const std::filesystem::path& out_dir) const {
   masses.set("cooled", events_.cooled_mass(dm0_));
   masses.set("cooled_within_dynamical_time", events_.cooled_mass_within_dynamical_time(dm0_));
   masses.set("frozen", events_.frozen_mass(dm0_));
-  masses.set("accreted", std::accumulate(dm0_.begin(), dm0_.begin() + static_cast<long>(zone_offset_), 0.0) -
-                             events_.frozen_mass(dm0_));
+  std::vector<bool> left(dm0_.size(), true);
+  for (const std::size_t id : zone_id_) left[id] = false;
+  double removed_mass = 0.0;
+  for (std::size_t z = 0; z < dm0_.size(); ++z)
+    if (left[z]) removed_mass += dm0_[z];
+  masses.set("accreted", removed_mass - events_.frozen_mass(dm0_));
   masses.set("gas", std::accumulate(dm0_.begin(), dm0_.end(), 0.0));
   masses.set("unit_msun", msun);
   s.set("shell_masses", masses);

@@ -6,7 +6,8 @@ Cases: gas only (the pulsating polytrope), mixed gas and dark matter (the §3.4 
 a cooling collapse (examples/collapse.toml at N_g = 200) with each energy integrator, whose
 checkpoints carry the integrator's state, the shell events and the zones removed at the wall:
 frozen (freezing on) for explicit and arkode-imex, absorbed by the wall ([boundary] accrete,
-freezing off) for cvode.
+freezing off) for cvode; with explicit and cvode cooled zones also sink through the hot
+cushion at the wall ([boundary] cushion = 1), which reorders the zones (7 and 2 of them).
 usage: restart_test.py --onion ONION --out DIR
 """
 import argparse
@@ -36,7 +37,8 @@ cases = {
     "mixed": (os.path.join(root, "validation", "dark", "discreteness.toml"),
               ["output.snapshot_every=0.1", "output.checkpoint_every_steps=1000"]),
 }
-wall = {"explicit": ["energy.freezing=on"], "cvode": ["energy.freezing=off", "boundary.accrete=true"],
+wall = {"explicit": ["energy.freezing=on", "boundary.cushion=1"],
+        "cvode": ["energy.freezing=off", "boundary.accrete=true", "boundary.cushion=1"],
         "arkode-imex": ["energy.freezing=on"]}
 for integrator, every in (("explicit", 20000), ("cvode", 5000), ("arkode-imex", 5000)):
     cases[f"cooling-{integrator}"] = (

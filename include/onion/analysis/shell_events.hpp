@@ -45,10 +45,10 @@ class ShellEvents {
 
   // After a step from t^n to t (= t^{n+1}): `gas` at t^{n+1}, rho_old its zone densities at
   // t^n, T the zone temperatures at t^{n+1} (K), radiated the specific energy each zone
-  // radiated over the step (empty: none), offset the index at t = 0 of gas zone 0 (zones
-  // frozen before it have left the arrays).
+  // radiated over the step (empty: none), ids the index at t = 0 of each gas zone (zones
+  // frozen before have left the arrays).
   void update(const GasState& gas, std::span<const double> rho_old, std::span<const double> T,
-              std::span<const double> radiated, double t, std::size_t offset);
+              std::span<const double> radiated, double t, std::span<const std::size_t> ids);
   // A zone (index at t = 0) frozen at t.
   void freeze(std::size_t zone, double t);
 

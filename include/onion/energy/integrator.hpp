@@ -187,6 +187,9 @@ class EnergyIntegrator {
   // The innermost `count` zones have left the gas (frozen, §2.4): per-zone state drops them,
   // so that zone i of the next step is zone i + count of the last.
   virtual void remove_front_zones(std::size_t count) { (void)count; }
+  // Zone j has moved to the front below zones 0 .. j-1 (cooled gas sunk through a lighter
+  // cushion at the wall): per-zone state moves with it.
+  virtual void move_zone_to_front(std::size_t j) { (void)j; }
 
   [[nodiscard]] virtual std::string_view name() const = 0;
   [[nodiscard]] const IntegratorOptions& options() const { return options_; }

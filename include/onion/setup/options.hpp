@@ -44,6 +44,7 @@ struct BoundaryOptions {
   double p_ext = 0.0;            // external pressure when outer = "pressure", code pressure
   bool accrete = false;          // the wall absorbs cooled gas that has settled on it
   double accrete_width = 1e-3;   // ... once its zone is thinner than this, in units of r_min
+  long cushion = 0;              // cooled gas sinks through at most this many lighter zones at the wall
 };
 
 struct InitialOptions {

@@ -82,6 +82,9 @@ class Simulation {
   void accrete_onto_wall();
   // Moves the innermost zone's mass into the core and its energy into E_frozen.
   void remove_innermost_zone();
+  // [boundary] cushion: moves the innermost zone that has cooled to the wall when the at most
+  // `cushion` zones beneath it are all lighter; returns whether it moved one.
+  bool sink_through_cushion();
   void track_shells();
   void roll_back_step(GasState& gas, const hydro::ZoneWork& work, double dt);
   // With [cooling] enabled: the cooling model and the [energy] integrator; else nothing.
@@ -111,7 +114,10 @@ class Simulation {
   double radiated_ = 0.0;
   bool freezing_ = false;  // [energy] freezing, resolved
   double frozen_energy_ = 0.0;     // energy taken out of the gas by freezing (E_frozen)
-  std::size_t zone_offset_ = 0;    // zones frozen so far: gas zone i is zone i + offset at t = 0
+  long sunk_zones_ = 0;            // cooled zones sunk through a cushion (sink_through_cushion)
+  // Gas zone i is zone zone_id_[i] at t = 0: frozen and accreted zones have left the arrays,
+  // and cooled gas sunk through a lighter cushion (sink_through_cushion) has changed places.
+  std::vector<std::size_t> zone_id_;
   std::vector<double> freeze_pending_;  // per zone at t = 0: 1 once t_cool < c_f t_dyn
   hydro::SchemeParams scheme_;
   hydro::TimestepParams dt_params_;
