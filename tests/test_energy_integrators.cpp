@@ -15,6 +15,7 @@
 #include <doctest/doctest.h>
 
 #include "onion/cooling/cooling_model.hpp"
+#include "onion/core/constants.hpp"
 #include "onion/core/error.hpp"
 #include "onion/core/units.hpp"
 #include "onion/energy/integrator.hpp"
@@ -318,6 +319,73 @@ void check_names_state(const std::string& m, const std::string& name, const char
 }
 
 }  // namespace
+
+TEST_CASE("heating from far below equilibrium, with a long step carried over: the first step") {
+  // Gamma/rho = C u^-1/2 (photoheating of cold gas rises as it turns neutral): u(t) =
+  // (u0^3/2 + 3/2 C t)^2/3 from u0 = 1e-12, a heating time u0 / (C u0^-1/2) = 1e-18 against a
+  // step of 0.1 carried over from the last hydro step (restore), as arkode-imex carries its
+  // system's. Before the first step was bounded by the heating time, Newton did not converge
+  // at any step tried: ARKODE stopped after 9 cuts by 4, at h = 3.8e-7 (ARK_CONV_FAILURE); see
+  // first_step in src/energy/arkode_imex_integrator.cpp.
+  const double C = 1.0, u0 = 1e-12, dt = 1.0;
+  TestCooling model([C](double, double u) {
+    const double f = C / std::sqrt(u);
+    return NetRate{f, -0.5 * f / u};
+  });
+  for (const std::string& name : {std::string("arkode-imex")}) {
+    INFO(name);
+    const IntegratorOptions o = options_for(name);
+    auto integrator = make_energy_integrator(o, model, CodeUnitScales{});
+    integrator->restore(std::vector<double>{0.1}, SolverStats{});
+    Zones z;
+    z.add(u0, 1.0, 1.0, 0.0);
+    integrator->advance(z.step(dt));
+    const double exact = std::pow(std::pow(u0, 1.5) + 1.5 * C * dt, 2.0 / 3.0);
+    CHECK(std::abs(z.u[0] - exact) <= tolerance_bound(integrator->stats(), o, exact, u0));
+  }
+}
+
+TEST_CASE("cold gas just shocked, photoheated from 0.1 K: the power-law UVB collapse's step") {
+  // examples/collapse.toml with uvb = "powerlaw" at its steps 130 and 131 (z = 4.4), in its
+  // code units (mass M_f = 1e12 M_sun, time t0): zone 0 at 3.3e4 K, solved; zone 1 cold gas
+  // (u = 0 from the initial conditions) that the shock warms in the first step to u = w, 0.1 K,
+  // 2 decades below the cooling table's lower edge, and that the UV background heats in the
+  // second, the step size carried over from the first. arkode-imex failed that second step as
+  // the run did (ARK_CONV_FAILURE) before its first step was bounded by the heating time.
+  const double m_f = 1e12 * cgs::M_sun, t0 = 13037229622.41 * cgs::yr;
+  const Units units = Units::from_cgs(std::cbrt(cgs::G * m_f * t0 * t0), m_f);
+  const CodeUnitScales scales = CodeUnitScales::from(units);
+  CoolingOptions copts;
+  copts.enabled = true;
+  copts.uvb = "powerlaw";
+  std::vector<std::vector<double>> results;
+  for (const std::string& name : stiff) {
+    INFO(name);
+    const auto model = cooling::make_cooling_model(copts, 5.0 / 3.0);
+    auto integrator = make_energy_integrator(options_for(name), *model, scales);
+    Zones z;
+    z.add(0.141303, 29.7617, 29.9010, 6.16652e-4);
+    z.add(0.0, 48.9980, 49.1639, 3.43298e-7);
+    integrator->advance(z.step(1.00641e-3, 4.40));
+    CHECK(z.u[1] == 3.43298e-7);                        // cold gas takes the work alone
+    CHECK(units.specific_energy_cgs() * z.u[1] < 3e7);  // erg/g: T < 0.2 K
+    if (name == "arkode-imex") CHECK(integrator->state().at(0) > 1e-5);  // carried over
+    z.rho_old = z.rho_new;
+    z.rho_new = {30.0540, 49.3863};
+    z.work = {7.34286e-4, 3.11180e-6};
+    integrator->advance(z.step(1.00408e-3, 4.35));
+    // Zone 1 photoheated to 1.8e4 K, near the photoionization equilibrium; zone 0 at 3.4e4 K.
+    auto temperature = [&](std::size_t i) {
+      return model->temperature(z.rho_new[i] * scales.density, z.u[i] * scales.specific_energy);
+    };
+    CHECK(temperature(1) > 1e4);
+    CHECK(temperature(1) < 3e4);
+    CHECK(temperature(0) > 3e4);
+    results.push_back(z.u);
+  }
+  // The two solvers agree, each held to rtol = 1e-6 over some 100 steps.
+  for (std::size_t i = 0; i < 2; ++i) CHECK(std::abs(results[0][i] / results[1][i] - 1.0) < 1e-4);
+}
 
 TEST_CASE("a solver failure names the zone and its state, and does not crash") {
   // NaN where the density is above 2, zone 2 alone, from the start of the step.

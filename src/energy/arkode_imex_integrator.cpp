@@ -10,8 +10,9 @@
 // Slow cooling): in a collapse a few of the hundreds of warm zones, which would otherwise pay
 // for every other zone's rate evaluations at each stage, and for vector operations over them
 // all. One adaptive step size serves the system, set by the zone that changes fastest; the
-// next step size of the last hydro step starts the next one (state() for checkpoints). The
-// system is rebuilt when the number of solved zones changes.
+// next step size of the last hydro step starts the next one (state() for checkpoints), cut
+// to the heating time of any zone being heated (first_step). The system is rebuilt when the
+// number of solved zones changes.
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -55,6 +56,7 @@ class ArkodeImexIntegrator final : public EnergyIntegrator {
   void integrate(const EnergyStep& step) override;
   void build(std::size_t size);
   void solve(const EnergyStep& step);
+  [[nodiscard]] double first_step(const EnergyStep& step) const;
   [[noreturn]] void fail(const EnergyStep& step, int flag, double t_reached);
   long add_counters();  // returns the steps of the solve
 
@@ -164,7 +166,7 @@ void ArkodeImexIntegrator::solve(const EnergyStep& step) {
   failure_ = {};
   log_.last.clear();
   check(ARKStepReInit(mem, explicit_rhs, implicit_rhs, 0.0, y_.get()), "ARKStepReInit");
-  check(ARKStepSetInitStep(mem, std::min(h_next_, step.dt)), "ARKStepSetInitStep");
+  check(ARKStepSetInitStep(mem, first_step(step)), "ARKStepSetInitStep");
   check(ARKStepSetStopTime(mem, step.dt), "ARKStepSetStopTime");
   sunrealtype t_reached = 0.0;
   const int flag = ARKStepEvolve(mem, step.dt, y_.get(), &t_reached, ARK_NORMAL);
@@ -175,6 +177,38 @@ void ArkodeImexIntegrator::solve(const EnergyStep& step) {
     const std::size_t i = zones_[k];
     step.u[i] = positive_result(step, i, step.u[i], y[k], steps, plans_[k].atol);
   }
+}
+
+// The first step: the one that ended the last hydro step (h_next_, fitted to the zones solved
+// then), but no longer than the heating time u^n / ((Gamma - Lambda)/rho) of any solved zone
+// that is being heated (integrator.hpp, Heating from cold). Measured on examples/collapse.toml
+// with uvb = "powerlaw", which failed at step 131 (z = 4.4) without it: cold gas (u = 0 from
+// the initial conditions) that a shock had just warmed to u^n = 3.4e-7 (0.1 K) entered the
+// system, photoheated at (Gamma - Lambda)/rho = 7.0e4 (rising as u^-1/2 towards u = 0: the
+// colder, the more neutral), a heating time of 4.9e-12, while h_next_ was 3.6e-4. At every
+// step ARKODE tried, the first implicit stage's solution lay far above u^n (at the last,
+// h = 1.4e-9, 78 times: the stage's explicit part alone carries h/4 of the heating at u^n),
+// where the heating's derivative is 690 times smaller than at u^n, where the Newton matrix
+// is formed: each iteration closed 3-5% of the gap, 5 did not converge, and after 10
+// convergence failures, each cutting the step by 4, ARKODE gave up at 280 heating times
+// (ARK_CONV_FAILURE). The same with cooling.method = "direct", with the table extended down
+// to 1e-3 K, and at rtol = atol = 1e-4: not the rate below the table's edge, nor the
+// tolerances, but the first step. Within one heating time, the heating falling as u rises,
+// each stage's solution lies below u^n + c_i h (Gamma - Lambda)/rho <= 2 u^n (c_i <= 1),
+// where the Newton matrix of u^n serves, and error control grows the step from there (116
+// steps for that hydro step; zone 0, the run's first zone to be solved, had met the same a
+// few steps before with h_next_ = 0, and ARKODE's own estimate of the first step needed 126).
+// Cooling has not needed such a bound: it takes at most the energy there is, so a stage's
+// solution stays between 0 and u^n + w, and the cuts after a convergence failure soon find a
+// step that converges; heating has no such limit (0.1 K to 1e4 K is a factor 1e5 in u).
+// With no heating anywhere (no UV background, no Compton heating below T_CMB) the bound
+// never applies, and the steps are those of before, bit for bit.
+double ArkodeImexIntegrator::first_step(const EnergyStep& step) const {
+  double h = std::min(h_next_, step.dt);
+  if (h == 0.0) return h;  // h_next_ = 0: ARKODE estimates the first step
+  for (std::size_t k = 0; k < zones_.size(); ++k)
+    h = std::min(h, first_step_limit(step.u[zones_[k]], plans_[k]));
+  return h;
 }
 
 // Names the zone where a callback failed, or else the one with the largest weighted local

@@ -109,7 +109,7 @@ EnergyIntegrator::ZonePlan EnergyIntegrator::plan_zone(const EnergyStep& step, s
   constexpr double min_rtol = 100.0 * std::numeric_limits<double>::epsilon();
   const double u0 = step.u[i];
   const double u_adiabatic = u0 + step.work[i];
-  ZonePlan plan{std::nullopt, options_.rtol, options_.atol_rel * u0};
+  ZonePlan plan{std::nullopt, options_.rtol, options_.atol_rel * u0, 0.0};
   if (!(std::min(u0, u_adiabatic) > 0.0)) return plan;  // expansion beyond the energy there is
   ZoneEquation eq(model_, scales_);
   eq.set_zone(step.rho_old[i], step.rho_new[i], step.work[i], step.dt);
@@ -137,6 +137,7 @@ EnergyIntegrator::ZonePlan EnergyIntegrator::plan_zone(const EnergyStep& step, s
   };
   const CoolingTerm start = cooling(0.0, u0);
   const double k1 = start.rate;
+  if (std::isfinite(k1)) plan.start_rate = k1;
   // Where the step is not short against the time over which the rate changes with u, the
   // pair's estimate stops bounding its error (integrator.hpp, Slow cooling): to the solver.
   constexpr double max_stiffness = 0.25;

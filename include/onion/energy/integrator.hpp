@@ -2,6 +2,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <span>
@@ -94,6 +95,18 @@
 //
 // Cold gas: a zone with u^n = 0 exactly (cold initial conditions) has nothing to radiate and
 // takes u^n + w, the viscous heating of a shock or nothing; it cools from its next step on.
+//
+// Heating from cold: arkode-imex starts each hydro step with the system's last step size,
+// cut to the heating time u^n / ((Gamma - Lambda)/rho) of a zone that is being heated
+// (first_step_limit). Gas far below its equilibrium temperature, such as cold gas that a shock
+// has just warmed to a fraction of a kelvin under a UV background, gains many times its energy
+// within a step much longer than that, and Newton's iterations, whose matrix is formed at u^n
+// where the photoheating falls most steeply with u, do not reach the stage's solution at any
+// step the solver tries after its cuts (measured in src/energy/arkode_imex_integrator.cpp,
+// first_step). Within one heating time a stage's solution stays below 2 u^n, and error
+// control grows the step from there. Cooling takes at most the energy there is and has not
+// needed the bound; without heating (no UV background, no Compton heating below T_CMB) it
+// never applies.
 //
 // Errors: a solver failure, a rate that is not finite, or u <= 0 throws NumericalError naming
 // the integrator, the zone, its rho and u (code units and cgs) and the solver's flag and
@@ -204,8 +217,14 @@ class EnergyIntegrator {
   struct ZonePlan {
     std::optional<double> explicit_step;  // u^{n+1}, when the explicit step passed
     double rtol = 0.0, atol = 0.0;        // rtol_i and atol_i, to solve the zone to otherwise
+    double start_rate = 0.0;              // (Gamma - Lambda)/rho at (rho^n, u^n), 0 if unknown
   };
   ZonePlan plan_zone(const EnergyStep& step, std::size_t i);
+  // The longest first step for a zone of energy u_n with this plan (Heating from cold above):
+  // its heating time u_n / start_rate if it is being heated, infinity otherwise.
+  [[nodiscard]] static double first_step_limit(double u_n, const ZonePlan& plan) {
+    return plan.start_rate > 0.0 ? u_n / plan.start_rate : std::numeric_limits<double>::infinity();
+  }
 
   [[nodiscard]] bool is_active(const EnergyStep& step, std::size_t i) const {
     return step.active.empty() || step.active[i] != 0;
