@@ -324,15 +324,15 @@ TEST_CASE("heating from far below equilibrium, with a long step carried over: th
   // Gamma/rho = C u^-1/2 (photoheating of cold gas rises as it turns neutral): u(t) =
   // (u0^3/2 + 3/2 C t)^2/3 from u0 = 1e-12, a heating time u0 / (C u0^-1/2) = 1e-18 against a
   // step of 0.1 carried over from the last hydro step (restore), as arkode-imex carries its
-  // system's. Before the first step was bounded by the heating time, Newton did not converge
-  // at any step tried: ARKODE stopped after 9 cuts by 4, at h = 3.8e-7 (ARK_CONV_FAILURE); see
-  // first_step in src/energy/arkode_imex_integrator.cpp.
+  // system's and cvode each zone's. Before the first step was bounded by the heating time,
+  // Newton did not converge at any step tried: both stopped after 9 cuts by 4, at h = 3.8e-7
+  // (ARK_CONV_FAILURE, CV_CONV_FAILURE); see first_step in src/energy/arkode_imex_integrator.cpp.
   const double C = 1.0, u0 = 1e-12, dt = 1.0;
   TestCooling model([C](double, double u) {
     const double f = C / std::sqrt(u);
     return NetRate{f, -0.5 * f / u};
   });
-  for (const std::string& name : {std::string("arkode-imex")}) {
+  for (const std::string& name : stiff) {
     INFO(name);
     const IntegratorOptions o = options_for(name);
     auto integrator = make_energy_integrator(o, model, CodeUnitScales{});

@@ -53,6 +53,8 @@ class CvodeIntegrator final : public EnergyIntegrator {
  private:
   void integrate(const EnergyStep& step) override;
   void solve_zone(const EnergyStep& step, std::size_t i, const ZonePlan& plan);
+  [[nodiscard]] double first_step(const EnergyStep& step, std::size_t i,
+                                  const ZonePlan& plan) const;
   long add_counters();  // returns the steps of the solve
 
   static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* self);
@@ -125,7 +127,7 @@ void CvodeIntegrator::solve_zone(const EnergyStep& step, std::size_t i, const Zo
   y[0] = u_n;
   check(CVodeReInit(mem, 0.0, y_.get()), "CVodeReInit");
   check(CVodeSStolerances(mem, plan.rtol, plan.atol), "CVodeSStolerances");
-  check(CVodeSetInitStep(mem, std::min(h_first_[i], step.dt)), "CVodeSetInitStep");
+  check(CVodeSetInitStep(mem, first_step(step, i, plan)), "CVodeSetInitStep");
   check(CVodeSetStopTime(mem, step.dt), "CVodeSetStopTime");
   sunrealtype t_reached = 0.0;
   const int flag = CVode(mem, step.dt, y_.get(), &t_reached, CV_NORMAL);
@@ -137,6 +139,17 @@ void CvodeIntegrator::solve_zone(const EnergyStep& step, std::size_t i, const Zo
         log_.last.empty() ? "" : ": " + log_.last, failure_.describe()));
   check(CVodeGetActualInitStep(mem, &h_first_[i]), "CVodeGetActualInitStep");
   step.u[i] = positive_result(step, i, u_n, y[0], steps, plan.atol);
+}
+
+// The zone's first step of its last hydro step, no longer than its heating time if it is being
+// heated (integrator.hpp, Heating from cold): with the step carried over, CVODE failed as
+// arkode-imex did (CV_CONV_FAILURE; tests/test_energy_integrators.cpp, "heating from far below
+// equilibrium"); in the power-law UVB collapse it had not, as the cold zones had never been
+// solved before (h_first_ = 0: CVODE estimates the first step).
+double CvodeIntegrator::first_step(const EnergyStep& step, std::size_t i,
+                                   const ZonePlan& plan) const {
+  const double h = std::min(h_first_[i], step.dt);
+  return h == 0.0 ? h : std::min(h, first_step_limit(step.u[i], plan));
 }
 
 // CVodeReInit zeroes CVODE's counters, and the linear solver's are zeroed when it is set up

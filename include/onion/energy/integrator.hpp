@@ -96,7 +96,8 @@
 // Cold gas: a zone with u^n = 0 exactly (cold initial conditions) has nothing to radiate and
 // takes u^n + w, the viscous heating of a shock or nothing; it cools from its next step on.
 //
-// Heating from cold: arkode-imex starts each hydro step with the system's last step size,
+// Heating from cold: the stiff solvers start each hydro step with a step size carried over
+// (cvode: the zone's first step of its last hydro step; arkode-imex: the system's last step),
 // cut to the heating time u^n / ((Gamma - Lambda)/rho) of a zone that is being heated
 // (first_step_limit). Gas far below its equilibrium temperature, such as cold gas that a shock
 // has just warmed to a fraction of a kelvin under a UV background, gains many times its energy
