@@ -345,13 +345,14 @@ TEST_CASE("heating from far below equilibrium, with a long step carried over: th
   }
 }
 
-TEST_CASE("cold gas just shocked, photoheated from 0.1 K: the power-law UVB collapse's step") {
+TEST_CASE("cold gas under a UV background: photoheated from the seed, then a carried step") {
   // examples/collapse.toml with uvb = "powerlaw" at its steps 130 and 131 (z = 4.4), in its
-  // code units (mass M_f = 1e12 M_sun, time t0): zone 0 at 3.3e4 K, solved; zone 1 cold gas
-  // (u = 0 from the initial conditions) that the shock warms in the first step to u = w, 0.1 K,
-  // 2 decades below the cooling table's lower edge, and that the UV background heats in the
-  // second, the step size carried over from the first. arkode-imex failed that second step as
-  // the run did (ARK_CONV_FAILURE) before its first step was bounded by the heating time.
+  // code units (mass M_f = 1e12 M_sun, time t0): zone 0 at 3.3e4 K; zone 1 cold gas (u = 0 from
+  // the initial conditions) that a shock warms by w. Left at u = 0 (the work alone), cold gas
+  // stayed at 0 K under the background until its shock; it starts from kColdSeed (10 K) and is
+  // photoheated to near its photoionization equilibrium within the step. The second step
+  // starts from the step size carried over from the first, which arkode-imex failed
+  // (ARK_CONV_FAILURE) before its first step was bounded by the heating time.
   const double m_f = 1e12 * cgs::M_sun, t0 = 13037229622.41 * cgs::yr;
   const Units units = Units::from_cgs(std::cbrt(cgs::G * m_f * t0 * t0), m_f);
   const CodeUnitScales scales = CodeUnitScales::from(units);
@@ -359,28 +360,39 @@ TEST_CASE("cold gas just shocked, photoheated from 0.1 K: the power-law UVB coll
   copts.enabled = true;
   copts.uvb = "powerlaw";
   std::vector<std::vector<double>> results;
-  for (const std::string& name : stiff) {
+  for (const std::string& name : all) {
     INFO(name);
     const auto model = cooling::make_cooling_model(copts, 5.0 / 3.0);
     auto integrator = make_energy_integrator(options_for(name), *model, scales);
+    auto temperature = [&](const Zones& z, std::size_t i) {
+      return model->temperature(z.rho_new[i] * scales.density, z.u[i] * scales.specific_energy);
+    };
     Zones z;
     z.add(0.141303, 29.7617, 29.9010, 6.16652e-4);
     z.add(0.0, 48.9980, 49.1639, 3.43298e-7);
-    integrator->advance(z.step(1.00641e-3, 4.40));
-    CHECK(z.u[1] == 3.43298e-7);                        // cold gas takes the work alone
-    CHECK(units.specific_energy_cgs() * z.u[1] < 3e7);  // erg/g: T < 0.2 K
-    if (name == "arkode-imex") CHECK(integrator->state().at(0) > 1e-5);  // carried over
+    const EnergyStep first = z.step(1.00641e-3, 4.40);
+    if (name == "explicit") {  // eq (21) bounds the step that seeds the cold zone
+      GasState gas;
+      gas.resize(2);
+      gas.rho = z.rho_old;
+      gas.u = z.u;
+      const hydro::Timestep dt = integrator->cooling_timestep(gas, 4.40, 0.1);
+      CHECK(dt.index == 1);
+      CHECK(dt.dt < 1e-8);
+      continue;
+    }
+    const double radiated = integrator->advance(first);
+    CHECK(temperature(z, 1) > 1e4);  // photoheated, from 0 K
+    CHECK(temperature(z, 1) < 3e4);
+    CHECK(radiated < 0.0);  // the seed and the heating are booked as negative radiation
+    if (name == "arkode-imex") CHECK(integrator->state().at(0) > 0.0);  // carried over
     z.rho_old = z.rho_new;
     z.rho_new = {30.0540, 49.3863};
     z.work = {7.34286e-4, 3.11180e-6};
     integrator->advance(z.step(1.00408e-3, 4.35));
-    // Zone 1 photoheated to 1.8e4 K, near the photoionization equilibrium; zone 0 at 3.4e4 K.
-    auto temperature = [&](std::size_t i) {
-      return model->temperature(z.rho_new[i] * scales.density, z.u[i] * scales.specific_energy);
-    };
-    CHECK(temperature(1) > 1e4);
-    CHECK(temperature(1) < 3e4);
-    CHECK(temperature(0) > 3e4);
+    CHECK(temperature(z, 1) > 1e4);
+    CHECK(temperature(z, 1) < 3e4);
+    CHECK(temperature(z, 0) > 3e4);
     results.push_back(z.u);
   }
   // The two solvers agree, each held to rtol = 1e-6 over some 100 steps.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -50,17 +51,33 @@ double EnergyIntegrator::advance(const EnergyStep& step) {
   ++stats_.advances;
   // Cold gas (u^n = 0, the paper's cold initial conditions) has no thermal energy to radiate:
   // it takes the work alone (the viscous heating of a shock, or nothing), and radiates from
-  // the next step on. The solvers see only the zones that have energy.
+  // the next step on. The solvers see only the zones that have energy. Where a background
+  // heats gas that cold (photoheating, once the UV background is on) the zone starts from
+  // kColdSeed instead and is integrated: left at u = 0, unshocked gas would stay at 0 K under
+  // the background until its shock. The seed's energy is part of the heating booked in E_rad
+  // (u_start_ keeps 0). Whether the background heats cold gas is asked of the first cold zone:
+  // below 1e4 K there is no cooling and the photoheating per mass does not depend on density.
   radiating_.assign(n, 0);
+  std::optional<bool> heats_cold;
   for (std::size_t i = 0; i < n; ++i) {
     if (!is_active(step, i)) continue;
     ++stats_.zone_steps;
-    if (step.u[i] > 0.0)
+    if (step.u[i] > 0.0) {
       radiating_[i] = 1;
-    else if (step.u[i] == 0.0)
-      step.u[i] += step.work[i];
-    else
+    } else if (step.u[i] == 0.0) {
+      if (!heats_cold) {
+        ++stats_.rate_evals;
+        heats_cold = model_.net_rate(step.rho_new[i] * scales_.density, kColdSeed).rate > 0.0;
+      }
+      if (*heats_cold) {
+        step.u[i] = kColdSeed / scales_.specific_energy;
+        radiating_[i] = 1;
+      } else {
+        step.u[i] += step.work[i];
+      }
+    } else {
       throw NumericalError(fmt::format("{}: u^n < 0", describe_zone(step, i, step.u[i])));
+    }
   }
   EnergyStep warm = step;
   warm.active = radiating_;
@@ -84,8 +101,23 @@ hydro::Timestep EnergyIntegrator::cooling_timestep(const GasState& gas, double r
   batch_zones_.clear();
   batch_rho_.clear();
   batch_u_.clear();
+  std::optional<bool> heats_cold;  // as in advance(): cold gas is seeded where it is heated
+  double seeded_dt = std::numeric_limits<double>::infinity();
+  std::size_t seeded_zone = 0;
   for (std::size_t i = 0; i < gas.zones(); ++i) {
-    if ((!active.empty() && active[i] == 0) || gas.u[i] == 0.0) continue;  // cold: no cooling
+    if (!active.empty() && active[i] == 0) continue;
+    if (gas.u[i] == 0.0) {  // cold: no cooling, but the step that seeds it is bounded by eq (21)
+      if (!heats_cold) {
+        ++stats_.rate_evals;
+        heats_cold = model_.net_rate(gas.rho[i] * scales_.density, kColdSeed).rate > 0.0;
+      }
+      if (!*heats_cold) continue;
+      ++stats_.rate_evals;
+      const double rate = model_.net_rate(gas.rho[i] * scales_.density, kColdSeed).rate / scales_.rate;
+      const double t = c_cool * kColdSeed / scales_.specific_energy * gas.rho[i] / rate;
+      if (t < seeded_dt) seeded_dt = t, seeded_zone = i;
+      continue;
+    }
     batch_zones_.push_back(i);
     batch_rho_.push_back(gas.rho[i] * scales_.density);
     batch_u_.push_back(gas.u[i] * scales_.specific_energy);
@@ -95,7 +127,9 @@ hydro::Timestep EnergyIntegrator::cooling_timestep(const GasState& gas, double r
   for (std::size_t k = 0; k < batch_zones_.size(); ++k)
     heating_[batch_zones_[k]] = batch_rates_[k].rate / scales_.rate;
   stats_.rate_evals += static_cast<long>(batch_zones_.size());
-  return hydro::cooling_timestep(gas, heating_, c_cool);
+  hydro::Timestep dt = hydro::cooling_timestep(gas, heating_, c_cool);
+  if (seeded_dt < dt.dt) dt = {seeded_dt, hydro::Limiter::cooling, seeded_zone};
+  return dt;
 }
 
 // Cooling changes u over the step by about c = dt (Gamma - Lambda)/rho, largest of the two

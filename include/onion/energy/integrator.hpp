@@ -163,6 +163,11 @@ struct SolverStats {
   static SolverStats from_values(std::span<const long, count> values);
 };
 
+// The specific energy (erg/g) cold gas starts from where a background heats it: neutral
+// primordial gas (mu = 1.22, gamma = 5/3) at 10 K, the cooling table's lower edge; a
+// millionth of what photoheating brings it to.
+inline constexpr double kColdSeed = 1e9;
+
 class EnergyIntegrator {
  public:
   virtual ~EnergyIntegrator();
