@@ -332,13 +332,12 @@ void Simulation::accrete_onto_wall() {
 // (so its volume and pressure), the cushion moves out by the sheet's volume, and the energy
 // released (the sheet's fall through the cushion) is booked in E_frozen with the freezing it
 // leads to. Only a sheet thinner than accrete_width r_min sinks, so that the cushion moves
-// by no more than that: a thicker cooled zone is not a sheet, and moving the gas beneath it
-// out by its volume would launch a pressure wave (at 1e10 M_sun it doubled the shocked mass).
+// by no more than that, and only one at rest on it (see resting). Only gas that has cooled
+// after its shock, and is cold now, sinks: gas flagged to freeze before its shock (t_cool <
+// c_f t_dyn in the infall) is still falling. The cushion may itself be flagged (it met that
+// condition on its way in, before its shock heated it).
 bool Simulation::sink_through_cushion() {
   GasState& gas = state_.gas;
-  // Only gas that has cooled after its shock sinks: gas flagged to freeze before its shock
-  // (t_cool < c_f t_dyn in the infall) is still falling. The cushion may itself be flagged
-  // (it met that condition on its way in, before its shock heated it).
   if (gas.zones() < 2) return false;
   const std::size_t limit = std::min(static_cast<std::size_t>(opts_.boundary.cushion), gas.zones() - 1);
   double densest_below = 0.0;  // of zones 0 .. j-1
@@ -358,6 +357,8 @@ bool Simulation::sink_through_cushion() {
                 zone->begin() + static_cast<std::ptrdiff_t>(j) + 1);
   std::rotate(zone_id_.begin(), zone_id_.begin() + static_cast<std::ptrdiff_t>(j),
               zone_id_.begin() + static_cast<std::ptrdiff_t>(j) + 1);
+  std::rotate(temperature_.begin(), temperature_.begin() + static_cast<std::ptrdiff_t>(j),
+              temperature_.begin() + static_cast<std::ptrdiff_t>(j) + 1);
   if (integrator_) integrator_->move_zone_to_front(j);
   for (std::size_t k = j; k >= 1; --k) gas.r[k] = std::cbrt(cube(gas.r[k - 1]) + sheet);  // outside in
   hydro::edge_masses(gas.dm, gas.dm_edge);
@@ -381,6 +382,7 @@ void Simulation::remove_innermost_zone() {
   for (auto* edge : {&gas.r, &gas.v, &gas.m, &gas.dm_edge, &gas.accel}) edge->erase(edge->begin());
   for (auto* zone : {&gas.dm, &gas.rho, &gas.u, &gas.p, &gas.q}) zone->erase(zone->begin());
   zone_id_.erase(zone_id_.begin());
+  if (!temperature_.empty()) temperature_.erase(temperature_.begin());  // the step's, kept in step
   gas.r.front() = r_min;  // the outer edge moves to the wall and stops there
   gas.v.front() = 0.0;
   gas.rho.front() = gas.dm.front() / (4.0 * pi / 3.0 * (gas.r[1] * gas.r[1] * gas.r[1] - r_min * r_min * r_min));

@@ -3,7 +3,11 @@
 Two `onion sweep`s of examples/collapse.toml (peak profile, z_c = 2, no UV background) for
 M_f = 1e7 ... 1e17 solar masses in steps of 0.25 dex, with the paper's scheme (explicit energy
 update with the cooling timestep and freezing, c_f = 1e-2): pure_fluid.toml (Omega_b = 1,
-N_g = 1000) and mixed.toml (Omega_b = 0.1, N_g = 500, N_d = 10,000). From results.csv: the
+N_g = 1000) and mixed.toml (Omega_b = 0.1, N_g = 500, N_d = 10,000). Every series here has
+onion's [boundary] cushion = 1: cooled sheets resting on the hot zone at the wall sink
+through it instead of holding the run to their Courant step for millions of steps (README,
+"Cooling collapses": over the pure series at 0.5 dex it changes M_c/M_s by at most 0.007,
+except at 3.16e9 and 3.16e11, where the paper finds M_c sensitive to the central boundary). From results.csv: the
 shocked gas mass M_s and the cooled gas mass M_c at z = 0 (and M_c within one post-shock
 dynamical time, §5). Fig 12 adds the White & Frenk (1991) estimate for the pure fluid
 (`onion white-frenk`: a singular isothermal sphere of total mass M_s at the virial
@@ -23,8 +27,11 @@ The paper's findings, checked point by point (README, "Figs 11-12"):
    shocked gas that is able to cool is still ~20% in the pure fluid case and ~5% in the
    mixed" (§5): M_c/M_s (interpolated) at M_s/Omega_b = 10^16 within a factor 2 of 0.2 and
    of 0.05 (a "~" read off a log figure).
-5. "The mixed transition at a lower total mass": the mixed transition in log(M_s/Omega_b)
-   below the pure fluid's.
+5. "As expected, the transition at high masses occurs at a lower threshold than in the case
+   of a pure fluid collapse" (§4.3; t_cool/t_dyn is larger by Omega/Omega_b): the high-mass
+   transition, where M_c/M_s first falls below 0.5 again above the low-mass one (interpolated),
+   lower in log(M_s/Omega_b) for the mixed series than for the pure fluid. (Read first as the
+   low-mass transition; the paper says nothing of that one for the mixed series.)
 6. "The agreement between our numerical results and the White & Frenk analysis" (§5) at high
    mass: the pure fluid's M_c within a factor 2 of White & Frenk's for M_s > 10^12 (both
    are estimates of the same order; the paper shows them close on a log-log plot).
@@ -82,6 +89,17 @@ class Series:
         k = above[0]
         return float(np.interp(0.5, [self.ratio[k - 1], self.ratio[k]], [self.log_m[k - 1], self.log_m[k]]))
 
+    def high_transition(self):
+        """log M where M_c/M_s first falls below 0.5 above the low-mass transition, interpolated."""
+        start = np.where(self.ratio > 0.5)[0]
+        if not len(start):
+            return np.inf
+        below = [k for k in range(start[0] + 1, len(self.ratio)) if self.ratio[k] < 0.5]
+        if not below:
+            return np.inf
+        k = below[0]
+        return float(np.interp(0.5, [self.ratio[k], self.ratio[k - 1]], [self.log_m[k], self.log_m[k - 1]]))
+
     def ratio_at(self, log_m):
         return float(np.interp(log_m, self.log_m, self.ratio))
 
@@ -120,7 +138,10 @@ for s, paper in ((pure, 0.2), (mixed, 0.05)):
     r5 = s.ratio_at(16.0)
     c.true(f"4. {s.name}: M_c/M_s at M_s/Omega_b = 10^16 within 2x of the paper's ~{paper}", paper / 2 <= r5 <= 2 * paper,
            f"{r5:.3f}")
-c.less("5. mixed transition in log(M_s/Omega_b) - the pure fluid's (paper: lower)", t_mixed - t_pure, 0.0)
+h_pure, h_mixed = pure.high_transition(), mixed.high_transition()
+print(f"high-mass transition (M_c/M_s falls below 0.5): pure fluid log10 M_s = {h_pure:.3f}, "
+      f"mixed log10 M_s/Omega_b = {h_mixed:.3f}")
+c.less("5. mixed high-mass transition in log(M_s/Omega_b) - the pure fluid's (paper: lower)", h_mixed - h_pure, 0.0)
 high = pure.log_m > 12.0
 wf_at = np.interp(pure.log_m[high], np.log10(wf_m), wf_c)
 c.true("6. pure: M_c within x2 of White & Frenk's for M_s > 10^12 (§5: they agree)",
