@@ -12,3 +12,12 @@ target_link_libraries(onion_core
   PRIVATE onion_warnings toml11::toml11 hdf5::hdf5
           SUNDIALS::arkode SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixsparse
           SUNDIALS::sunlinsolklu onion_klu)
+
+# The batch lookups of the cooling table with a UV background vectorise only where gcc may
+# compute both sides of a select (a clamp, the edge cases of the stencil) and keep one, which
+# -ftrapping-math (its default: floating-point exceptions as observable behaviour) forbids.
+# Nothing in onion reads the exception flags or traps on them; rounding is unchanged.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(cooling/cooling_table.cpp PROPERTIES COMPILE_OPTIONS
+                              -fno-trapping-math)
+endif()

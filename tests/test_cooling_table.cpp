@@ -181,21 +181,75 @@ TEST_CASE("table UV background: slices in redshift, blended, error below 1e-3") 
 }
 
 TEST_CASE("the derivative d/du is continuous across nodes") {
-  const PrimordialGas gas =
-      gas_with(UVBackground::power_law(1.0, 1.0, 6.0, CrossSections::osterbrock));
-  const CoolingTable table(gas, TableGrid{});
-  const double rho = rho_of(0.3);
-  double worst = 0.0;
-  for (std::size_t i = 1; i + 1 < table.nx(); i += 7) {
-    const double x = table.x0() + static_cast<double>(i) * table.dx();
-    const double eps = 1e-9;
-    const NetRate left = table.net_rate(rho, std::exp(x - eps));
-    const NetRate right = table.net_rate(rho, std::exp(x + eps));
-    const double scale = std::max(std::abs(left.d_rate_du), 1e-300);
-    worst = std::max(worst, std::abs(right.d_rate_du - left.d_rate_du) / scale);
+  // One slice (a power law) and two blended in z (the table background between slices).
+  for (const int kind : {0, 1}) {
+    PrimordialGas gas =
+        gas_with(kind == 0 ? UVBackground::power_law(1.0, 1.0, 6.0, CrossSections::osterbrock)
+                           : synthetic_treecool());
+    CoolingTable table(gas, TableGrid{});
+    table.set_redshift(kind == 0 ? 0.0 : 2.345);
+    const double rho = rho_of(0.3);
+    double worst = 0.0;
+    for (std::size_t i = 1; i + 1 < table.nx(); i += 7) {
+      const double x = table.x0() + static_cast<double>(i) * table.dx();
+      const double eps = 1e-9;
+      const NetRate left = table.net_rate(rho, std::exp(x - eps));
+      const NetRate right = table.net_rate(rho, std::exp(x + eps));
+      const double scale = std::max(std::abs(left.d_rate_du), 1e-300);
+      worst = std::max(worst, std::abs(right.d_rate_du - left.d_rate_du) / scale);
+    }
+    MESSAGE(std::string(kind == 0 ? "one slice" : "two slices"),
+            ": largest jump of d net/du across a node, relative: ", worst);
+    CHECK(worst < 1e-6);
   }
-  MESSAGE("largest jump of d net/du across a node, relative: ", worst);
-  CHECK(worst < 1e-6);
+}
+
+TEST_CASE(
+    "with a background: continuous where log2_poly's reduction switches, and d/du the "
+    "derivative of the rate") {
+  // The lookups take log2 u and log2 n_H from log2_poly, whose argument is reduced to
+  // [sqrt(1/2), sqrt(2)) by its exponent: at u = 2^k sqrt(2) the rate and d/du must not jump.
+  // And d/du (from the cubic's slope, times 1 / u) against a central difference of the rate.
+  for (const int kind : {0, 1}) {
+    PrimordialGas gas =
+        gas_with(kind == 0 ? UVBackground::power_law(1.0, 1.0, 6.0, CrossSections::osterbrock)
+                           : synthetic_treecool());
+    CoolingTable table(gas, TableGrid{});
+    table.set_redshift(kind == 0 ? 0.0 : 2.345);
+    double jump = 0.0, jump_d = 0.0;
+    for (const double n_H : {1e-6, 0.3, 1e3})
+      for (int k = 30; k <= 60; ++k) {
+        const double at = std::ldexp(std::sqrt(2.0), k);
+        const NetRate below = table.net_rate(rho_of(n_H), std::nextafter(at, 0.0));
+        const NetRate above = table.net_rate(rho_of(n_H), at);
+        const double scale = std::abs(below.rate) + 1e-300;
+        jump = std::max(jump, std::abs(above.rate - below.rate) / scale);
+        jump_d = std::max(jump_d, std::abs(above.d_rate_du - below.d_rate_du) /
+                                      (std::abs(below.d_rate_du) + scale / at));
+      }
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> log_t(1.5, 8.5), log_n(-8.0, 3.0);
+    double worst = 0.0;
+    for (int i = 0; i < 3000; ++i) {
+      const double rho = rho_of(std::pow(10.0, log_n(rng)));
+      const double u = gas.specific_energy(rho, std::pow(10.0, log_t(rng)));
+      const double h = 1e-5;
+      const NetRate mid = table.net_rate(rho, u);
+      const double fd =
+          (table.net_rate(rho, u * (1 + h)).rate - table.net_rate(rho, u * (1 - h)).rate) /
+          (2 * h * u);
+      const ThermalSummary s = table.evaluate(rho, u);
+      worst = std::max(worst, std::abs(mid.d_rate_du - fd) / ((s.heating + s.cooling) / u));
+    }
+    MESSAGE(std::string(kind == 0 ? "one slice" : "two slices"),
+            ": at u = 2^k sqrt(2), jumps of the rate ", jump, ", of d/du ", jump_d,
+            "; d/du against a central difference, relative to "
+            "(Lambda + Gamma) / u: ",
+            worst);
+    CHECK(jump < 1e-12);
+    CHECK(jump_d < 1e-12);
+    CHECK(worst < 1e-6);
+  }
 }
 
 TEST_CASE("outside the table: continued from its edges, finite") {
@@ -231,8 +285,11 @@ TEST_CASE("outside the table: continued from its edges, finite") {
 
 TEST_CASE("the cell-coefficient lookups give the interpolation of the general path") {
   // net_rate with a background reads per-cell cubic coefficients (one slice, or a pair of
-  // slices interleaved); evaluate() takes Lambda and Gamma from the Hermite form of the
-  // general path. Both are the same interpolant: they differ by rounding only.
+  // slices interleaved), at log2_poly(u) and log2_poly(n_H), through exp2_poly; evaluate()
+  // takes Lambda and Gamma from the Hermite form of the general path, with fast_log and
+  // fast_exp. Both are the same interpolant: they differ by the polynomials' errors (1.6e-10
+  // in log2 u and log2 n_H, times the slopes d ln rate / d ln u and d ln n_H, ~10 at most,
+  // and 4e-11 in the exponential) and rounding.
   for (const int kind : {0, 1}) {
     PrimordialGas gas =
         gas_with(kind == 0 ? UVBackground::power_law(1.0, 1.0, 6.0, CrossSections::osterbrock)
@@ -251,7 +308,7 @@ TEST_CASE("the cell-coefficient lookups give the interpolation of the general pa
     }
     MESSAGE(std::string(kind == 0 ? "one slice" : "two slices"), ": largest |net - (Gamma - Lambda)| / "
             "(Lambda + Gamma) ", worst);
-    CHECK(worst < 1e-12);  // rounding of sums of ~10 terms of size ~60 (the logarithms)
+    CHECK(worst < 1e-7);
   }
 }
 
@@ -294,4 +351,38 @@ TEST_CASE("the inlined exp and log agree with std::exp and std::log to a few ulp
   MESSAGE("largest relative difference: exp ", worst_exp, ", log ", worst_log);
   CHECK(worst_exp < 1e-15);
   CHECK(worst_log < 1e-15);
+}
+
+TEST_CASE(
+    "log2_poly and exp2_poly: their minimax errors, continuous where the reduction "
+    "switches") {
+  using onion::cooling::detail::exp2_poly;
+  using onion::cooling::detail::log2_poly;
+  double worst_log = 0.0, worst_exp = 0.0, jump_log = 0.0, jump_exp = 0.0;
+  for (double lx = -307.0; lx <= 308.0; lx += 0.000731) {
+    const double x = std::pow(10.0, lx);
+    worst_log = std::max(worst_log, std::abs(log2_poly(x) - std::log2(x)));
+  }
+  for (double y = -1021.0; y <= 1023.0; y += 0.000137)
+    worst_exp = std::max(worst_exp, std::abs(exp2_poly(y) / std::exp2(y) - 1.0));
+  for (int k = -1000; k <= 1000; k += 3) {
+    const double at = std::ldexp(std::sqrt(2.0), k), below = std::nextafter(at, 0.0);
+    jump_log = std::max(jump_log, std::abs((log2_poly(at) - log2_poly(below)) -
+                                           (std::log2(at) - std::log2(below))) /
+                                      std::max(1.0, std::abs(k + 0.5)));  // in ulp of log2
+    const double half = k + 0.5;
+    const double lo = std::nextafter(half, -2000.0), hi = std::nextafter(half, 2000.0);
+    jump_exp = std::max(jump_exp, std::abs(exp2_poly(hi) / exp2_poly(lo) - std::exp2(hi - lo)));
+  }
+  MESSAGE("log2_poly: largest absolute error ", worst_log, ", jump at 2^k sqrt(2) (relative) ",
+          jump_log, "; exp2_poly: largest relative error ", worst_exp, ", jump at n + 1/2 ",
+          jump_exp);
+  CHECK(worst_log < 1.7e-10);  // the fit's minimax error, 1.60e-10 (tools/fit_fast_math.py)
+  CHECK(worst_exp < 4.1e-11);  // 4.02e-11
+  CHECK(jump_log < 1e-15);
+  CHECK(jump_exp < 1e-15);
+  // Subnormals count as 2^-1022; beyond [-1021, 1023] the exponent is clamped, finite.
+  CHECK(log2_poly(1e-310) == doctest::Approx(-1022.0).epsilon(1e-11));
+  CHECK(exp2_poly(-5000.0) == doctest::Approx(std::exp2(-1021.0)).epsilon(1e-10));
+  CHECK(std::isfinite(exp2_poly(5000.0)));
 }

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <utility>
 
@@ -12,6 +14,7 @@
 
 #include "fast_math.hpp"
 #include "onion/core/constants.hpp"
+#include "onion/core/multiversion.hpp"
 
 namespace onion::cooling {
 
@@ -286,8 +289,10 @@ std::shared_ptr<const CoolingTable::Slice> CoolingTable::build_slice(
       for (std::size_t ix = 0; ix < cells; ++ix, out += 8) {
         for (const std::size_t c : {ln_cool, ln_heat}) {
           const double* n = slice->row(c, iy) + 2 * ix;  // f0, m0, f1, m1
+          // In log2 (times log2 e), for exp2_poly; see Lookup.
           const auto k = cubic(dx_, n[0], n[1], n[2], n[3]);
-          std::copy(k.begin(), k.end(), out + (c == ln_cool ? 0 : 4));
+          std::transform(k.begin(), k.end(), out + (c == ln_cool ? 0 : 4),
+                         [](double v) { return v * std::numbers::log2e; });
         }
       }
     }
@@ -352,6 +357,26 @@ void CoolingTable::set_redshift(double z) {
   else  // the background switching on: blended in the rates themselves
     mode_ = Mode::general;
   if (mode_ == Mode::pair) select_pair(a_node_);
+  lookup_ = Lookup{};
+  if (mode_ == Mode::two_d || mode_ == Mode::pair) {
+    const bool pair = mode_ == Mode::pair;
+    Lookup& l = lookup_;
+    l.cells = pair ? pair_->cells.data() : a_->cells();
+    l.cell_size = pair ? 16 : 8;
+    l.stride = l.cell_size * static_cast<int>(nx_ - 1);
+    l.last_cell = static_cast<int>(nx_) - 2;
+    l.last_first = static_cast<int>(ny_) - 4;
+    l.lx0 = x0_ * std::numbers::log2e;
+    l.x_scale = std::numbers::ln2 * inv_dx_;
+    l.last_x = static_cast<double>(nx_ - 1);
+    l.dx = dx_;
+    l.inv_dx = inv_dx_;
+    l.ly0 = y0_ * std::numbers::log2e;
+    l.y_scale = std::numbers::ln2 * inv_dy_;
+    l.last_y = static_cast<double>(ny_ - 1);
+    l.n_H_per_rho = n_H_per_rho_;
+    l.w_z = w_;
+  }
 }
 
 void CoolingTable::select_slices(double z) {
@@ -506,80 +531,163 @@ inline NetRate CoolingTable::one_row_rate(double rho, double u) const {
 
 namespace {
 
-// Where x falls among the cells: cell ix, t in [0, 1], and x - x_edge beyond the table (0
-// inside), where each channel continues linearly from its edge node.
-struct CellX {
-  std::size_t ix;
-  double t, beyond;
-};
-inline CellX cell_x(double x, double x0, double inv_dx, double dx, std::size_t nx) {
-  const double s = (x - x0) * inv_dx;
-  const double last = static_cast<double>(nx - 1);
-  if (s >= 0.0 && s < last) [[likely]] {
-    const auto i = static_cast<std::size_t>(s);  // s >= 0: truncation is floor
-    return {i, s - static_cast<double>(i), 0.0};
-  }
-  if (s < 0.0) return {0, 0.0, x - x0};
-  return {nx - 2, 1.0, (s - last) * dx};
-}
+// The lookups with a background (two_d_rate, pair_rate and their batch, staged_lookup) find
+// their place with log2_poly and take the rates from exp2_poly (fast_math.hpp): each lookup is
+// the same branch-free arithmetic, so that a batch runs it as loops over a block of zones
+// that the compiler vectorises, and a single call gives the batch's bits. The positions are
+// in units of log2: s = (log2 u - x0 / ln 2) (ln 2 / dx), and the cells' coefficients are
+// stored as those of log2 of the rates (ln times log2 e).
+using Lookup = CoolingTable::Lookup;
 
-// Always 4 rows from `first`: the 4-point Lagrange stencil inside, and outside the linear
-// continuation from the two edge rows (the other two weighted 0), as locate_y.
-struct YStencil {
-  std::size_t first;
-  std::array<double, 4> w;
+// Where one zone falls: its cell (t in [0, 1], and x - x_edge beyond the table, 0 inside,
+// where each channel continues linearly from its edge node), the offset of that cell in the
+// first of the 4 stencil rows, the rows' weights (4-point Lagrange inside; outside, the linear
+// continuation from the two edge rows, the other two weighted 0), n_H^2 and ln 2 / u.
+struct Where {
+  double t, beyond;
+  int offset;
+  double w0, w1, w2, w3;
+  double n2, scale;
 };
-inline YStencil stencil_y(double y, double y0, double inv_dy, std::size_t ny) {
-  const double s = (y - y0) * inv_dy;
-  const double last = static_cast<double>(ny - 1);
-  if (s <= 0.0) return {0, {1.0 - s, s, 0.0, 0.0}};
-  if (s >= last) {
-    const double e = s - (last - 1.0);
-    return {ny - 4, {0.0, 0.0, 1.0 - e, e}};
-  }
-  long i = static_cast<long>(s) - 1;  // s > 0: truncation is floor
-  i = std::clamp(i, 0L, static_cast<long>(ny) - 4);
-  const double r = s - static_cast<double>(i);
-  // The weights of locate_y, multiplied out without its divisions (on the critical path).
+
+inline Where where(const Lookup& L, double rho, double u) {
+  const double n_H = L.n_H_per_rho * rho;
+  const double sx = (detail::log2_poly(u) - L.lx0) * L.x_scale;
+  const double cx = std::min(std::max(sx, 0.0), L.last_x);
+  // cx >= 0: truncation is floor; the last node falls in the last cell, at t = 1.
+  const int ix = std::min(static_cast<int>(cx), L.last_cell);
+  const double sy = (detail::log2_poly(n_H) - L.ly0) * L.y_scale;
+  // The first of the 4 rows about sy, within the table (truncation toward 0 is floor where it
+  // matters: below 1 the clamp gives 0).
+  const int iy = std::min(std::max(static_cast<int>(sy) - 1, 0), L.last_first);
+  const double r = sy - static_cast<double>(iy);
   const double r1 = r - 1.0, r2 = r - 2.0, r3 = r - 3.0;
   const double r01 = r * r1, r23 = r2 * r3;
   constexpr double sixth = 1.0 / 6.0;
-  return {static_cast<std::size_t>(i),
-          {-sixth * r1 * r23, 0.5 * r * r23, -0.5 * r01 * r3, sixth * r01 * r2}};
+  const bool below = sy <= 0.0, above = sy >= L.last_y, inside = !below & !above;
+  const double e = sy - (L.last_y - 1.0);
+  Where w;
+  w.t = cx - static_cast<double>(ix);
+  w.beyond = (sx - cx) * L.dx;
+  w.offset = iy * L.stride + ix * L.cell_size;
+  w.w0 = inside ? -sixth * r1 * r23 : (below ? 1.0 - sy : 0.0);
+  w.w1 = inside ? 0.5 * r * r23 : (below ? sy : 0.0);
+  w.w2 = inside ? -0.5 * r01 * r3 : (below ? 0.0 : 1.0 - e);
+  w.w3 = inside ? sixth * r01 * r2 : (below ? 0.0 : e);
+  w.n2 = n_H * n_H;
+  w.scale = std::numbers::ln2 / u;
+  return w;
 }
 
-// From the cubic coefficients of ln_cool (k[0..3]) and ln_heat (k[4..7]) on one cell, the net
-// rate n_H^2 (Gamma - Lambda) and its d/du.
-inline NetRate net_from_cubics(const double* k, const CellX& at, double inv_dx, double n2,
-                               double inv_u) {
-  const double t = at.t;
-  const double dc = (k[1] + t * (2.0 * k[2] + 3.0 * t * k[3])) * inv_dx;
-  const double dh = (k[5] + t * (2.0 * k[6] + 3.0 * t * k[7])) * inv_dx;
-  const double lc = k[0] + t * (k[1] + t * (k[2] + t * k[3])) + dc * at.beyond;
-  const double lh = k[4] + t * (k[5] + t * (k[6] + t * k[7])) + dh * at.beyond;
-  const double cool = n2 * detail::fast_exp(lc), heat = n2 * detail::fast_exp(lh);
-  return {heat - cool, (heat * dh - cool * dc) * inv_u};
-}
-
-// The 4 rows of a stencil, weighted, summed in pairs (the latency of two additions, not four):
-// k[j] = sum_r w[r] c[r stride + j], and with `delta` (a pair) also w_z w[r] c[r stride + 8 + j].
-template <bool delta>
-inline std::array<double, 8> combine_rows(const double* c, std::size_t stride,
-                                          const std::array<double, 4>& w, double w_z) {
-  std::array<double, 8> k;
-  const double* c1 = c + stride;
+// The 4 rows of the stencil, weighted, summed in pairs (the latency of two additions, not
+// four): k[j] = sum_r w_r c[r stride + j], and for a pair also w_z w_r c[r stride + 8 + j].
+template <bool pair>
+inline void combine_rows(const Lookup& L, const Where& at, double* k) {
+  const auto stride = static_cast<std::size_t>(L.stride);
+  const double* c0 = L.cells + at.offset;
+  const double* c1 = c0 + stride;
   const double* c2 = c1 + stride;
   const double* c3 = c2 + stride;
   for (std::size_t j = 0; j < 8; ++j) {
-    double lo = w[0] * c[j] + w[1] * c1[j];
-    double hi = w[2] * c2[j] + w[3] * c3[j];
-    if constexpr (delta) {
-      lo += w_z * (w[0] * c[8 + j] + w[1] * c1[8 + j]);
-      hi += w_z * (w[2] * c2[8 + j] + w[3] * c3[8 + j]);
+    double lo = at.w0 * c0[j] + at.w1 * c1[j];
+    double hi = at.w2 * c2[j] + at.w3 * c3[j];
+    if constexpr (pair) {
+      lo += L.w_z * (at.w0 * c0[8 + j] + at.w1 * c1[8 + j]);
+      hi += L.w_z * (at.w2 * c2[8 + j] + at.w3 * c3[8 + j]);
     }
     k[j] = lo + hi;
   }
-  return k;
+}
+
+// From the cubic coefficients in t of log2 Lambda_2 (c0..c3) and log2 Gamma (h0..h3) on the
+// cell, the net rate n_H^2 (Gamma - Lambda) and its d/du (the slopes per unit ln u, times
+// ln 2 / u).
+inline NetRate net_from_cubics(double c0, double c1, double c2, double c3, double h0, double h1,
+                               double h2, double h3, double t, double beyond, double inv_dx,
+                               double n2, double scale) {
+  const double dc = (c1 + t * (2.0 * c2 + 3.0 * t * c3)) * inv_dx;
+  const double dh = (h1 + t * (2.0 * h2 + 3.0 * t * h3)) * inv_dx;
+  const double lc = c0 + t * (c1 + t * (c2 + t * c3)) + dc * beyond;
+  const double lh = h0 + t * (h1 + t * (h2 + t * h3)) + dh * beyond;
+  const double cool = n2 * detail::exp2_poly(lc), heat = n2 * detail::exp2_poly(lh);
+  return {heat - cool, (heat * dh - cool * dc) * scale};
+}
+
+template <bool pair>
+inline NetRate lookup_rate(const Lookup& L, double rho, double u) {
+  check_density_and_energy(rho, u);
+  const Where at = where(L, rho, u);
+  std::array<double, 8> k;
+  combine_rows<pair>(L, at, k.data());
+  return net_from_cubics(k[0], k[1], k[2], k[3], k[4], k[5], k[6], k[7], at.t, at.beyond, L.inv_dx,
+                         at.n2, at.scale);
+}
+
+// The batch: the same arithmetic in the same order as lookup_rate (the same bits), in three
+// loops over blocks of zones: the places (two logarithms, the cell, the weights), the
+// combination of the rows (gathered from the cells: scalar, but vectorised within a zone),
+// the cubics and the exponentials. The first and last vectorise across zones; a single
+// lookup is one long dependent chain, the loops' zones are independent. Compiled for SSE2
+// and AVX2 (core/multiversion.hpp).
+constexpr std::size_t block = 32;
+
+template <bool pair>
+[[gnu::always_inline]] inline void staged_lookup(const Lookup& lookup, const double* __restrict rho,
+                                                 const double* __restrict u,
+                                                 NetRate* __restrict out, std::size_t n) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  const Lookup L = lookup;  // a local copy: the stores below cannot alias it
+  std::array<double, block> t, beyond, w0, w1, w2, w3, n2, scale;
+  std::array<int, block> offset;
+  std::array<std::array<double, block>, 8> k;
+  for (std::size_t i0 = 0; i0 < n; i0 += block) {
+    const std::size_t m = std::min(block, n - i0);
+    const double* __restrict r = rho + i0;
+    const double* __restrict e = u + i0;
+    int bad = 0;
+    for (std::size_t j = 0; j < m; ++j)
+      bad |= static_cast<int>(!(r[j] > 0.0) | !(r[j] < inf) | !(e[j] > 0.0) | !(e[j] < inf));
+    if (bad != 0) [[unlikely]]
+      for (std::size_t j = 0; j < m; ++j) check_density_and_energy(r[j], e[j]);
+    for (std::size_t j = 0; j < m; ++j) {
+      const Where at = where(L, r[j], e[j]);
+      t[j] = at.t;
+      beyond[j] = at.beyond;
+      offset[j] = at.offset;
+      w0[j] = at.w0;
+      w1[j] = at.w1;
+      w2[j] = at.w2;
+      w3[j] = at.w3;
+      n2[j] = at.n2;
+      scale[j] = at.scale;
+    }
+    for (std::size_t j = 0; j < m; ++j) {
+      Where at;
+      at.offset = offset[j];
+      at.w0 = w0[j];
+      at.w1 = w1[j];
+      at.w2 = w2[j];
+      at.w3 = w3[j];
+      std::array<double, 8> kj;
+      combine_rows<pair>(L, at, kj.data());
+      for (std::size_t c = 0; c < 8; ++c) k[c][j] = kj[c];
+    }
+    for (std::size_t j = 0; j < m; ++j)
+      out[i0 + j] = net_from_cubics(k[0][j], k[1][j], k[2][j], k[3][j], k[4][j], k[5][j], k[6][j],
+                                    k[7][j], t[j], beyond[j], L.inv_dx, n2[j], scale[j]);
+  }
+}
+
+ONION_MULTIVERSION
+void staged_one_slice(const Lookup& L, const double* __restrict rho, const double* __restrict u,
+                      NetRate* __restrict out, std::size_t n) {
+  staged_lookup<false>(L, rho, u, out, n);
+}
+
+ONION_MULTIVERSION
+void staged_pair(const Lookup& L, const double* __restrict rho, const double* __restrict u,
+                 NetRate* __restrict out, std::size_t n) {
+  staged_lookup<true>(L, rho, u, out, n);
 }
 
 }  // namespace
@@ -588,29 +696,13 @@ inline std::array<double, 8> combine_rows(const double* c, std::size_t stride,
 // coefficients of the 4 rows of the y stencil combined first (8 multiply-adds per row, one
 // cache line), then one cubic per channel.
 inline NetRate CoolingTable::two_d_rate(double rho, double u) const {
-  check_density_and_energy(rho, u);
-  const double n_H = n_H_per_rho_ * rho;
-  const CellX xa = cell_x(detail::fast_log(u), x0_, inv_dx_, dx_, nx_);
-  const YStencil ya = stencil_y(detail::fast_log(n_H), y0_, inv_dy_, ny_);
-  const double inv_u = 1.0 / u;  // off the critical path, unlike a division at the end
-  const std::size_t stride = 8 * (nx_ - 1);
-  const double* c = a_->cells() + ya.first * stride + 8 * xa.ix;
-  const auto k = combine_rows<false>(c, stride, ya.w, 0.0);
-  return net_from_cubics(k.data(), xa, inv_dx_, n_H * n_H, inv_u);
+  return lookup_rate<false>(lookup_, rho, u);
 }
 
 // Two photoionized slices blended in z at weight w_: the same from the interleaved pair, whose
 // second 8 coefficients per cell are (b - a), weighted by w_ times the row's weight.
 inline NetRate CoolingTable::pair_rate(double rho, double u) const {
-  check_density_and_energy(rho, u);
-  const double n_H = n_H_per_rho_ * rho;
-  const CellX xa = cell_x(detail::fast_log(u), x0_, inv_dx_, dx_, nx_);
-  const YStencil ya = stencil_y(detail::fast_log(n_H), y0_, inv_dy_, ny_);
-  const double inv_u = 1.0 / u;
-  const std::size_t stride = 16 * (nx_ - 1);
-  const double* c = pair_->cells.data() + ya.first * stride + 16 * xa.ix;
-  const auto k = combine_rows<true>(c, stride, ya.w, w_);
-  return net_from_cubics(k.data(), xa, inv_dx_, n_H * n_H, inv_u);
+  return lookup_rate<true>(lookup_, rho, u);
 }
 
 NetRate CoolingTable::net_rate(double rho, double u) const {
@@ -628,47 +720,11 @@ void CoolingTable::net_rates(std::span<const double> rho, std::span<const double
   if (mode_ == Mode::one_row) {
     for (std::size_t i = 0; i < n; ++i) out[i] = one_row_rate(rho[i], u[i]);
   } else if (mode_ == Mode::two_d) {
-    staged_rates<false>(rho, u, out);
+    staged_one_slice(lookup_, rho.data(), u.data(), out.data(), n);
   } else if (mode_ == Mode::pair) {
-    staged_rates<true>(rho, u, out);
+    staged_pair(lookup_, rho.data(), u.data(), out.data(), n);
   } else {
     for (std::size_t i = 0; i < n; ++i) out[i] = general_rate(rho[i], u[i]);
-  }
-}
-
-// two_d_rate or pair_rate over many zones, the same arithmetic in the same order (the same
-// results, bit for bit), in stages over blocks of zones: the logarithms, the cells and
-// weights, the stencil and cubics, the exponentials. One evaluation is a long dependent chain
-// (log, locate, load, combine, cubic, exp) of some 200 instructions, too long for the core to
-// overlap the next zone's; a stage is short, and its zones are independent.
-template <bool pair>
-void CoolingTable::staged_rates(std::span<const double> rho, std::span<const double> u,
-                                std::span<NetRate> out) const {
-  constexpr std::size_t block = 16;
-  const std::size_t n = u.size();
-  const std::size_t cell_size = pair ? 16 : 8;
-  const std::size_t stride = cell_size * (nx_ - 1);
-  const double* cells = pair ? pair_->cells.data() : a_->cells();
-  std::array<CellX, block> xa;
-  std::array<YStencil, block> ya;
-  std::array<std::array<double, 8>, block> k;
-  for (std::size_t i0 = 0; i0 < n; i0 += block) {
-    const std::size_t m = std::min(block, n - i0);
-    const double* r = rho.data() + i0;
-    const double* e = u.data() + i0;
-    for (std::size_t j = 0; j < m; ++j) check_density_and_energy(r[j], e[j]);
-    for (std::size_t j = 0; j < m; ++j) {
-      xa[j] = cell_x(detail::fast_log(e[j]), x0_, inv_dx_, dx_, nx_);
-      ya[j] = stencil_y(detail::fast_log(n_H_per_rho_ * r[j]), y0_, inv_dy_, ny_);
-    }
-    for (std::size_t j = 0; j < m; ++j)
-      k[j] = combine_rows<pair>(cells + ya[j].first * stride + cell_size * xa[j].ix, stride,
-                                ya[j].w, w_);
-    for (std::size_t j = 0; j < m; ++j) {
-      const double inv_u = 1.0 / e[j];
-      const double n_H = n_H_per_rho_ * r[j];
-      out[i0 + j] = net_from_cubics(k[j].data(), xa[j], inv_dx_, n_H * n_H, inv_u);
-    }
   }
 }
 

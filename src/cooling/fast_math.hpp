@@ -2,7 +2,9 @@
 // exp and log inlined into the table lookups, which are otherwise bound by the latency of two
 // libm calls. Both are the table-driven reductions of Tang (1989, ACM TOMS 15, 144; 1990, 16,
 // 378): a 64-entry table and a short polynomial, within a few ulp of std::exp and std::log
-// over the ranges the tables use (tests/test_cooling_table.cpp checks). Private to src/cooling.
+// over the ranges the tables use (tests/test_cooling_table.cpp checks). Below them, log2_poly
+// and exp2_poly, less accurate and vectorisable, for the lookups with a UV background. Private
+// to src/cooling.
 #include <array>
 #include <bit>
 #include <cmath>
@@ -65,6 +67,63 @@ inline double fast_log(double x) {
   const double lnf = f - f2 * (0.5 - f * (1.0 / 3.0)) -
                      f2 * f2 * (0.25 - f * (1.0 / 5.0) + f2 * (1.0 / 6.0 - f * (1.0 / 7.0)));
   return static_cast<double>(biased - 1023) * ln2 + (fast_math_tables.ln_c[j] + lnf);
+}
+
+// log2 and 2^x for the lookups of a table with a UV background (two logarithms, two
+// exponentials per zone), as polynomials alone: no table, no branch, only the integer and
+// floating operations SSE2 has on packed doubles, so that the batch's stages vectorise (two
+// zones per instruction; four in the AVX2 clone). Less accurate than fast_log and fast_exp,
+// and enough: their errors shift the lookup by <= 1.1e-10 in ln u and ln n_H and scale the
+// rates by <= 4e-11, against the table's own error of ~1e-4. The coefficients are minimax (Remez)
+// fits printed by tools/fit_fast_math.py, of odd degree so that the error has the same sign at
+// both ends of the reduced interval: each function is continuous (to rounding) where its
+// reduction switches. The polynomials go in Estrin's scheme (a dependency chain of four
+// multiply-adds, not eleven) for the single calls, which wait on them.
+
+// log2 x for x > 0 (x below 2^-1022, a subnormal, counts as 2^-1022). x = 2^k m with m in
+// [sqrt(1/2), sqrt(2)) (the reduction of musl's log2): log2 x = k + p(m - 1), p the degree-11
+// fit of log2(1 + f), absolute error 1.6e-10. Degree 11 rather than 9 (6.5e-9), at about the
+// same latency, for the derivative: d/du is the interpolant's slope times 1 / u, and the
+// error's own slope makes that differ from the slope of the rate as computed, by up to 5.9e-6
+// of (Lambda + Gamma) / u at degree 9, 1.7e-7 at 11 (measured, tests/test_cooling_table.cpp).
+inline double log2_poly(double x) {
+  constexpr std::uint64_t sqrt_half = 0x3FE6A09E667F3BCDull;          // bits of sqrt(1/2)
+  constexpr std::uint64_t shift = 0x3FF0000000000000ull - sqrt_half;  // bits of 1 minus those
+  constexpr std::uint64_t two52 = 0x4330000000000000ull;              // bits of 2^52
+  x = x < 0x1p-1022 ? 0x1p-1022 : x;
+  const std::uint64_t bits = std::bit_cast<std::uint64_t>(x) + shift;
+  // k + 1023 sits in the exponent field; 2^52 + (k + 1023) - (2^52 + 1023) converts it
+  // exactly without the int64 -> double instruction SSE2 and AVX2 lack.
+  const double k = std::bit_cast<double>((bits >> 52) | two52) - (0x1p52 + 1023.0);
+  const double f = std::bit_cast<double>((bits & 0x000FFFFFFFFFFFFFull) + sqrt_half) - 1.0;
+  const double f2 = f * f, f4 = f2 * f2, f8 = f4 * f4;
+  const double p01 = -0x1.f9fed82390472p-36 + 0x1.7154766a16f5cp+0 * f;
+  const double p23 = -0x1.715475cd7d58fp-1 + 0x1.ec705561c9946p-2 * f;
+  const double p45 = -0x1.7154a63678533p-2 + 0x1.2786aac9d4cfep-2 * f;
+  const double p67 = -0x1.ec7f39cc91fc7p-3 + 0x1.a33cfa165ae50p-3 * f;
+  const double p89 = -0x1.6daa8c0ebd94bp-3 + 0x1.63c9b6984115dp-3 * f;
+  const double p1011 = -0x1.5f789e54b9657p-3 + 0x1.8c9bab70fddcfp-4 * f;
+  return k + (((p01 + p23 * f2) + (p45 + p67 * f2) * f4) + (p89 + p1011 * f2) * f8);
+}
+
+// 2^y, y clamped to [-1021, 1023] (the result stays normal). y = n + f, n = round(y), f in
+// [-1/2, 1/2]: 2^y = 2^n q(f), q the degree-7 fit of 2^f, relative error 4.0e-11; 2^n is
+// added into the exponent field of q(f).
+inline double exp2_poly(double y) {
+  constexpr double shifter = 0x1.8p52;  // y + 1.5 2^52 rounds y to an integer, in the low bits
+  y = y < -1021.0 ? -1021.0 : (y > 1023.0 ? 1023.0 : y);
+  const double shifted = y + shifter;
+  const double f = y - (shifted - shifter);
+  const double f2 = f * f, f4 = f2 * f2;
+  const double q01 = 0x1.ffffffffabbcep-1 + 0x1.62e42ff116292p-1 * f;
+  const double q23 = 0x1.ebfbe0a4be7eap-3 + 0x1.c6b08aaf2dee4p-5 * f;
+  const double q45 = 0x1.3b29dc40d8379p-7 + 0x1.5d8a70894866fp-10 * f;
+  const double q67 = 0x1.446a1fd9b749fp-13 + 0x1.fe1782c4fcac5p-17 * f;
+  const double q = (q01 + q23 * f2) + (q45 + q67 * f2) * f4;
+  // The low bits of `shifted` hold n (two's complement); shifted left by 52 they are n in the
+  // exponent field.
+  return std::bit_cast<double>(std::bit_cast<std::uint64_t>(q) +
+                               (std::bit_cast<std::uint64_t>(shifted) << 52));
 }
 
 }  // namespace onion::cooling::detail

@@ -34,7 +34,11 @@
 // set_redshift, when the pair changes), so that the blend in z costs 8 lines and a few
 // multiply-adds, not a second lookup. Every zone of a hydro step is at the same z, but folding
 // the blend into one 2D slice per step would cost more than all of that step's lookups
-// (3.5 MB per slice against a few thousand evaluations per step), hence the pair.
+// (3.5 MB per slice against a few thousand evaluations per step), hence the pair. These
+// lookups take log2 u, log2 n_H and the exponentials from short polynomials (log2_poly,
+// exp2_poly in src/cooling/fast_math.hpp, errors 1.6e-10 and 4e-11) in branch-free code, so
+// that the batch net_rates vectorises across zones; without a background the lookup keeps
+// fast_log and fast_exp (a few ulp of std::log and std::exp), and its results.
 // The accuracy against the direct evaluation is measured in tests/test_cooling_table.cpp and
 // validation/cooling/table_accuracy.py.
 namespace onion::cooling {
@@ -64,9 +68,9 @@ class CoolingTable final : public CoolingModel {
   [[nodiscard]] double redshift() const override { return z_; }
   [[nodiscard]] NetRate net_rate(double rho, double u) const override;
   // The same for many zones at once: out[i] = net_rate(rho[i], u[i]) bit for bit, with the
-  // choice of interpolation made once for the batch; with a background, in stages over blocks
-  // of zones (staged_rates), which costs some 40% less per zone than single calls (measured,
-  // bench_cooling).
+  // choice of interpolation made once for the batch; with a background, in vectorised stages
+  // over blocks of zones (staged_lookup in cooling_table.cpp), which costs a half to a third
+  // of single calls per zone (measured, bench_cooling).
   void net_rates(std::span<const double> rho, std::span<const double> u,
                  std::span<NetRate> out) const override;
   [[nodiscard]] double temperature(double rho, double u) const override;
@@ -86,15 +90,23 @@ class CoolingTable final : public CoolingModel {
   [[nodiscard]] std::size_t nx() const { return nx_; }
 
   struct Slice;
+  // What the lookups with a background need, gathered at set_redshift (cooling_table.cpp).
+  struct Lookup {
+    const double* cells = nullptr;      // the first cell of the first row
+    int stride = 0, cell_size = 0;      // doubles per row of cells, per cell
+    int last_cell = 0, last_first = 0;  // nx - 2, ny - 4: the last cell, the last stencil's row
+    double lx0 = 0.0, x_scale = 0.0;    // the cell coordinate (log2 u - lx0) x_scale
+    double last_x = 0.0, dx = 0.0, inv_dx = 0.0;  // nx - 1; the spacing in x = ln u
+    double ly0 = 0.0, y_scale = 0.0;              // the row coordinate (log2 n_H - ly0) y_scale
+    double last_y = 0.0;                          // ny - 1
+    double n_H_per_rho = 0.0, w_z = 0.0;          // w_z: the weight of the second slice of a pair
+  };
 
  private:
   void select_slices(double z);
   NetRate one_row_rate(double rho, double u) const;
   NetRate two_d_rate(double rho, double u) const;
   NetRate pair_rate(double rho, double u) const;
-  template <bool pair>
-  void staged_rates(std::span<const double> rho, std::span<const double> u,
-                    std::span<NetRate> out) const;
   NetRate general_rate(double rho, double u) const;
   void select_pair(int node);
   std::shared_ptr<const Slice> slice_for(int node);
@@ -126,6 +138,7 @@ class CoolingTable final : public CoolingModel {
   // The interleaved cell coefficients of slices (node, node + 1), the last two pairs used.
   struct Pair;
   std::shared_ptr<const Pair> pair_;
+  Lookup lookup_;
   std::map<int, std::shared_ptr<const Pair>> pairs_;
   std::size_t slices_built_ = 0, nodes_built_ = 0;
   double build_seconds_ = 0.0;
