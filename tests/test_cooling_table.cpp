@@ -14,6 +14,7 @@
 #include "onion/cooling/cooling_table.hpp"
 #include "onion/cooling/primordial_gas.hpp"
 #include "onion/core/constants.hpp"
+#include "onion/core/error.hpp"
 
 using namespace onion;
 using namespace onion::cooling;
@@ -325,6 +326,15 @@ TEST_CASE("the batch interface gives the same rates") {
       rho.push_back(rho_of(std::pow(10.0, -6.0 + 0.08 * i)));
       u.push_back(std::pow(10.0, 10.0 + 0.07 * i));
     }
+    // Beyond the table in u (below 10 K, above 1e9 K) and in n_H, and a subnormal u (whose
+    // block the batch hands to single calls).
+    for (const double n_H : {1e-12, 1e-3, 1e7})
+      for (const double e : {1e7, 1e9, 1e13, 1e18, 1e20}) {
+        rho.push_back(rho_of(n_H));
+        u.push_back(e);
+      }
+    rho.push_back(rho_of(1.0));
+    u.push_back(1e-310);
     std::vector<NetRate> out(rho.size());
     table.net_rates(rho, u, out);
     for (std::size_t i = 0; i < rho.size(); ++i) {
@@ -332,6 +342,8 @@ TEST_CASE("the batch interface gives the same rates") {
       CHECK(out[i].rate == one.rate);
       CHECK(out[i].d_rate_du == one.d_rate_du);
     }
+    u.back() = std::nan("");
+    CHECK_THROWS_AS(table.net_rates(rho, u, out), onion::NumericalError);
     rho.push_back(1.0);
     CHECK_THROWS_AS(table.net_rates(rho, u, out), std::invalid_argument);
   }

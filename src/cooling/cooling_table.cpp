@@ -629,13 +629,29 @@ inline NetRate lookup_rate(const Lookup& L, double rho, double u) {
 // the cubics and the exponentials. The first and last vectorise across zones; a single
 // lookup is one long dependent chain, the loops' zones are independent. Compiled for SSE2
 // and AVX2 (core/multiversion.hpp).
+//
+// The batch kernels never throw: an exception leaving a gcc 12 target_clones function calls
+// std::terminate (seen here; its dispatcher counts as nothrow), so a kernel stops at the first
+// block holding an input it does not take (not finite and > 0; for the one row, a subnormal u)
+// and returns where; net_rates does that block by single calls (which throw) and resumes.
 constexpr std::size_t block = 32;
 
-template <bool pair>
-[[gnu::always_inline]] inline void staged_lookup(const Lookup& lookup, const double* __restrict rho,
-                                                 const double* __restrict u,
-                                                 NetRate* __restrict out, std::size_t n) {
+// Whether every rho and u of a block is finite, rho > 0 and u >= u_min > 0: one pass, a
+// reduction gcc vectorises.
+inline bool block_ok(const double* __restrict r, const double* __restrict e, std::size_t m,
+                     double u_min) {
   constexpr double inf = std::numeric_limits<double>::infinity();
+  int bad = 0;
+  for (std::size_t j = 0; j < m; ++j)
+    bad |= static_cast<int>(!(r[j] > 0.0) | !(r[j] < inf) | !(e[j] >= u_min) | !(e[j] < inf));
+  return bad == 0;
+}
+
+template <bool pair>
+[[gnu::always_inline]] inline std::size_t staged_lookup(const Lookup& lookup,
+                                                        const double* __restrict rho,
+                                                        const double* __restrict u,
+                                                        NetRate* __restrict out, std::size_t n) {
   const Lookup L = lookup;  // a local copy: the stores below cannot alias it
   std::array<double, block> t, beyond, w0, w1, w2, w3, n2, scale;
   std::array<int, block> offset;
@@ -644,11 +660,8 @@ template <bool pair>
     const std::size_t m = std::min(block, n - i0);
     const double* __restrict r = rho + i0;
     const double* __restrict e = u + i0;
-    int bad = 0;
-    for (std::size_t j = 0; j < m; ++j)
-      bad |= static_cast<int>(!(r[j] > 0.0) | !(r[j] < inf) | !(e[j] > 0.0) | !(e[j] < inf));
-    if (bad != 0) [[unlikely]]
-      for (std::size_t j = 0; j < m; ++j) check_density_and_energy(r[j], e[j]);
+    if (!block_ok(r, e, m, std::numeric_limits<double>::denorm_min())) [[unlikely]]
+      return i0;
     for (std::size_t j = 0; j < m; ++j) {
       const Where at = where(L, r[j], e[j]);
       t[j] = at.t;
@@ -676,18 +689,72 @@ template <bool pair>
       out[i0 + j] = net_from_cubics(k[0][j], k[1][j], k[2][j], k[3][j], k[4][j], k[5][j], k[6][j],
                                     k[7][j], t[j], beyond[j], L.inv_dx, n2[j], scale[j]);
   }
+  return n;
 }
 
 ONION_MULTIVERSION
-void staged_one_slice(const Lookup& L, const double* __restrict rho, const double* __restrict u,
-                      NetRate* __restrict out, std::size_t n) {
-  staged_lookup<false>(L, rho, u, out, n);
+std::size_t staged_one_slice(const Lookup& L, const double* __restrict rho,
+                             const double* __restrict u, NetRate* __restrict out, std::size_t n) {
+  return staged_lookup<false>(L, rho, u, out, n);
 }
 
 ONION_MULTIVERSION
-void staged_pair(const Lookup& L, const double* __restrict rho, const double* __restrict u,
-                 NetRate* __restrict out, std::size_t n) {
-  staged_lookup<true>(L, rho, u, out, n);
+std::size_t staged_pair(const Lookup& L, const double* __restrict rho, const double* __restrict u,
+                        NetRate* __restrict out, std::size_t n) {
+  return staged_lookup<true>(L, rho, u, out, n);
+}
+
+}  // namespace
+
+namespace {
+
+// Without a background, the batch: one_row_rate's arithmetic (the same bits, hence fast_log
+// and fast_exp) without its branches, in three loops over a block as staged_lookup: the
+// logarithms and the exponentials vectorise (their tables read lane by lane), the cell's cubic
+// and both continuations beyond the table, of which one is kept, stay scalar. A block holding
+// a subnormal u (which fast_log sends to std::log) or a bad input goes through one_row_rate
+// instead (see block_ok).
+struct OneRow {
+  const double* row;  // value, slope pairs of ln Lambda_2 / n_H^2
+  double x0, inv_dx, dx, last;
+  int last_cell;
+  double n_H_per_rho;
+};
+
+[[gnu::always_inline]] inline ValueSlope one_row_place(const OneRow& L, double x) {
+  const double s = (x - L.x0) * L.inv_dx;
+  const bool below = s < 0.0, inside = !below & (s < L.last);
+  const int i = inside ? static_cast<int>(s) : (below ? 0 : L.last_cell);
+  const double* n = L.row + 2 * i;  // f0, m0, f1, m1
+  const ValueSlope h = hermite(s - static_cast<double>(i), L.dx, L.inv_dx, n[0], n[1], n[2], n[3]);
+  return {inside ? h.v : (below ? n[0] + n[1] * (x - L.x0) : n[2] + n[3] * ((s - L.last) * L.dx)),
+          inside ? h.d : (below ? n[1] : n[3])};
+}
+
+ONION_MULTIVERSION
+std::size_t one_row_batch(const OneRow& lookup, const double* __restrict rho,
+                          const double* __restrict u, NetRate* __restrict out, std::size_t n) {
+  const OneRow L = lookup;
+  std::array<double, block> x, v, d;
+  for (std::size_t i0 = 0; i0 < n; i0 += block) {
+    const std::size_t m = std::min(block, n - i0);
+    const double* __restrict r = rho + i0;
+    const double* __restrict e = u + i0;
+    if (!block_ok(r, e, m, std::numeric_limits<double>::min())) [[unlikely]]
+      return i0;
+    for (std::size_t j = 0; j < m; ++j) x[j] = detail::fast_log_normal(e[j]);
+    for (std::size_t j = 0; j < m; ++j) {
+      const ValueSlope c = one_row_place(L, x[j]);
+      v[j] = c.v;
+      d[j] = c.d;
+    }
+    for (std::size_t j = 0; j < m; ++j) {
+      const double n_H = L.n_H_per_rho * r[j];
+      const double cool = n_H * n_H * detail::fast_exp(v[j]);
+      out[i0 + j] = {-cool, -cool * d[j] / e[j]};
+    }
+  }
+  return n;
 }
 
 }  // namespace
@@ -717,14 +784,24 @@ void CoolingTable::net_rates(std::span<const double> rho, std::span<const double
   if (rho.size() != u.size() || out.size() != u.size())
     throw std::invalid_argument("CoolingTable::net_rates: rho, u and out differ in length");
   const std::size_t n = u.size();
-  if (mode_ == Mode::one_row) {
-    for (std::size_t i = 0; i < n; ++i) out[i] = one_row_rate(rho[i], u[i]);
-  } else if (mode_ == Mode::two_d) {
-    staged_one_slice(lookup_, rho.data(), u.data(), out.data(), n);
-  } else if (mode_ == Mode::pair) {
-    staged_pair(lookup_, rho.data(), u.data(), out.data(), n);
-  } else {
+  if (mode_ == Mode::general) {
     for (std::size_t i = 0; i < n; ++i) out[i] = general_rate(rho[i], u[i]);
+    return;
+  }
+  OneRow row{};
+  if (mode_ == Mode::one_row)
+    row = {a_->row(ln_cool, 0),       x0_,         inv_dx_, dx_, static_cast<double>(nx_ - 1),
+           static_cast<int>(nx_) - 2, n_H_per_rho_};
+  for (std::size_t i = 0; i < n;) {
+    const double* r = rho.data() + i;
+    const double* e = u.data() + i;
+    NetRate* o = out.data() + i;
+    i += mode_ == Mode::one_row ? one_row_batch(row, r, e, o, n - i)
+         : mode_ == Mode::two_d ? staged_one_slice(lookup_, r, e, o, n - i)
+                                : staged_pair(lookup_, r, e, o, n - i);
+    // The block the kernel left (see block_ok), by single calls: they throw on a bad input.
+    for (const std::size_t end = std::min(n, i + block); i < end; ++i)
+      out[i] = net_rate(rho[i], u[i]);
   }
 }
 

@@ -39,26 +39,27 @@ inline double fast_exp(double x) {
   constexpr double ln2_lo = 1.90821492927058770002e-10 / table_size;
   constexpr double shifter = 6755399441055744.0;  // 1.5 2^52: adding it rounds to an integer
   x = x < -708.0 ? -708.0 : (x > 709.0 ? 709.0 : x);
-  const double nd = (x * n_over_ln2 + shifter) - shifter;
-  const auto n = static_cast<std::int64_t>(nd);
+  const double shifted = x * n_over_ln2 + shifter;
+  const double nd = shifted - shifter;
+  // n = nd as an integer, read from the low bits of `shifted` (|n| < 2^51) rather than
+  // converted: the same value, in operations that vectorise (AVX2 has no double -> int64).
+  const std::int64_t n =
+      std::bit_cast<std::int64_t>(shifted) - std::bit_cast<std::int64_t>(shifter);
   const double r = (x - nd * ln2_hi) - nd * ln2_lo;
   const double r2 = r * r;
   const double p =
       1.0 + r + r2 * (0.5 + r * (1.0 / 6.0)) + r2 * r2 * (1.0 / 24.0 + r * (1.0 / 120.0));
   const auto j = static_cast<std::size_t>(n & (table_size - 1));
-  const std::int64_t k = (n - static_cast<std::int64_t>(j)) / table_size;
+  const std::int64_t k = n >> table_bits;  // floor(n / 64): (n - j) / 64
   const double scale = std::bit_cast<double>(static_cast<std::uint64_t>(k + 1023) << 52);
   return fast_math_tables.exp2_j[j] * p * scale;
 }
 
-// ln x for finite x > 0 (subnormals through std::log). x = 2^e m, m in [1, 2), m in the
-// 1/64-wide cell about c_j: ln x = e ln2 + ln c_j + ln(1 + f), f = m / c_j - 1, |f| < 1/128.
-inline double fast_log(double x) {
+// ln x for finite normal x > 0. x = 2^e m, m in [1, 2), m in the 1/64-wide cell about c_j:
+// ln x = e ln2 + ln c_j + ln(1 + f), f = m / c_j - 1, |f| < 1/128.
+inline double fast_log_normal(double x) {
   constexpr double ln2 = 6.93147180559945309417e-01;
   const std::uint64_t bits = std::bit_cast<std::uint64_t>(x);
-  const auto biased = static_cast<std::int64_t>(bits >> 52);
-  if (biased == 0) [[unlikely]]
-    return std::log(x);
   const double m = std::bit_cast<double>((bits & 0x000FFFFFFFFFFFFFull) | 0x3FF0000000000000ull);
   const auto j = static_cast<std::size_t>((bits >> (52 - table_bits)) & (table_size - 1));
   const double f = m * fast_math_tables.inv_c[j] - 1.0;
@@ -66,7 +67,16 @@ inline double fast_log(double x) {
   // ln(1 + f) to f^7 / 7: |f|^8 / 8 < 2e-18.
   const double lnf = f - f2 * (0.5 - f * (1.0 / 3.0)) -
                      f2 * f2 * (0.25 - f * (1.0 / 5.0) + f2 * (1.0 / 6.0 - f * (1.0 / 7.0)));
-  return static_cast<double>(biased - 1023) * ln2 + (fast_math_tables.ln_c[j] + lnf);
+  // e + 1023 as a double, exactly, from 2^52 + (e + 1023) (AVX2 has no int64 -> double).
+  const double biased = std::bit_cast<double>((bits >> 52) | 0x4330000000000000ull) - 0x1p52;
+  return (biased - 1023.0) * ln2 + (fast_math_tables.ln_c[j] + lnf);
+}
+
+// ln x for finite x > 0 (subnormals through std::log).
+inline double fast_log(double x) {
+  if (x < 0x1p-1022) [[unlikely]]
+    return std::log(x);
+  return fast_log_normal(x);
 }
 
 // log2 and 2^x for the lookups of a table with a UV background (two logarithms, two
