@@ -3,11 +3,17 @@
 Two `onion sweep`s of examples/collapse.toml (peak profile, z_c = 2, no UV background) for
 M_f = 1e7 ... 1e17 solar masses in steps of 0.25 dex, with the paper's scheme (explicit energy
 update with the cooling timestep and freezing, c_f = 1e-2): pure_fluid.toml (Omega_b = 1,
-N_g = 1000) and mixed.toml (Omega_b = 0.1, N_g = 500, N_d = 10,000). Every series here has
-onion's [boundary] cushion = 1: cooled sheets resting on the hot zone at the wall sink
-through it instead of holding the run to their Courant step for millions of steps (README,
-"Cooling collapses": over the pure series at 0.5 dex it changes M_c/M_s by at most 0.007,
-except at 3.16e9 and 3.16e11, where the paper finds M_c sensitive to the central boundary). From results.csv: the
+N_g = 1000) and mixed.toml (Omega_b = 0.1, N_g = 500, N_d = 10,000). As in the paper, the
+perturbation is simulated out to 8 M_f ([peak] mass = 8): that is what its wall at
+r_c = 0.4 R_f for N_g = 1000 implies (0.99 of the innermost shell's radius; onion's gives
+0.389 R_f), every shell has shocked by z = 0, and M_s is the whole simulated gas mass. With
+onion's default of 32 M_f (outer shells still falling in at z = 0) the shock has reached only
+19-20 M_f by z = 0: the same runs, read against that M_s, sit 0.35-0.4 dex further right (the
+low-mass transition at M_s = 10^8.9, README). Every series here has onion's
+[boundary] cushion = 1: cooled sheets resting on the hot zone at the wall sink through it
+instead of holding the run to their Courant step for millions of steps (README, "Cooling
+collapses": it changes M_c/M_s by at most 0.007 except in the regime where the paper finds M_c
+sensitive to the central boundary, 10^9.5-10^11.5, by up to 0.08). From results.csv: the
 shocked gas mass M_s and the cooled gas mass M_c at z = 0 (and M_c within one post-shock
 dynamical time, §5). Fig 12 adds the White & Frenk (1991) estimate for the pure fluid
 (`onion white-frenk`: a singular isothermal sphere of total mass M_s at the virial
@@ -16,9 +22,8 @@ temperature, overdensity 178, cooling within the age of the universe at z = 0).
 The paper's findings, checked point by point (README, "Figs 11-12"):
 1. Pure fluid: "For M_s below 10^8.5 ... M_c = 0", then "virtually all of the shocked gas
    cools": the transition, where M_c/M_s first reaches 0.5 (interpolated in log M_s between
-   the runs on either side), within 0.5 dex of 10^8.5 (the paper reads it off a figure of
-   0.25 dex spacing; the post-shock temperature goes as M^(2/3), so 0.5 dex is a factor 2.2 in
-   T), and M_c/M_s < 0.05 below 10^8.3.
+   the runs on either side), within 0.25 dex of 10^8.5 (the paper's runs are 0.25 dex apart,
+   and so are onion's), and M_c/M_s < 0.05 below 10^8.3.
 2. Pure fluid, from 0.25 dex above the transition to 10^11: M_c/M_s > 0.8.
 3. Above 10^11 M_c/M_s falls, but much less rapidly than M_s^-1, so M_c increases with M_s
    (both series; allowing 10% dips, the freezing noise of §2.4).
@@ -124,7 +129,7 @@ for s, t in ((pure, t_pure), (stiff, t_stiff)):
     low = s.log_m < 8.3
     c.less(f"1. {s.name}: max M_c/M_s for M_s < 10^8.3 (paper: 0 below 10^8.5)", s.ratio[low].max() if low.any() else 0.0,
            0.05)
-    c.less(f"1. {s.name}: |log10 M_s at the transition - 8.5|", abs(t - 8.5), 0.5)
+    c.less(f"1. {s.name}: |log10 M_s at the transition - 8.5|", abs(t - 8.5), 0.25)
     mid = (s.log_m >= t + 0.25) & (s.log_m < 11.0)
     c.true(f"2. {s.name}: M_c/M_s > 0.8 from 0.25 dex above the transition to 10^11 (paper: virtually all cools)",
            mid.any() and s.ratio[mid].min() > 0.8, f"min {s.ratio[mid].min():.3f}" if mid.any() else "no runs")
