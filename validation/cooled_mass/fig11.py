@@ -47,7 +47,10 @@ The paper's findings, checked point by point (README, "Figs 11-12"):
 Robustness (onion's own addition, §4.2 item 5 of the issue): the pure-fluid series again with
 ARKODE IMEX, no freezing and the wall absorbing settled cooled gas (pure_fluid_stiff.toml):
 findings 1-3 must hold for it too, and M_c is compared with the paper's scheme mass by mass.
-Label `long`: 144 collapses, about 20 minutes on 2 cores.
+Label `long`: 114 collapses; pure and mixed take about 10 minutes on 2 cores (505 s and 660 s
+of run time). Without freezing some runs grind (gas at the 1e4 K edge settling on the wall:
+M_f = 1e11 took 6.6 million steps to t = 0.43 t0): pure_fluid_stiff.toml stops them at
+3 million steps, and they count as unfinished.
 """
 import csv
 import io
@@ -71,7 +74,8 @@ class Series:
         subprocess.run([args.onion, "sweep", os.path.join(here, name + ".toml"), "--out", out, "--quiet"], check=True)
         with open(os.path.join(out, "results.csv")) as f:
             rows = list(csv.DictReader(f))
-        ok = [r for r in rows if r["status"] == "ok"]
+        # A run stopped by [run] max_steps ends "ok" short of z = 0: not finished.
+        ok = [r for r in rows if r["status"] == "ok" and abs(float(r["z"])) < 1e-3]
         self.finished = (len(ok), len(rows))
         self.name, self.omega_b = name, omega_b
         self.m_f = np.array([float(r["peak.filter_mass"]) for r in ok])
