@@ -107,13 +107,11 @@ hydro::Timestep EnergyIntegrator::cooling_timestep(const GasState& gas, double r
   for (std::size_t i = 0; i < gas.zones(); ++i) {
     if (!active.empty() && active[i] == 0) continue;
     if (gas.u[i] == 0.0) {  // cold: no cooling, but the step that seeds it is bounded by eq (21)
-      if (!heats_cold) {
-        ++stats_.rate_evals;
-        heats_cold = model_.net_rate(gas.rho[i] * scales_.density, kColdSeed).rate > 0.0;
-      }
-      if (!*heats_cold) continue;
+      if (heats_cold && !*heats_cold) continue;
       ++stats_.rate_evals;
       const double rate = model_.net_rate(gas.rho[i] * scales_.density, kColdSeed).rate / scales_.rate;
+      if (!heats_cold) heats_cold = rate > 0.0;
+      if (!*heats_cold) continue;
       const double t = c_cool * kColdSeed / scales_.specific_energy * gas.rho[i] / rate;
       if (t < seeded_dt) seeded_dt = t, seeded_zone = i;
       continue;

@@ -67,6 +67,13 @@ Simulation::Simulation(Options opts)
 namespace {
 double cube(double x) { return x * x * x; }
 
+// Element j of v moves to the front, elements 0 .. j-1 one place on.
+template <class T>
+void move_to_front(std::vector<T>& v, std::size_t j) {
+  const auto at = v.begin() + static_cast<std::ptrdiff_t>(j);
+  std::rotate(v.begin(), at, at + 1);
+}
+
 // Zone j rests on the gas beneath it: both its edges move at under 5% of the free-fall speed
 // (2 G m / r)^(1/2) (G = 1). Sheets held up by a hot cushion sink at 1-3% of it (1e16 M_sun);
 // cooled gas still falling onto the cushion moves at up to 60% (1e10 M_sun), and is left to
@@ -352,15 +359,18 @@ bool Simulation::sink_through_cushion() {
   if (j > limit) return false;
   const analysis::Energies before = analysis::energies(state_, scheme_.gravity, scheme_.p_ext);
   const double sheet = cube(gas.r[j + 1]) - cube(gas.r[j]);  // its volume over 4 pi / 3
-  for (auto* zone : {&gas.dm, &gas.rho, &gas.u, &gas.p, &gas.q})
-    std::rotate(zone->begin(), zone->begin() + static_cast<std::ptrdiff_t>(j),
-                zone->begin() + static_cast<std::ptrdiff_t>(j) + 1);
-  std::rotate(zone_id_.begin(), zone_id_.begin() + static_cast<std::ptrdiff_t>(j),
-              zone_id_.begin() + static_cast<std::ptrdiff_t>(j) + 1);
-  std::rotate(temperature_.begin(), temperature_.begin() + static_cast<std::ptrdiff_t>(j),
-              temperature_.begin() + static_cast<std::ptrdiff_t>(j) + 1);
+  for (auto* zone : {&gas.dm, &gas.rho, &gas.u, &gas.p, &gas.q}) move_to_front(*zone, j);
+  move_to_front(zone_id_, j);
+  move_to_front(temperature_, j);
   if (integrator_) integrator_->move_zone_to_front(j);
   for (std::size_t k = j; k >= 1; --k) gas.r[k] = std::cbrt(cube(gas.r[k - 1]) + sheet);  // outside in
+  book_rearrangement(before);
+  ++sunk_zones_;
+  return true;
+}
+
+void Simulation::book_rearrangement(const analysis::Energies& before) {
+  GasState& gas = state_.gas;
   hydro::edge_masses(gas.dm, gas.dm_edge);
   if (has_dark_)
     gravity::interior_masses(state_);
@@ -369,8 +379,6 @@ bool Simulation::sink_through_cushion() {
   hydro::edge_acceleration(gas, scheme_, gas.accel);
   const analysis::Energies after = analysis::energies(state_, scheme_.gravity, scheme_.p_ext);
   frozen_energy_ += before.total() - after.total();
-  ++sunk_zones_;
-  return true;
 }
 
 void Simulation::remove_innermost_zone() {
@@ -385,16 +393,9 @@ void Simulation::remove_innermost_zone() {
   if (!temperature_.empty()) temperature_.erase(temperature_.begin());  // the step's, kept in step
   gas.r.front() = r_min;  // the outer edge moves to the wall and stops there
   gas.v.front() = 0.0;
-  gas.rho.front() = gas.dm.front() / (4.0 * pi / 3.0 * (gas.r[1] * gas.r[1] * gas.r[1] - r_min * r_min * r_min));
-  hydro::edge_masses(gas.dm, gas.dm_edge);
+  gas.rho.front() = gas.dm.front() / (4.0 * pi / 3.0 * (cube(gas.r[1]) - cube(r_min)));
   hydro::equation_of_state(scheme_.gamma, gas.rho, gas.u, gas.p);
-  if (has_dark_)
-    gravity::interior_masses(state_);
-  else
-    gravity::interior_mass_gas_only(state_);
-  hydro::edge_acceleration(gas, scheme_, gas.accel);
-  const analysis::Energies after = analysis::energies(state_, scheme_.gravity, scheme_.p_ext);
-  frozen_energy_ += before.total() - after.total();
+  book_rearrangement(before);
 }
 
 double Simulation::cooling_redshift(double t) const {

@@ -85,6 +85,9 @@ class Simulation {
   // [boundary] cushion: moves the innermost zone that has cooled to the wall when the at most
   // `cushion` zones beneath it are all lighter; returns whether it moved one.
   bool sink_through_cushion();
+  // The edge and interior masses and accelerations after zones moved or left at the wall,
+  // and the energy that changed booked in E_frozen.
+  void book_rearrangement(const analysis::Energies& before);
   void track_shells();
   void roll_back_step(GasState& gas, const hydro::ZoneWork& work, double dt);
   // With [cooling] enabled: the cooling model and the [energy] integrator; else nothing.
