@@ -34,7 +34,7 @@ hydro::Timestep reference_timestep(const GasState& gas, const hydro::TimestepPar
   struct Best {
     double t2 = inf;
     std::size_t at = 0;
-  } dyn, cou, vel;
+  } dyn, cou, vel, acc;
   for (std::size_t i = 1; i < gas.edges(); ++i) {  // not the wall, which never moves
     if (!(gas.m[i] > 0.0)) continue;
     const double t2 = pi * pi * gas.r[i] * gas.r[i] * gas.r[i] / (4.0 * gas.m[i]);
@@ -48,12 +48,15 @@ hydro::Timestep reference_timestep(const GasState& gas, const hydro::TimestepPar
     const double dv = gas.v[i + 1] - gas.v[i];
     const double tv = dr * dr / (dv * dv);
     if (tv < vel.t2) vel = {tv, i};
+    const double da = gas.accel[i + 1] - gas.accel[i];
+    if (da < 0.0 && dr / -da < acc.t2) acc = {dr / -da, i};
   }
   hydro::Timestep dt{params.dt_max, hydro::Limiter::maximum, 0};
   if (params.gravity)
     dt = hydro::min(dt, {params.c_dyn * std::sqrt(dyn.t2), hydro::Limiter::dynamical, dyn.at});
   dt = hydro::min(dt, {params.c_courant * std::sqrt(cou.t2), hydro::Limiter::courant, cou.at});
   dt = hydro::min(dt, {params.c_vel * std::sqrt(vel.t2), hydro::Limiter::velocity, vel.at});
+  dt = hydro::min(dt, {params.c_acc * std::sqrt(acc.t2), hydro::Limiter::acceleration, acc.at});
   return dt;
 }
 
@@ -68,6 +71,7 @@ GasState random_gas(std::size_t n, std::mt19937_64& rng, bool with_nan) {
     r += 0.5 + 0.25 * level(rng);
     g.r[i] = r;
     g.v[i] = 0.1 * (level(rng) - 3);
+    g.accel[i] = level(rng) - 3.0;
     g.m[i] = level(rng) == 0 ? 0.0 : 0.5 * level(rng) * r * r * r;
   }
   for (std::size_t i = 0; i < n; ++i) {
@@ -80,6 +84,7 @@ GasState random_gas(std::size_t n, std::mt19937_64& rng, bool with_nan) {
     g.u[at(rng)] = not_a_number;
     g.v[at(rng) + 1] = not_a_number;
     g.m[at(rng)] = not_a_number;
+    g.accel[at(rng)] = not_a_number;
   }
   return g;
 }
@@ -112,6 +117,7 @@ TEST_CASE("gas_timestep: the lane scan finds the value, limiter and shell of the
     for (const double c : {1e-4, 1.0, 1e4}) {
       params = {};
       params.c_dyn = c;
+      params.c_acc = 1.0 / c;
       const hydro::Timestep got = hydro::gas_timestep(g, params);
       const hydro::Timestep want = reference_timestep(g, params);
       CHECK(same_bits(got.dt, want.dt));

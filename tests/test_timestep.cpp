@@ -48,6 +48,31 @@ TEST_CASE("each criterion of eqs (19)-(22) by hand") {
   CHECK(cool.index == 2);
 }
 
+TEST_CASE("the acceleration criterion: only zones that the accelerations close") {
+  GasState g = three_zones();
+  // c_acc (dr / -(a_{k+1} - a_k))^(1/2): zone 0 opens (da = +3), zone 1: (0.5 / 2)^(1/2) = 0.5,
+  // zone 2: (1.5 / 6)^(1/2) = 0.5, the first of the two is reported.
+  g.accel = {0.0, 3.0, 1.0, -5.0};
+  const hydro::Timestep acc = hydro::acceleration_timestep(g, 0.2);
+  CHECK(acc.dt == doctest::Approx(0.2 * 0.5));
+  CHECK(acc.index == 1);
+  CHECK(acc.limiter == hydro::Limiter::acceleration);
+  g.accel = {0.0, 0.0, 1.0, 2.0};  // nothing closes: no limit
+  CHECK(std::isinf(hydro::acceleration_timestep(g, 0.2).dt));
+  // A hot zone at rest next to a cold thin one (the wall's cushion after a sheet sank through
+  // it): eq (22) sees no relative motion, eq (20) only the thin zone's own sound speed.
+  hydro::TimestepParams p;
+  p.gravity = false;
+  g.v = {0.0, 0.0, 0.0, 0.0};
+  g.u = {1e4, 1e-6, 1e-6};
+  g.r = {1.0, 1.001, 1.001001, 2.0};
+  g.accel = {0.0, 1e6, 0.0, 0.0};
+  const hydro::Timestep dt = hydro::gas_timestep(g, p);
+  CHECK(dt.limiter == hydro::Limiter::acceleration);
+  CHECK(dt.index == 1);
+  CHECK(dt.dt == doctest::Approx(0.2 * std::sqrt(1e-6 / 1e6)));
+}
+
 TEST_CASE("eq (18): the smallest criterion binds and is recorded") {
   const GasState g = three_zones();
   hydro::TimestepParams p;

@@ -40,6 +40,12 @@ template <class T>
 [[gnu::always_inline]] inline T velocity_t2(const T& dr, const T& dv) {
   return dr * dr / (dv * dv);
 }
+// acceleration_timestep: da = a_{k+1} - a_k; only a closing zone (da < 0) can be crushed, any
+// other offers infinity (dr / -da is negative or NaN there).
+template <class T>
+[[gnu::always_inline]] inline T acceleration_t2(const T& dr, const T& da) {
+  return da < 0.0 ? dr / -da : T{} + inf;
+}
 
 // The smallest squared candidate and the first index that attains it: a scan that replaces
 // the best only when `t2 < best`, so that NaN never wins and of equal values the first stays.
@@ -55,6 +61,7 @@ struct SquaredCriteria {
   Squared dynamical;  // over edges 1..zones: the wall at edge 0 is no shell that moves
   Squared courant;    // over zones
   Squared velocity;   // over zones
+  Squared acceleration;  // over zones
 };
 
 // The same scan in W interleaved lanes, lane l seeing the elements l, l + W, ...: gcc does not
@@ -97,16 +104,17 @@ template <std::size_t W>
   return best;
 }
 
-// All three criteria in one pass over r, v, m and u.
+// All four criteria in one pass over r, v, m, u and a.
 template <std::size_t W>
 [[gnu::always_inline]] inline SquaredCriteria scan(const double* __restrict r,
                                                    const double* __restrict v,
                                                    const double* __restrict m,
-                                                   const double* __restrict u, std::size_t zones,
+                                                   const double* __restrict u,
+                                                   const double* __restrict a, std::size_t zones,
                                                    double g) {
   using vec = typename Lanes<W>::vec;
   const vec none = vec{} + inf;
-  Lanes<W> dyn{none, vec{}}, cou{none, vec{}}, vel{none, vec{}};
+  Lanes<W> dyn{none, vec{}}, cou{none, vec{}}, vel{none, vec{}}, acc{none, vec{}};
   vec at;
   for (std::size_t l = 0; l < W; ++l) at[l] = static_cast<double>(l);
   std::size_t i = 0;
@@ -119,15 +127,18 @@ template <std::size_t W>
     keep(dyn, (mi > 0.0) & (at > 0.0) ? dynamical_t2(r0, mi) : none, at);
     keep(cou, courant_t2(dr, load<vec>(u + i), g), at);
     keep(vel, velocity_t2(dr, load<vec>(v + i + 1) - load<vec>(v + i)), at);
+    const vec da = load<vec>(a + i + 1) - load<vec>(a + i);
+    keep(acc, da < 0.0 ? dr / -da : none, at);
   }
   // The remaining elements have larger indices than any the lanes saw, so they continue the
   // merged scan.
-  SquaredCriteria best{merge(dyn), merge(cou), merge(vel)};
+  SquaredCriteria best{merge(dyn), merge(cou), merge(vel), merge(acc)};
   for (; i < zones; ++i) {
     const double dr = r[i + 1] - r[i];
     if (i > 0 && m[i] > 0.0) keep(best.dynamical, dynamical_t2(r[i], m[i]), i);
     keep(best.courant, courant_t2(dr, u[i], g), i);
     keep(best.velocity, velocity_t2(dr, v[i + 1] - v[i]), i);
+    keep(best.acceleration, acceleration_t2(dr, a[i + 1] - a[i]), i);
   }
   if (m[zones] > 0.0) keep(best.dynamical, dynamical_t2(r[zones], m[zones]), zones);
   return best;
@@ -137,29 +148,30 @@ template <std::size_t W>
 #if defined(ONION_MULTIVERSION_X86)
 ONION_TARGET_AVX2
 SquaredCriteria scan_avx2(const double* r, const double* v, const double* m, const double* u,
-                          std::size_t zones, double g) {
-  return scan<4>(r, v, m, u, zones, g);
+                          const double* a, std::size_t zones, double g) {
+  return scan<4>(r, v, m, u, a, zones, g);
 }
 SquaredCriteria scan_baseline(const double* r, const double* v, const double* m, const double* u,
-                              std::size_t zones, double g) {
-  return scan<2>(r, v, m, u, zones, g);
+                              const double* a, std::size_t zones, double g) {
+  return scan<2>(r, v, m, u, a, zones, g);
 }
 SquaredCriteria squared_criteria(const double* r, const double* v, const double* m, const double* u,
-                                 std::size_t zones, double g) {
+                                 const double* a, std::size_t zones, double g) {
   static const bool avx2 = __builtin_cpu_supports("avx2");
-  return avx2 ? scan_avx2(r, v, m, u, zones, g) : scan_baseline(r, v, m, u, zones, g);
+  return avx2 ? scan_avx2(r, v, m, u, a, zones, g) : scan_baseline(r, v, m, u, a, zones, g);
 }
 #else
 SquaredCriteria squared_criteria(const double* r, const double* v, const double* m, const double* u,
-                                 std::size_t zones, double g) {
-  return scan<2>(r, v, m, u, zones, g);
+                                 const double* a, std::size_t zones, double g) {
+  return scan<2>(r, v, m, u, a, zones, g);
 }
 #endif
 
 // g = gamma (gamma - 1) enters the Courant criterion only.
 SquaredCriteria squared_criteria(const GasState& gas, double g) {
   if (gas.edges() == 0) return {};
-  return squared_criteria(gas.r.data(), gas.v.data(), gas.m.data(), gas.u.data(), gas.zones(), g);
+  return squared_criteria(gas.r.data(), gas.v.data(), gas.m.data(), gas.u.data(), gas.accel.data(),
+                          gas.zones(), g);
 }
 
 Timestep from_squared(const Squared& best, double c, Limiter limiter) {
@@ -181,6 +193,10 @@ Timestep courant_timestep(const GasState& gas, double c_courant, double gamma) {
 
 Timestep velocity_timestep(const GasState& gas, double c_vel) {
   return from_squared(squared_criteria(gas, 1.0).velocity, c_vel, Limiter::velocity);
+}
+
+Timestep acceleration_timestep(const GasState& gas, double c_acc) {
+  return from_squared(squared_criteria(gas, 1.0).acceleration, c_acc, Limiter::acceleration);
 }
 
 Timestep cooling_timestep(const GasState& gas, std::span<const double> net_heating, double c_cool) {
@@ -208,6 +224,7 @@ Timestep gas_timestep(const GasState& gas, const TimestepParams& params) {
   if (params.gravity) dt = min(dt, from_squared(s.dynamical, params.c_dyn, Limiter::dynamical));
   dt = min(dt, from_squared(s.courant, params.c_courant, Limiter::courant));
   dt = min(dt, from_squared(s.velocity, params.c_vel, Limiter::velocity));
+  dt = min(dt, from_squared(s.acceleration, params.c_acc, Limiter::acceleration));
   return dt;
 }
 

@@ -138,6 +138,7 @@ std::vector<KeySpec> make_registry() {
     scheme.key(&S::c_courant, "c_courant", between(excl(0), incl(1)), "-", "c_C, eq 20", "Courant factor"),
     scheme.key(&S::c_cool, "c_cool", above(0), "-", "c_c, eq 21", "timestep factor of the cooling time"),
     scheme.key(&S::c_vel, "c_vel", above(0), "-", "c_v, eq 22", "timestep factor of the time for neighbouring edges to meet"),
+    scheme.key(&S::c_acc, "c_acc", above(0), "-", "", "timestep factor of the time in which the edges' accelerations close a zone, (dr / -(a_k+1 - a_k))^(1/2): onion's addition to eqs 19-22, for zones at rest between very different pressures"),
     scheme.key(&S::dt_max, "dt_max", at_least(0), "code time", "", "upper bound on the timestep; 0: none"),
 
     boundary.key(&B::r_min, "r_min", at_least(0), "code length", "", "radius of the rigid inner wall"),

@@ -30,6 +30,7 @@ hydro::TimestepParams timestep_params(const Options& opts) {
   p.c_courant = opts.scheme.c_courant;
   p.c_cool = opts.scheme.c_cool;
   p.c_vel = opts.scheme.c_vel;
+  p.c_acc = opts.scheme.c_acc;
   p.gamma = opts.gas.gamma;
   p.gravity = opts.run.gravity;
   p.dt_max = opts.scheme.dt_max > 0.0 ? opts.scheme.dt_max : std::numeric_limits<double>::infinity();

@@ -125,8 +125,12 @@ Simulation::Simulation(Options opts, const Checkpoint& cp)
   s0_ = cp.scalar("s0");
   energy_scale_ = cp.scalar("energy_scale");
   summary_.energy_error = cp.scalar("energy_error");
-  for (std::size_t k = 0; k < hydro::limiter_names.size(); ++k)
+  for (std::size_t k = 0; k < hydro::limiter_names.size(); ++k) {
+    // Checkpoints from before the acceleration criterion have no count for it.
+    if (k == static_cast<std::size_t>(hydro::Limiter::acceleration) && !cp.scalars.contains(limiter_key(k)))
+      continue;
     summary_.limiter_steps[k] = static_cast<long>(cp.scalar(limiter_key(k)));
+  }
   next_snapshot_ = cp.scalar("next_snapshot");
   last_ = {cp.scalar("last.dt"), static_cast<hydro::Limiter>(static_cast<int>(cp.scalar("last.limiter"))),
            static_cast<std::size_t>(cp.scalar("last.index"))};
@@ -222,6 +226,9 @@ hydro::Timestep Simulation::step() {
         "step {}, t = {:.10g}: timestep dt = {} from criterion {} at shell {}: the state there is "
         "broken (or its values overflow)", state_.step, state_.t, dt.dt, limiter_name(dt.limiter),
         dt.index));
+  // The last step lands on t_end: once the gas has frozen or accreted, eq (19) at the outer
+  // edge alone allows steps of 0.4% of t0 (1e10 M_sun without freezing ended at z = -0.004).
+  if (state_.t + dt.dt > opts_.run.t_end) dt.dt = opts_.run.t_end - state_.t;
   const Clock::time_point dynamics = Clock::now();
   summary_.wall_parts.timestep += std::chrono::duration<double>(dynamics - start).count();
   double energy_seconds = 0.0;
@@ -315,16 +322,22 @@ void Simulation::freeze_innermost_zone() {
 
 // Without freezing, gas that cools collapses onto the wall and piles up there in a sheet
 // whose Courant step (eq 20) goes to zero as it thins (design.md). The wall is made a sink
-// for such gas: a zone that has cooled (shell events: below 1.2e4 K after shocking, having
-// radiated half its shock heat) and lies on the wall thinner than accrete_width r_min has
-// ended its collapse, and only its mass matters from then on, as in freezing; unlike freezing
-// the gas is evolved all the way down, so nothing depends on c_f or on t_cool/t_dyn.
+// for such gas: a zone that is cold (below 1.2e4 K, the edge of the cooling curve) and lies on
+// the wall thinner than accrete_width r_min has ended its collapse, and only its mass matters
+// from then on, as in freezing; unlike freezing the gas is evolved all the way down, so
+// nothing depends on c_f or on t_cool/t_dyn. The test is the temperature now, not the shell
+// event "cooled": gas that lands on the sheet is stopped by its pressure rather than by the
+// viscosity, so that it may record no shock (1e10 M_sun: three shells falling at 14 times the
+// sound speed), or keep gaining viscous heat in the sheet's jitter faster than it radiates it,
+// and then blocked the wall for all the gas above it (12 million steps and counting). The
+// events, and with them M_s and M_c, are not changed by accretion: gas below 1e4 K radiates
+// nothing more.
 void Simulation::accrete_onto_wall() {
   GasState& gas = state_.gas;
   const double r_min = gas.r.front();
-  const auto cooled = [this](std::size_t i) { return !std::isnan(events_.t_cool()[zone_id_[i]]); };
+  const auto cold = [this](std::size_t i) { return temperature_[i] < analysis::kCooledTemperature; };
   do {
-    while (gas.zones() > 1 && cooled(0) && gas.r[1] - r_min < opts_.boundary.accrete_width * r_min)
+    while (gas.zones() > 1 && cold(0) && gas.r[1] - r_min < opts_.boundary.accrete_width * r_min)
       remove_innermost_zone();
   } while (sink_through_cushion());
 }

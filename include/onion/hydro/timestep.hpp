@@ -18,16 +18,18 @@ enum class Limiter : int {
   cooling = 2,
   velocity = 3,
   maximum = 4,
-  dark_dynamical = 5
+  dark_dynamical = 5,
+  acceleration = 6
 };
-inline constexpr std::array<std::string_view, 6> limiter_names = {"dyn", "courant", "cool", "vel",
-                                                                   "max", "dyn_dark"};
+inline constexpr std::array<std::string_view, 7> limiter_names = {"dyn", "courant", "cool", "vel",
+                                                                   "max", "dyn_dark", "acc"};
 
 struct TimestepParams {
   double c_dyn = 0.01;     // c_d, eq (19)
   double c_courant = 0.2;  // c_C, eq (20)
   double c_cool = 0.1;     // c_c, eq (21)
   double c_vel = 0.05;     // c_v, eq (22)
+  double c_acc = 0.2;      // onion's: of the time for the edges' acceleration to close a zone
   double gamma = 5.0 / 3.0;
   double dt_max = std::numeric_limits<double>::infinity();
   bool gravity = true;
@@ -44,6 +46,12 @@ struct Timestep {
 Timestep dynamical_timestep(const GasState& gas, double c_dyn);
 Timestep courant_timestep(const GasState& gas, double c_courant, double gamma);  // eq (20)
 Timestep velocity_timestep(const GasState& gas, double c_vel);                 // eq (22)
+// Onion's addition to eqs (19)-(22): c_acc (dr / -(a_{k+1} - a_k))^(1/2) over the zones whose
+// edges' accelerations close them (gas.accel, the a^n of the next kick). Eq (22) sees only the
+// edges' velocities, so that a zone at rest between very different pressures (a hot zone under
+// a cold sheet that has just sunk through it at the wall) is crushed within one step that eq
+// (20) allows from its own sound speed. In a shock it binds only below c_acc ~ 0.08.
+Timestep acceleration_timestep(const GasState& gas, double c_acc);
 // eq (21) from the net heating rate (Gamma - Lambda) per unit volume of each zone.
 Timestep cooling_timestep(const GasState& gas, std::span<const double> net_heating, double c_cool);
 

@@ -35,6 +35,7 @@ struct SchemeOptions {
   double c_courant = 0.2;   // c_C, eq (20)
   double c_cool = 0.1;      // c_c, eq (21)
   double c_vel = 0.05;      // c_v, eq (22)
+  double c_acc = 0.2;       // onion's: hydro::acceleration_timestep
   double dt_max = 0.0;      // upper bound on dt, code time; 0: none
 };
 
