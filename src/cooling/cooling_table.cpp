@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -31,6 +32,9 @@ void keep_nearest(Cache& cache, int node, std::size_t keep) {
     cache.erase(far);
   }
 }
+
+// The lookup kernels with a background for this machine's instruction set (defined below).
+CoolingTable::Lookup::Kernels kernels_for(bool pair);
 
 constexpr double floor_value = 1e-300;  // added before each logarithm
 constexpr double fd_step = 1e-4;        // central differences in ln T for the node derivatives
@@ -376,6 +380,7 @@ void CoolingTable::set_redshift(double z) {
     l.last_y = static_cast<double>(ny_ - 1);
     l.n_H_per_rho = n_H_per_rho_;
     l.w_z = w_;
+    l.kernels = kernels_for(pair);
   }
 }
 
@@ -581,21 +586,38 @@ inline Where where(const Lookup& L, double rho, double u) {
 
 // The 4 rows of the stencil, weighted, summed in pairs (the latency of two additions, not
 // four): k[j] = sum_r w_r c[r stride + j], and for a pair also w_z w_r c[r stride + 8 + j].
-template <bool pair>
-inline void combine_rows(const Lookup& L, const Where& at, double* k) {
+// In GCC vectors of W doubles (W = 2 fills an SSE2 register, 4 an AVX2 one): written as a
+// loop over j gcc left it scalar, 64 multiplies per zone for a pair and 70% of the batch's
+// time (perf), and a row's 8 coefficients are contiguous. Element by element the same
+// operations in the same order at either width: the same bits.
+template <bool pair, std::size_t W>
+[[gnu::always_inline]] inline void combine_rows(const Lookup& L, const Where& at, double* k) {
+  typedef double vec __attribute__((vector_size(W * sizeof(double))));
   const auto stride = static_cast<std::size_t>(L.stride);
   const double* c0 = L.cells + at.offset;
   const double* c1 = c0 + stride;
   const double* c2 = c1 + stride;
   const double* c3 = c2 + stride;
-  for (std::size_t j = 0; j < 8; ++j) {
-    double lo = at.w0 * c0[j] + at.w1 * c1[j];
-    double hi = at.w2 * c2[j] + at.w3 * c3[j];
+  // Loaded by memcpy (unaligned, alias-safe): a helper returning a vec would change the ABI
+  // of the SSE2 code (-Wpsabi).
+  vec r0, r1, r2, r3;
+  for (std::size_t j = 0; j < 8; j += W) {
+    std::memcpy(&r0, c0 + j, sizeof r0);
+    std::memcpy(&r1, c1 + j, sizeof r1);
+    std::memcpy(&r2, c2 + j, sizeof r2);
+    std::memcpy(&r3, c3 + j, sizeof r3);
+    vec lo = at.w0 * r0 + at.w1 * r1;
+    vec hi = at.w2 * r2 + at.w3 * r3;
     if constexpr (pair) {
-      lo += L.w_z * (at.w0 * c0[8 + j] + at.w1 * c1[8 + j]);
-      hi += L.w_z * (at.w2 * c2[8 + j] + at.w3 * c3[8 + j]);
+      std::memcpy(&r0, c0 + 8 + j, sizeof r0);
+      std::memcpy(&r1, c1 + 8 + j, sizeof r1);
+      std::memcpy(&r2, c2 + 8 + j, sizeof r2);
+      std::memcpy(&r3, c3 + 8 + j, sizeof r3);
+      lo += L.w_z * (at.w0 * r0 + at.w1 * r1);
+      hi += L.w_z * (at.w2 * r2 + at.w3 * r3);
     }
-    k[j] = lo + hi;
+    const vec sum = lo + hi;
+    std::memcpy(k + j, &sum, sizeof sum);
   }
 }
 
@@ -613,22 +635,22 @@ inline NetRate net_from_cubics(double c0, double c1, double c2, double c3, doubl
   return {heat - cool, (heat * dh - cool * dc) * scale};
 }
 
-template <bool pair>
-inline NetRate lookup_rate(const Lookup& L, double rho, double u) {
-  check_density_and_energy(rho, u);
+// One zone, rho and u already checked.
+template <bool pair, std::size_t W>
+[[gnu::always_inline]] inline NetRate lookup_rate(const Lookup& L, double rho, double u) {
   const Where at = where(L, rho, u);
   std::array<double, 8> k;
-  combine_rows<pair>(L, at, k.data());
+  combine_rows<pair, W>(L, at, k.data());
   return net_from_cubics(k[0], k[1], k[2], k[3], k[4], k[5], k[6], k[7], at.t, at.beyond, L.inv_dx,
                          at.n2, at.scale);
 }
 
 // The batch: the same arithmetic in the same order as lookup_rate (the same bits), in three
 // loops over blocks of zones: the places (two logarithms, the cell, the weights), the
-// combination of the rows (gathered from the cells: scalar, but vectorised within a zone),
+// combination of the rows (gathered from the cells zone by zone, vectorised within a zone),
 // the cubics and the exponentials. The first and last vectorise across zones; a single
 // lookup is one long dependent chain, the loops' zones are independent. Compiled for SSE2
-// and AVX2 (core/multiversion.hpp).
+// and AVX2 (kernels_for below; the one row's batch through core/multiversion.hpp).
 //
 // The batch kernels never throw: an exception leaving a gcc 12 target_clones function calls
 // std::terminate (seen here; its dispatcher counts as nothrow), so a kernel stops at the first
@@ -647,7 +669,7 @@ inline bool block_ok(const double* __restrict r, const double* __restrict e, std
   return bad == 0;
 }
 
-template <bool pair>
+template <bool pair, std::size_t W>
 [[gnu::always_inline]] inline std::size_t staged_lookup(const Lookup& lookup,
                                                         const double* __restrict rho,
                                                         const double* __restrict u,
@@ -682,7 +704,7 @@ template <bool pair>
       at.w2 = w2[j];
       at.w3 = w3[j];
       std::array<double, 8> kj;
-      combine_rows<pair>(L, at, kj.data());
+      combine_rows<pair, W>(L, at, kj.data());
       for (std::size_t c = 0; c < 8; ++c) k[c][j] = kj[c];
     }
     for (std::size_t j = 0; j < m; ++j)
@@ -692,16 +714,50 @@ template <bool pair>
   return n;
 }
 
-ONION_MULTIVERSION
-std::size_t staged_one_slice(const Lookup& L, const double* __restrict rho,
-                             const double* __restrict u, NetRate* __restrict out, std::size_t n) {
-  return staged_lookup<false>(L, rho, u, out, n);
+// The kernels, single and batch, at both widths; kernels_for picks a set once per table
+// (tables are built once per run, their lookups are the hot path). AVX2 without FMA, as in
+// core/multiversion.hpp: no multiply-add is contracted, both round alike, and a run gives the
+// same bits on every machine.
+NetRate one_slice_base(const Lookup& L, double rho, double u) {
+  return lookup_rate<false, 2>(L, rho, u);
 }
+NetRate pair_base(const Lookup& L, double rho, double u) { return lookup_rate<true, 2>(L, rho, u); }
+std::size_t staged_one_slice_base(const Lookup& L, const double* __restrict rho,
+                                  const double* __restrict u, NetRate* __restrict out,
+                                  std::size_t n) {
+  return staged_lookup<false, 2>(L, rho, u, out, n);
+}
+std::size_t staged_pair_base(const Lookup& L, const double* __restrict rho,
+                             const double* __restrict u, NetRate* __restrict out, std::size_t n) {
+  return staged_lookup<true, 2>(L, rho, u, out, n);
+}
+#if defined(ONION_MULTIVERSION_X86)
+ONION_TARGET_AVX2 NetRate one_slice_avx2(const Lookup& L, double rho, double u) {
+  return lookup_rate<false, 4>(L, rho, u);
+}
+ONION_TARGET_AVX2 NetRate pair_avx2(const Lookup& L, double rho, double u) {
+  return lookup_rate<true, 4>(L, rho, u);
+}
+ONION_TARGET_AVX2 std::size_t staged_one_slice_avx2(const Lookup& L, const double* __restrict rho,
+                                                    const double* __restrict u,
+                                                    NetRate* __restrict out, std::size_t n) {
+  return staged_lookup<false, 4>(L, rho, u, out, n);
+}
+ONION_TARGET_AVX2 std::size_t staged_pair_avx2(const Lookup& L, const double* __restrict rho,
+                                               const double* __restrict u, NetRate* __restrict out,
+                                               std::size_t n) {
+  return staged_lookup<true, 4>(L, rho, u, out, n);
+}
+#endif
 
-ONION_MULTIVERSION
-std::size_t staged_pair(const Lookup& L, const double* __restrict rho, const double* __restrict u,
-                        NetRate* __restrict out, std::size_t n) {
-  return staged_lookup<true>(L, rho, u, out, n);
+Lookup::Kernels kernels_for(bool pair) {
+#if defined(ONION_MULTIVERSION_X86)
+  if (__builtin_cpu_supports("avx2"))
+    return pair ? Lookup::Kernels{pair_avx2, staged_pair_avx2}
+                : Lookup::Kernels{one_slice_avx2, staged_one_slice_avx2};
+#endif
+  return pair ? Lookup::Kernels{pair_base, staged_pair_base}
+              : Lookup::Kernels{one_slice_base, staged_one_slice_base};
 }
 
 }  // namespace
@@ -759,24 +815,16 @@ std::size_t one_row_batch(const OneRow& lookup, const double* __restrict rho,
 
 }  // namespace
 
-// One slice with a background, nothing else: Lambda_2 and Gamma in (x, y), from the cell
-// coefficients of the 4 rows of the y stencil combined first (8 multiply-adds per row, one
-// cache line), then one cubic per channel.
-inline NetRate CoolingTable::two_d_rate(double rho, double u) const {
-  return lookup_rate<false>(lookup_, rho, u);
-}
-
-// Two photoionized slices blended in z at weight w_: the same from the interleaved pair, whose
-// second 8 coefficients per cell are (b - a), weighted by w_ times the row's weight.
-inline NetRate CoolingTable::pair_rate(double rho, double u) const {
-  return lookup_rate<true>(lookup_, rho, u);
-}
-
+// With a background (one slice, or two photoionized slices blended in z at weight w_, from
+// the interleaved pair whose second 8 coefficients per cell are (b - a)): Lambda_2 and Gamma
+// in (x, y), from the cell coefficients of the 4 rows of the y stencil combined first (8
+// multiply-adds per row, one cache line), then one cubic per channel, through the kernel
+// set_redshift chose.
 NetRate CoolingTable::net_rate(double rho, double u) const {
   if (mode_ == Mode::one_row) return one_row_rate(rho, u);
-  if (mode_ == Mode::two_d) return two_d_rate(rho, u);
-  if (mode_ == Mode::pair) return pair_rate(rho, u);
-  return general_rate(rho, u);
+  if (mode_ == Mode::general) return general_rate(rho, u);
+  check_density_and_energy(rho, u);
+  return lookup_.kernels.single(lookup_, rho, u);
 }
 
 void CoolingTable::net_rates(std::span<const double> rho, std::span<const double> u,
@@ -797,8 +845,7 @@ void CoolingTable::net_rates(std::span<const double> rho, std::span<const double
     const double* e = u.data() + i;
     NetRate* o = out.data() + i;
     i += mode_ == Mode::one_row ? one_row_batch(row, r, e, o, n - i)
-         : mode_ == Mode::two_d ? staged_one_slice(lookup_, r, e, o, n - i)
-                                : staged_pair(lookup_, r, e, o, n - i);
+                                : lookup_.kernels.batch(lookup_, r, e, o, n - i);
     // The block the kernel left (see block_ok), by single calls: they throw on a bad input.
     for (const std::size_t end = std::min(n, i + block); i < end; ++i)
       out[i] = net_rate(rho[i], u[i]);

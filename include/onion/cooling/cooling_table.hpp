@@ -100,13 +100,19 @@ class CoolingTable final : public CoolingModel {
     double ly0 = 0.0, y_scale = 0.0;              // the row coordinate (log2 n_H - ly0) y_scale
     double last_y = 0.0;                          // ny - 1
     double n_H_per_rho = 0.0, w_z = 0.0;          // w_z: the weight of the second slice of a pair
+    // One zone (rho and u checked), and a batch (returning where it stopped: see net_rates),
+    // for the instruction set of this machine.
+    struct Kernels {
+      NetRate (*single)(const Lookup&, double rho, double u) = nullptr;
+      std::size_t (*batch)(const Lookup&, const double* rho, const double* u, NetRate* out,
+                           std::size_t n) = nullptr;
+    };
+    Kernels kernels;
   };
 
  private:
   void select_slices(double z);
   NetRate one_row_rate(double rho, double u) const;
-  NetRate two_d_rate(double rho, double u) const;
-  NetRate pair_rate(double rho, double u) const;
   NetRate general_rate(double rho, double u) const;
   void select_pair(int node);
   std::shared_ptr<const Slice> slice_for(int node);
