@@ -555,13 +555,13 @@ struct Where {
   double n2, scale;
 };
 
-inline Where where(const Lookup& L, double rho, double u) {
-  const double n_H = L.n_H_per_rho * rho;
-  const double sx = (detail::log2_poly(u) - L.lx0) * L.x_scale;
+// From log2 u and log2 n_H (lu, ln).
+inline Where where(const Lookup& L, double n_H, double u, double lu, double ln) {
+  const double sx = (lu - L.lx0) * L.x_scale;
   const double cx = std::min(std::max(sx, 0.0), L.last_x);
   // cx >= 0: truncation is floor; the last node falls in the last cell, at t = 1.
   const int ix = std::min(static_cast<int>(cx), L.last_cell);
-  const double sy = (detail::log2_poly(n_H) - L.ly0) * L.y_scale;
+  const double sy = (ln - L.ly0) * L.y_scale;
   // The first of the 4 rows about sy, within the table (truncation toward 0 is floor where it
   // matters: below 1 the clamp gives 0).
   const int iy = std::min(std::max(static_cast<int>(sy) - 1, 0), L.last_first);
@@ -582,6 +582,11 @@ inline Where where(const Lookup& L, double rho, double u) {
   w.n2 = n_H * n_H;
   w.scale = std::numbers::ln2 / u;
   return w;
+}
+
+inline Where where(const Lookup& L, double rho, double u) {
+  const double n_H = L.n_H_per_rho * rho;
+  return where(L, n_H, u, detail::log2_poly(u), detail::log2_poly(n_H));
 }
 
 // The 4 rows of the stencil, weighted, summed in pairs (the latency of two additions, not
@@ -635,14 +640,25 @@ inline NetRate net_from_cubics(double c0, double c1, double c2, double c3, doubl
   return {heat - cool, (heat * dh - cool * dc) * scale};
 }
 
-// One zone, rho and u already checked.
+// One zone, rho and u already checked: net_from_cubics and where's logarithms with the two
+// channels, and u and n_H, side by side in the lanes of a Pair2 (the batch keeps the scalar
+// forms, which it vectorises across zones instead). The same operations lane by lane: the
+// same bits as the batch.
 template <bool pair, std::size_t W>
 [[gnu::always_inline]] inline NetRate lookup_rate(const Lookup& L, double rho, double u) {
-  const Where at = where(L, rho, u);
+  using detail::Pair2;
+  const double n_H = L.n_H_per_rho * rho;
+  const Pair2 logs = detail::log2_poly(Pair2{u, n_H});
+  const Where at = where(L, n_H, u, logs[0], logs[1]);
   std::array<double, 8> k;
   combine_rows<pair, W>(L, at, k.data());
-  return net_from_cubics(k[0], k[1], k[2], k[3], k[4], k[5], k[6], k[7], at.t, at.beyond, L.inv_dx,
-                         at.n2, at.scale);
+  const Pair2 c0{k[0], k[4]}, c1{k[1], k[5]}, c2{k[2], k[6]}, c3{k[3], k[7]};
+  const double t = at.t;
+  const Pair2 d = (c1 + t * (2.0 * c2 + 3.0 * t * c3)) * L.inv_dx;
+  const Pair2 l = c0 + t * (c1 + t * (c2 + t * c3)) + d * at.beyond;
+  const Pair2 rates = at.n2 * detail::exp2_poly(l);
+  const double cool = rates[0], heat = rates[1];
+  return {heat - cool, (heat * d[1] - cool * d[0]) * at.scale};
 }
 
 // The batch: the same arithmetic in the same order as lookup_rate (the same bits), in three

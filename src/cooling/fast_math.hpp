@@ -90,50 +90,69 @@ inline double fast_log(double x) {
 // reduction switches. The polynomials go in Estrin's scheme (a dependency chain of four
 // multiply-adds, not eleven) for the single calls, which wait on them.
 
+// Both as templates over T, a double or a GCC vector of two (Pair2): a single lookup takes
+// log2 of u and n_H, and 2^x of Lambda and Gamma, side by side in one SSE register, half the
+// instructions of two scalar calls; lane by lane the same operations, so the same bits.
+typedef double Pair2 __attribute__((vector_size(2 * sizeof(double))));
+typedef std::uint64_t Pair2Bits __attribute__((vector_size(2 * sizeof(std::uint64_t))));
+template <class T>
+struct BitsOf {
+  using type = std::uint64_t;
+};
+template <>
+struct BitsOf<Pair2> {
+  using type = Pair2Bits;
+};
+
 // log2 x for x > 0 (x below 2^-1022, a subnormal, counts as 2^-1022). x = 2^k m with m in
 // [sqrt(1/2), sqrt(2)) (the reduction of musl's log2): log2 x = k + p(m - 1), p the degree-11
 // fit of log2(1 + f), absolute error 1.6e-10. Degree 11 rather than 9 (6.5e-9), at about the
 // same latency, for the derivative: d/du is the interpolant's slope times 1 / u, and the
 // error's own slope makes that differ from the slope of the rate as computed, by up to 5.9e-6
 // of (Lambda + Gamma) / u at degree 9, 1.7e-7 at 11 (measured, tests/test_cooling_table.cpp).
-inline double log2_poly(double x) {
+template <class T>
+inline T log2_poly(T x) {
+  using U = typename BitsOf<T>::type;
   constexpr std::uint64_t sqrt_half = 0x3FE6A09E667F3BCDull;          // bits of sqrt(1/2)
   constexpr std::uint64_t shift = 0x3FF0000000000000ull - sqrt_half;  // bits of 1 minus those
   constexpr std::uint64_t two52 = 0x4330000000000000ull;              // bits of 2^52
-  x = x < 0x1p-1022 ? 0x1p-1022 : x;
-  const std::uint64_t bits = std::bit_cast<std::uint64_t>(x) + shift;
+  const T tiny = T{} + 0x1p-1022;
+  x = x < tiny ? tiny : x;
+  const U bits = std::bit_cast<U>(x) + shift;
   // k + 1023 sits in the exponent field; 2^52 + (k + 1023) - (2^52 + 1023) converts it
   // exactly without the int64 -> double instruction SSE2 and AVX2 lack.
-  const double k = std::bit_cast<double>((bits >> 52) | two52) - (0x1p52 + 1023.0);
-  const double f = std::bit_cast<double>((bits & 0x000FFFFFFFFFFFFFull) + sqrt_half) - 1.0;
-  const double f2 = f * f, f4 = f2 * f2, f8 = f4 * f4;
-  const double p01 = -0x1.f9fed82390472p-36 + 0x1.7154766a16f5cp+0 * f;
-  const double p23 = -0x1.715475cd7d58fp-1 + 0x1.ec705561c9946p-2 * f;
-  const double p45 = -0x1.7154a63678533p-2 + 0x1.2786aac9d4cfep-2 * f;
-  const double p67 = -0x1.ec7f39cc91fc7p-3 + 0x1.a33cfa165ae50p-3 * f;
-  const double p89 = -0x1.6daa8c0ebd94bp-3 + 0x1.63c9b6984115dp-3 * f;
-  const double p1011 = -0x1.5f789e54b9657p-3 + 0x1.8c9bab70fddcfp-4 * f;
+  const T k = std::bit_cast<T>((bits >> 52) | two52) - (0x1p52 + 1023.0);
+  const T f = std::bit_cast<T>((bits & 0x000FFFFFFFFFFFFFull) + sqrt_half) - 1.0;
+  const T f2 = f * f, f4 = f2 * f2, f8 = f4 * f4;
+  const T p01 = -0x1.f9fed82390472p-36 + 0x1.7154766a16f5cp+0 * f;
+  const T p23 = -0x1.715475cd7d58fp-1 + 0x1.ec705561c9946p-2 * f;
+  const T p45 = -0x1.7154a63678533p-2 + 0x1.2786aac9d4cfep-2 * f;
+  const T p67 = -0x1.ec7f39cc91fc7p-3 + 0x1.a33cfa165ae50p-3 * f;
+  const T p89 = -0x1.6daa8c0ebd94bp-3 + 0x1.63c9b6984115dp-3 * f;
+  const T p1011 = -0x1.5f789e54b9657p-3 + 0x1.8c9bab70fddcfp-4 * f;
   return k + (((p01 + p23 * f2) + (p45 + p67 * f2) * f4) + (p89 + p1011 * f2) * f8);
 }
 
 // 2^y, y clamped to [-1021, 1023] (the result stays normal). y = n + f, n = round(y), f in
 // [-1/2, 1/2]: 2^y = 2^n q(f), q the degree-7 fit of 2^f, relative error 4.0e-11; 2^n is
 // added into the exponent field of q(f).
-inline double exp2_poly(double y) {
+template <class T>
+inline T exp2_poly(T y) {
+  using U = typename BitsOf<T>::type;
   constexpr double shifter = 0x1.8p52;  // y + 1.5 2^52 rounds y to an integer, in the low bits
-  y = y < -1021.0 ? -1021.0 : (y > 1023.0 ? 1023.0 : y);
-  const double shifted = y + shifter;
-  const double f = y - (shifted - shifter);
-  const double f2 = f * f, f4 = f2 * f2;
-  const double q01 = 0x1.ffffffffabbcep-1 + 0x1.62e42ff116292p-1 * f;
-  const double q23 = 0x1.ebfbe0a4be7eap-3 + 0x1.c6b08aaf2dee4p-5 * f;
-  const double q45 = 0x1.3b29dc40d8379p-7 + 0x1.5d8a70894866fp-10 * f;
-  const double q67 = 0x1.446a1fd9b749fp-13 + 0x1.fe1782c4fcac5p-17 * f;
-  const double q = (q01 + q23 * f2) + (q45 + q67 * f2) * f4;
+  const T lo = T{} - 1021.0, hi = T{} + 1023.0;
+  y = y < lo ? lo : (y > hi ? hi : y);
+  const T shifted = y + shifter;
+  const T f = y - (shifted - shifter);
+  const T f2 = f * f, f4 = f2 * f2;
+  const T q01 = 0x1.ffffffffabbcep-1 + 0x1.62e42ff116292p-1 * f;
+  const T q23 = 0x1.ebfbe0a4be7eap-3 + 0x1.c6b08aaf2dee4p-5 * f;
+  const T q45 = 0x1.3b29dc40d8379p-7 + 0x1.5d8a70894866fp-10 * f;
+  const T q67 = 0x1.446a1fd9b749fp-13 + 0x1.fe1782c4fcac5p-17 * f;
+  const T q = (q01 + q23 * f2) + (q45 + q67 * f2) * f4;
   // The low bits of `shifted` hold n (two's complement); shifted left by 52 they are n in the
   // exponent field.
-  return std::bit_cast<double>(std::bit_cast<std::uint64_t>(q) +
-                               (std::bit_cast<std::uint64_t>(shifted) << 52));
+  return std::bit_cast<T>(std::bit_cast<U>(q) + (std::bit_cast<U>(shifted) << 52));
 }
 
 }  // namespace onion::cooling::detail
