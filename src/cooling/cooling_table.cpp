@@ -536,7 +536,7 @@ inline NetRate CoolingTable::one_row_rate(double rho, double u) const {
 
 namespace {
 
-// The lookups with a background (two_d_rate, pair_rate and their batch, staged_lookup) find
+// The lookups with a background (lookup_rate, one zone, and its batch, staged_lookup) find
 // their place with log2_poly and take the rates from exp2_poly (fast_math.hpp): each lookup is
 // the same branch-free arithmetic, so that a batch runs it as loops over a block of zones
 // that the compiler vectorises, and a single call gives the batch's bits. The positions are

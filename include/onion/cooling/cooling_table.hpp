@@ -37,8 +37,13 @@
 // (3.5 MB per slice against a few thousand evaluations per step), hence the pair. These
 // lookups take log2 u, log2 n_H and the exponentials from short polynomials (log2_poly,
 // exp2_poly in src/cooling/fast_math.hpp, errors 1.6e-10 and 4e-11) in branch-free code, so
-// that the batch net_rates vectorises across zones; without a background the lookup keeps
-// fast_log and fast_exp (a few ulp of std::log and std::exp), and its results.
+// that the batch net_rates vectorises across zones; a row's coefficients are combined in
+// vectors within a zone, and a single call pairs u with n_H and Lambda with Gamma in the two
+// lanes of one register. The kernels come in AVX2 and SSE2 builds, chosen at set_redshift, with
+// the same bits. Measured (bench_cooling): a power-law slice 34 ns single, 10.5 ns batch;
+// between two slices 46 ns and 14 ns, of which some 12 ns single and 3 ns batch are cache
+// misses over the 7 MB pair. Without a background the lookup keeps fast_log and fast_exp (a
+// few ulp of std::log and std::exp), and its results: 19 ns single, 7 ns batch.
 // The accuracy against the direct evaluation is measured in tests/test_cooling_table.cpp and
 // validation/cooling/table_accuracy.py.
 namespace onion::cooling {
@@ -69,8 +74,8 @@ class CoolingTable final : public CoolingModel {
   [[nodiscard]] NetRate net_rate(double rho, double u) const override;
   // The same for many zones at once: out[i] = net_rate(rho[i], u[i]) bit for bit, with the
   // choice of interpolation made once for the batch; with a background, in vectorised stages
-  // over blocks of zones (staged_lookup in cooling_table.cpp), which costs a half to a third
-  // of single calls per zone (measured, bench_cooling).
+  // over blocks of zones (staged_lookup in cooling_table.cpp), which costs about a third of
+  // single calls per zone (measured, bench_cooling).
   void net_rates(std::span<const double> rho, std::span<const double> u,
                  std::span<NetRate> out) const override;
   [[nodiscard]] double temperature(double rho, double u) const override;
