@@ -144,8 +144,8 @@ std::vector<KeySpec> make_registry() {
     boundary.key(&B::r_min, "r_min", at_least(0), "code length", "", "radius of the rigid inner wall"),
     boundary.key(&B::outer, "outer", one_of({"free", "pressure"}), "-", "", "outer boundary: free surface (p = 0 outside) or external pressure p_ext"),
     boundary.key(&B::p_ext, "p_ext", at_least(0), "code pressure", "", "external pressure when outer = \"pressure\""),
-    boundary.key(&B::accrete, "accrete", anything(), "-", "", "the wall absorbs gas that has cooled (after its shock, to below 1.2e4 K) once it has settled on it: its innermost zone joins the core mass when thinner than accrete_width r_min; for cooling runs without freezing"),
-    boundary.key(&B::accrete_width, "accrete_width", between(excl(0), excl(1)), "-", "", "thickness below which a cooled zone on the wall is absorbed, in units of r_min"),
+    boundary.key(&B::accrete, "accrete", anything(), "-", "", "the wall absorbs cold gas (below 1.2e4 K) that has settled on it: its innermost zone joins the core mass when that cold and thinner than accrete_width r_min; for cooling runs without freezing"),
+    boundary.key(&B::accrete_width, "accrete_width", between(excl(0), excl(1)), "-", "", "thickness below which a cold zone on the wall is absorbed, in units of r_min"),
     boundary.key(&B::cushion, "cushion", at_least(0), "zones", "", "gas that has cooled (after its shock, and below 1.2e4 K now) and rests (edges under 5% of free fall) as a sheet thinner than accrete_width r_min on at most this many innermost zones of lighter gas sinks through them to the wall (they move out by its volume), where it freezes or accretes; 0: off, as in the paper"),
 
     initial.key(&I::profile, "profile", one_of({"polytrope", "table", "tophat", "gaussian", "peak"}), "-", "", "initial profile: a relaxed polytrope, a table file, or a perturbation of an Einstein-de Sitter background (gas, dark matter or both): the top hat of eq 35, the Gaussian of eq 23 or the mean peak of eqs 36-41"),
