@@ -184,7 +184,7 @@ for s, style, label in ((pure, "ko", r"pure fluid, $N_g$ = 1000"), (mixed, "s", 
 ax[0].axvline(8.5, color="grey", lw=0.6, ls=":")
 ax[0].set(xlabel=r"$\log_{10} (M_s / \Omega_b) / M_\odot$", ylabel=r"$M_c / M_s$", ylim=(-0.05, 1.1),
           title="Fig 11: z$_c$ = 2 (dotted: the paper's transition)")
-ax[0].legend(fontsize=8)
+ax[0].legend(fontsize=7, loc="center left", bbox_to_anchor=(0.03, 0.32))  # the empty region below 10^12
 line = np.logspace(7, 19, 10)
 ax[1].loglog(line, line, "k--", lw=0.8, label=r"$M_c = M_s$ (pure fluid)")
 ax[1].loglog(wf_m, np.maximum(wf_c, 1e4), "C2-", lw=1, label="White & Frenk (1991), pure fluid")
