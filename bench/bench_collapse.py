@@ -4,8 +4,9 @@ For each filter mass (default 1e9, 1e12, 1e14 solar masses, z_c = 2, pure fluid,
 examples/collapse.toml) and each integrator, with freezing on (c_f = 1e-2), one run to z = 0:
 hydro steps, the share of steps each timestep criterion bound, the energy solver's work (rate,
 RHS and Jacobian evaluations), wall seconds in total and per part of the step loop, shocked
-and cooled mass. Stiff integrators without freezing are run for --budget steps at most and
-report how far they got. For the stiff runs it also estimates what individual timesteps per
+and cooled mass. Stiff integrators without freezing are run twice: with the paper's wall, for
+--budget steps at most, reporting how far they got (cold gas piles up on the wall), and with
+the wall accreting cold gas ([boundary] accrete) to z = 0. For the stiff runs it also estimates what individual timesteps per
 shell (§2.4) would save: from the snapshots, each zone's own limit dt_i = min of eqs (19),
 (20), (22) at its edges; the global step costs N / min_i dt_i zone-updates per unit time,
 individual steps sum_i 1 / dt_i; the ratio of their time integrals is the saving (an upper
@@ -59,8 +60,8 @@ def individual_step_saving(folder):
     return float(np.sum(w * np.array(glob)[:-1]) / np.sum(w * np.array(indiv)[:-1]))
 
 
-def run(mass, integrator, freezing, budget=None):
-    name = f"M{mass:.0e}_{integrator}_{'freeze' if freezing else 'nofreeze'}"
+def run(mass, integrator, freezing, budget=None, accrete=False):
+    name = f"M{mass:.0e}_{integrator}_{'freeze' if freezing else 'nofreeze'}{'_accrete' if accrete else ''}"
     folder = os.path.join(args.out, name)
     cmd = [args.onion, "run", toml, "--out", folder, "--quiet",
            "--set", f"peak.filter_mass={mass!r}", "--set", "cooling.enabled=true",
@@ -68,6 +69,8 @@ def run(mass, integrator, freezing, budget=None):
            "--set", f"energy.freezing={'on' if freezing else 'off'}", "--set", "output.snapshot_every=0.02"]
     if budget:
         cmd += ["--set", f"run.max_steps={budget}"]
+    if accrete:
+        cmd += ["--set", "boundary.accrete=true"]
     subprocess.run(cmd, check=False)
     with open(os.path.join(folder, "summary.json")) as f:
         s = json.load(f)
@@ -96,6 +99,8 @@ for mass in args.masses:
         results[name] = r
         if integrator != "explicit":
             name, r = run(mass, integrator, False, args.budget)
+            results[name] = r
+            name, r = run(mass, integrator, False, accrete=True)
             results[name] = r
 print(json.dumps({"benchmark": "collapse", "description": __doc__.split("\n")[0],
                   "results": results}, indent=1))
