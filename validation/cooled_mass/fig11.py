@@ -44,13 +44,16 @@ The paper's findings, checked point by point (README, "Figs 11-12"):
    similar" (pure_fluid_zc1.toml, 0.5 dex apart): its transition within 0.25 dex (one step of
    the z_c = 2 grid) of the z_c = 2 one, and M_c/M_s within 0.15 of the z_c = 2 series
    (interpolated at the same M_s) over the z_c = 1 runs above its transition.
+8. "Runs with N_g = 5000 and r_c = 0.2 R_f yield essentially identical results" (§4.2;
+   pure_fluid_ng5000.toml, 1 dex apart): M_c within 10% of the N_g = 1000 series' at the same
+   M_f wherever the latter is above 0.1 M_f, 10% being the run-to-run variation with the
+   number of shells that §2.4 reports in one regime.
 Robustness (onion's own addition, §4.2 item 5 of the issue): the pure-fluid series again with
-ARKODE IMEX, no freezing and the wall absorbing settled cooled gas (pure_fluid_stiff.toml):
+ARKODE IMEX, no freezing and the wall absorbing cold gas settled on it (pure_fluid_stiff.toml):
 findings 1-3 must hold for it too, and M_c is compared with the paper's scheme mass by mass.
-Label `long`: 114 collapses; pure and mixed take about 10 minutes on 2 cores (505 s and 660 s
-of run time). Without freezing some runs grind (gas at the 1e4 K edge settling on the wall:
-M_f = 1e11 took 6.6 million steps to t = 0.43 t0): pure_fluid_stiff.toml stops them at
-3 million steps, and they count as unfinished.
+Label `long`: 125 collapses; pure and mixed take about 10 minutes on 2 cores (238 s and 354 s
+of run time), the no-freezing series 385 s, N_g = 5000 about 860 s. A run stopped by
+[run] max_steps (pure_fluid_stiff.toml: 3 million) counts as unfinished.
 """
 import csv
 import io
@@ -117,6 +120,7 @@ pure = Series("pure_fluid", 1.0)
 mixed = Series("mixed", 0.1)
 stiff = Series("pure_fluid_stiff", 1.0)
 zc1 = Series("pure_fluid_zc1", 1.0)
+ng5000 = Series("pure_fluid_ng5000", 1.0)
 wf_csv = subprocess.run([args.onion, "white-frenk", "--from", "7", "--to", "18.5", "--step", "0.05"],
                         check=True, capture_output=True, text=True).stdout
 wf = list(csv.DictReader(io.StringIO("".join(line + "\n" for line in wf_csv.splitlines() if not line.startswith("#")))))
@@ -162,20 +166,30 @@ above_zc1 = zc1.log_m > t_zc1
 diff = np.abs(zc1.ratio[above_zc1] - np.interp(zc1.log_m[above_zc1], pure.log_m, pure.ratio))
 c.less("7. z_c = 1: max |M_c/M_s - the z_c = 2 series at the same M_s| above the transition",
        diff.max() if len(diff) else np.inf, 0.15)
+m_f = ng5000.m_f[np.isin(ng5000.m_f, pure.m_f)]
+coarse = np.array([pure.m_c[pure.m_f == mf][0] for mf in m_f])
+fine = np.array([ng5000.m_c[ng5000.m_f == mf][0] for mf in m_f])
+cooling = coarse > 0.1 * m_f
+change = fine[cooling] / coarse[cooling] - 1.0
+c.less("8. N_g = 5000: max |M_c / M_c(N_g = 1000) - 1| where M_c(1000) > 0.1 M_f (§4.2: essentially identical)",
+       np.abs(change).max() if len(change) else np.inf, 0.10)
+for mf, a, b in zip(m_f, coarse, fine):
+    print(f"resolution: M_f = {mf:9.3g}: M_c N_g = 1000 {a:9.3g}, N_g = 5000 {b:9.3g}" + (f" ({b / a - 1:+.3f})" if a > 0 else ""))
 both = np.intersect1d(pure.m_f, stiff.m_f)
 for mf in both:
     a, b = pure.m_c[pure.m_f == mf][0], stiff.m_c[stiff.m_f == mf][0]
     print(f"robustness: M_f = {mf:9.3g}: M_c explicit+freezing {a:9.3g}, arkode-imex+accretion {b:9.3g}"
           + (f" (ratio {b / a:.3f})" if a > 0 else ""))
-for s in (pure, mixed, stiff, zc1):
+for s in (pure, mixed, stiff, zc1, ng5000):
     print(f"benchmark: {s.name}: {len(s.steps)} runs, {s.steps.sum():.3g} steps, {s.wall.sum():.1f} s of run wall time")
 
 fig, ax = plt.subplots(1, 2, figsize=(12, 4.8))
+marker = {mixed: {"mfc": "none", "color": "C3", "ms": 4}, stiff: {"mfc": "none", "color": "C4", "ms": 3},
+          zc1: {"mfc": "none", "color": "C2", "ms": 4}, ng5000: {"mfc": "none", "color": "C5", "ms": 5}}
 for s, style, label in ((pure, "ko", r"pure fluid, $N_g$ = 1000"), (mixed, "s", r"$\Omega_b$ = 0.1, $N_g$ = 500, $N_d$ = 10$^4$"),
-                        (stiff, "^", r"pure fluid, arkode-imex, no freezing"), (zc1, "d", r"pure fluid, z$_c$ = 1")):
-    kw = {"mfc": "none", "color": "C3", "ms": 4} if s is mixed else (
-        {"mfc": "none", "color": "C4", "ms": 3} if s is stiff else (
-            {"mfc": "none", "color": "C2", "ms": 4} if s is zc1 else {"ms": 4}))
+                        (stiff, "^", r"pure fluid, arkode-imex, no freezing"), (zc1, "d", r"pure fluid, z$_c$ = 1"),
+                        (ng5000, "v", r"pure fluid, $N_g$ = 5000")):
+    kw = marker.get(s, {"ms": 4})
     ax[0].plot(s.log_m, s.ratio, style, label=label, **kw)
     ax[1].loglog(s.m_s / s.omega_b, np.maximum(s.m_c, 1e4), style, label=label + r": $M_c$", **kw)
     if s in (pure, mixed):
