@@ -127,8 +127,7 @@ template <std::size_t W>
     keep(dyn, (mi > 0.0) & (at > 0.0) ? dynamical_t2(r0, mi) : none, at);
     keep(cou, courant_t2(dr, load<vec>(u + i), g), at);
     keep(vel, velocity_t2(dr, load<vec>(v + i + 1) - load<vec>(v + i)), at);
-    const vec da = load<vec>(a + i + 1) - load<vec>(a + i);
-    keep(acc, da < 0.0 ? dr / -da : none, at);
+    keep(acc, acceleration_t2(dr, load<vec>(a + i + 1) - load<vec>(a + i)), at);
   }
   // The remaining elements have larger indices than any the lanes saw, so they continue the
   // merged scan.
