@@ -41,7 +41,7 @@ The paper's findings, checked point by point (README, "Figs 11-12"):
    mass: the pure fluid's M_c within a factor 2 of White & Frenk's for M_s > 10^12 (both
    are estimates of the same order; the paper shows them close on a log-log plot).
 7. "The same series of calculations for z_c = 1 ... the trend of M_c/M_s versus M_s is very
-   similar" (pure_fluid_zc1.toml, 0.5 dex apart): its transition within 0.25 dex (one step of
+   similar" (pure_fluid_zc1.toml, 0.25 dex apart): its transition within 0.25 dex (one step of
    the z_c = 2 grid) of the z_c = 2 one, and M_c/M_s within 0.15 of the z_c = 2 series
    (interpolated at the same M_s) over the z_c = 1 runs above its transition.
 8. "Runs with N_g = 5000 and r_c = 0.2 R_f yield essentially identical results" (§4.2;
@@ -51,7 +51,7 @@ The paper's findings, checked point by point (README, "Figs 11-12"):
 Robustness (onion's own addition, §4.2 item 5 of the issue): the pure-fluid series again with
 ARKODE IMEX, no freezing and the wall absorbing cold gas settled on it (pure_fluid_stiff.toml):
 findings 1-3 must hold for it too, and M_c is compared with the paper's scheme mass by mass.
-Label `long`: 125 collapses; pure and mixed take about 10 minutes on 2 cores (238 s and 354 s
+Label `long`: 145 collapses; pure and mixed take about 10 minutes on 2 cores (238 s and 354 s
 of run time), the no-freezing series 385 s, N_g = 5000 about 860 s. A run stopped by
 [run] max_steps (pure_fluid_stiff.toml: 3 million) counts as unfinished.
 """
