@@ -52,7 +52,7 @@ Robustness (onion's own addition, §4.2 item 5 of the issue): the pure-fluid ser
 ARKODE IMEX, no freezing and the wall absorbing cold gas settled on it (pure_fluid_stiff.toml):
 findings 1-3 must hold for it too, and M_c is compared with the paper's scheme mass by mass.
 Label `long`: 145 collapses; pure and mixed take about 10 minutes on 2 cores (238 s and 354 s
-of run time), the no-freezing series 385 s, N_g = 5000 about 860 s. A run stopped by
+of run time), z_c = 1 about 190 s, the no-freezing series 385 s, N_g = 5000 1,718 s. A run stopped by
 [run] max_steps (pure_fluid_stiff.toml: 3 million) counts as unfinished.
 """
 import csv
