@@ -113,6 +113,16 @@ UVBackground synthetic_treecool() {
   return UVBackground::table(rows);
 }
 
+// The two backgrounds whose lookups differ: kind 0, one slice (a power law, at z = 0); kind 1,
+// two slices blended in z (the table background at z = 2.345, between slices).
+CoolingTable table_with_background(int kind) {
+  CoolingTable table(gas_with(kind == 0 ? UVBackground::power_law(1.0, 1.0, 6.0, CrossSections::osterbrock)
+                                        : synthetic_treecool()),
+                     TableGrid{});
+  table.set_redshift(kind == 0 ? 0.0 : 2.345);
+  return table;
+}
+
 }  // namespace
 
 TEST_CASE("no UV background: one row, error below 1e-3 from 10 to 1e9 K") {
@@ -184,11 +194,7 @@ TEST_CASE("table UV background: slices in redshift, blended, error below 1e-3") 
 TEST_CASE("the derivative d/du is continuous across nodes") {
   // One slice (a power law) and two blended in z (the table background between slices).
   for (const int kind : {0, 1}) {
-    PrimordialGas gas =
-        gas_with(kind == 0 ? UVBackground::power_law(1.0, 1.0, 6.0, CrossSections::osterbrock)
-                           : synthetic_treecool());
-    CoolingTable table(gas, TableGrid{});
-    table.set_redshift(kind == 0 ? 0.0 : 2.345);
+    CoolingTable table = table_with_background(kind);
     const double rho = rho_of(0.3);
     double worst = 0.0;
     for (std::size_t i = 1; i + 1 < table.nx(); i += 7) {
@@ -212,11 +218,7 @@ TEST_CASE(
   // [sqrt(1/2), sqrt(2)) by its exponent: at u = 2^k sqrt(2) the rate and d/du must not jump.
   // And d/du (from the cubic's slope, times 1 / u) against a central difference of the rate.
   for (const int kind : {0, 1}) {
-    PrimordialGas gas =
-        gas_with(kind == 0 ? UVBackground::power_law(1.0, 1.0, 6.0, CrossSections::osterbrock)
-                           : synthetic_treecool());
-    CoolingTable table(gas, TableGrid{});
-    table.set_redshift(kind == 0 ? 0.0 : 2.345);
+    CoolingTable table = table_with_background(kind);
     double jump = 0.0, jump_d = 0.0;
     for (const double n_H : {1e-6, 0.3, 1e3})
       for (int k = 30; k <= 60; ++k) {
@@ -233,7 +235,7 @@ TEST_CASE(
     double worst = 0.0;
     for (int i = 0; i < 3000; ++i) {
       const double rho = rho_of(std::pow(10.0, log_n(rng)));
-      const double u = gas.specific_energy(rho, std::pow(10.0, log_t(rng)));
+      const double u = table.gas().specific_energy(rho, std::pow(10.0, log_t(rng)));
       const double h = 1e-5;
       const NetRate mid = table.net_rate(rho, u);
       const double fd =
@@ -292,17 +294,13 @@ TEST_CASE("the cell-coefficient lookups give the interpolation of the general pa
   // in log2 u and log2 n_H, times the slopes d ln rate / d ln u and d ln n_H, ~10 at most,
   // and 4e-11 in the exponential) and rounding.
   for (const int kind : {0, 1}) {
-    PrimordialGas gas =
-        gas_with(kind == 0 ? UVBackground::power_law(1.0, 1.0, 6.0, CrossSections::osterbrock)
-                           : synthetic_treecool());
-    CoolingTable table(gas, TableGrid{});
-    table.set_redshift(kind == 0 ? 0.0 : 2.345);  // between two slices for the table
+    CoolingTable table = table_with_background(kind);
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> log_t(1.0, 9.5), log_n(-10.0, 5.0);
     double worst = 0.0;
     for (int i = 0; i < 20000; ++i) {
       const double rho = rho_of(std::pow(10.0, log_n(rng)));
-      const double u = gas.specific_energy(rho, std::pow(10.0, log_t(rng)));
+      const double u = table.gas().specific_energy(rho, std::pow(10.0, log_t(rng)));
       const ThermalSummary s = table.evaluate(rho, u);
       worst = std::max(worst, std::abs(s.net.rate - (s.heating - s.cooling)) /
                                   (s.heating + s.cooling));
