@@ -352,10 +352,12 @@ void Simulation::accrete_onto_wall() {
 // (so its volume and pressure), the cushion moves out by the sheet's volume, and the energy
 // released (the sheet's fall through the cushion) is booked in E_frozen with the freezing it
 // leads to. Only a sheet thinner than accrete_width r_min sinks, so that the cushion moves
-// by no more than that, and only one at rest on it (see resting). Only gas that has cooled
-// after its shock, and is cold now, sinks: gas flagged to freeze before its shock (t_cool <
-// c_f t_dyn in the infall) is still falling. The cushion may itself be flagged (it met that
-// condition on its way in, before its shock heated it).
+// by no more than that, and only one at rest on it (see resting), so that gas still falling
+// in is left to the hydrodynamics. The sheet must be cold now (below 1.2e4 K), as the wall's
+// accretion asks, not have met the shell event "cooled": a sheet zone whose infall the
+// sheet's own pressure stopped records its shock late or never, and at N_g = 5000 and 1e17
+// M_sun such a zone on a lone hot innermost shell bound 5.1 million steps. The cushion may be
+// flagged to freeze (it met t_cool < c_f t_dyn on its way in, before its shock heated it).
 bool Simulation::sink_through_cushion() {
   GasState& gas = state_.gas;
   if (gas.zones() < 2) return false;
@@ -364,7 +366,7 @@ bool Simulation::sink_through_cushion() {
   std::size_t j = 1;
   for (; j <= limit; ++j) {
     densest_below = std::max(densest_below, gas.rho[j - 1]);
-    if (!std::isnan(events_.t_cool()[zone_id_[j]]) && temperature_[j] < analysis::kCooledTemperature &&
+    if (temperature_[j] < analysis::kCooledTemperature &&
         densest_below < gas.rho[j] && gas.r[j + 1] - gas.r[j] < opts_.boundary.accrete_width * gas.r.front() &&
         resting(gas, j))
       break;
