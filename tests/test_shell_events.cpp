@@ -83,9 +83,20 @@ TEST_CASE("cooled: below 1.2e4 K after the shock, having radiated half the shock
   CHECK(g.t_shock()[0] == 2.0);
   CHECK(g.t_cool()[0] == 2.0);
 
+  // Frozen without a recorded shock: shocked, cooled (within its dynamical time) at the freeze.
   analysis::ShellEvents f(1);
-  f.freeze(0, 7.0);
+  f.freeze(0, 7.0, 0.5);
   CHECK(f.t_frozen()[0] == 7.0);
+  CHECK(f.t_shock()[0] == 7.0);
+  CHECK(f.rho_mean_shock()[0] == 0.5);
+  CHECK(f.shocked_mass(dm) == 2.0);
   CHECK(f.cooled_mass(dm) == 2.0);
-  CHECK(f.cooled_mass_within_dynamical_time(dm) == 0.0);  // no shock recorded
+  CHECK(f.cooled_mass_within_dynamical_time(dm) == 2.0);
+
+  // Frozen after its shock: the shock's time and density stay.
+  const double rho_at = e.rho_mean_shock()[0];
+  e.freeze(0, 10.0, 99.0);
+  CHECK(e.t_shock()[0] == 2.0);
+  CHECK(e.rho_mean_shock()[0] == rho_at);
+  CHECK(e.t_cool()[0] == 6.0);
 }

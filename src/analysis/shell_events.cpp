@@ -40,8 +40,12 @@ void ShellEvents::update(const GasState& gas, std::span<const double> rho_old,
   }
 }
 
-void ShellEvents::freeze(std::size_t zone, double t) {
+void ShellEvents::freeze(std::size_t zone, double t, double rho_mean) {
   t_frozen_[zone] = t;
+  if (std::isnan(t_shock_[zone])) {
+    t_shock_[zone] = t;
+    rho_mean_shock_[zone] = rho_mean;
+  }
   if (std::isnan(t_cool_[zone])) t_cool_[zone] = t;
 }
 
@@ -63,8 +67,8 @@ double ShellEvents::shocked_mass(std::span<const double> dm0) const {
   return mass_where(dm0, t_shock_.size(), [&](std::size_t z) { return !std::isnan(t_shock_[z]); });
 }
 
-// A frozen zone counts as cooled even if no shock was recorded: §2.4 freezes gas whose
-// cooling time is far below its dynamical time, which is gas that has cooled.
+// A frozen zone counts as cooled: §2.4 freezes gas whose cooling time is far below its
+// dynamical time, which is gas that has cooled (and freeze records its shock if need be).
 double ShellEvents::cooled_mass(std::span<const double> dm0) const {
   return mass_where(dm0, t_cool_.size(), [&](std::size_t z) { return !std::isnan(t_cool_[z]); });
 }

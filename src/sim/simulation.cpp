@@ -316,7 +316,8 @@ void Simulation::freeze_shells() {
 }
 
 void Simulation::freeze_innermost_zone() {
-  events_.freeze(zone_id_[0], state_.t);
+  const GasState& gas = state_.gas;
+  events_.freeze(zone_id_[0], state_.t, gas.m[1] / (4.0 * pi / 3.0 * cube(gas.r[1])));
   remove_innermost_zone();
 }
 

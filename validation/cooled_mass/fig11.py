@@ -44,6 +44,13 @@ The paper's findings, checked point by point (README, "Figs 11-12"):
    similar" (pure_fluid_zc1.toml, 0.25 dex apart): its transition within 0.25 dex (one step of
    the z_c = 2 grid) of the z_c = 2 one, and M_c/M_s within 0.15 of the z_c = 2 series
    (interpolated at the same M_s) over the z_c = 1 runs above its transition.
+7b. Onion's own check behind 7: without cooling "the results of a collapse are the same for all
+   values of M_f and z_c" in scaled units (§4.2: r ~ M_f^(1/3) (1 + z_c)^-1, t ~ (1 + z_c)^-3/2),
+   and at the low-mass transition gas cools as soon as it is heated above 1e4 K. So z_c = 1 at
+   t0 (2.828 t_c; zc1_scaled_mass.toml) and z_c = 2 at the same 2.828 t_c = 0.544 t0 and
+   (2/3)^(3/2) the filter mass (zc2_scaled_time.toml) must have the same transition in scaled
+   M_f, within one step (0.125 dex) of those grids. The rest of 7's transition shift is the
+   extra scaled time to z = 0 that z_c = 2 has (5.2 t_c).
 8. "Runs with N_g = 5000 and r_c = 0.2 R_f yield essentially identical results" (§4.2;
    pure_fluid_ng5000.toml, 1 dex apart): M_c within 10% of the N_g = 1000 series' at the same
    M_f wherever the latter is above 0.1 M_f, 10% being the run-to-run variation with the
@@ -63,7 +70,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
 import onion_validation as ov  # noqa: E402
-from onion_validation import np, plt  # noqa: E402
+from onion_validation import h5py, np, plt  # noqa: E402
 
 args = ov.arguments(__doc__)
 here = os.path.dirname(os.path.abspath(__file__))
@@ -72,13 +79,13 @@ here = os.path.dirname(os.path.abspath(__file__))
 class Series:
     """One sweep's results: total mass M_s/Omega_b, M_s, M_c, M_c within t_dyn (M_sun)."""
 
-    def __init__(self, name, omega_b):
+    def __init__(self, name, omega_b, z_end=0.0):
         out = os.path.join(args.out, name)
         subprocess.run([args.onion, "sweep", os.path.join(here, name + ".toml"), "--out", out, "--quiet"], check=True)
         with open(os.path.join(out, "results.csv")) as f:
             rows = list(csv.DictReader(f))
-        # A run stopped by [run] max_steps ends "ok" short of z = 0: not finished.
-        ok = [r for r in rows if r["status"] == "ok" and abs(float(r["z"])) < 1e-3]
+        # A run stopped by [run] max_steps ends "ok" short of z_end: not finished.
+        ok = [r for r in rows if r["status"] == "ok" and abs(float(r["z"]) - z_end) < 1e-3]
         self.finished = (len(ok), len(rows))
         self.name, self.omega_b = name, omega_b
         self.m_f = np.array([float(r["peak.filter_mass"]) for r in ok])
@@ -93,13 +100,15 @@ class Series:
             print(f"{name}: M_f = {mf:9.3g}: M_s = {s:9.3g}, M_c = {cm:9.3g} (M_c/M_s = {cm / s:.3f}), "
                   f"within t_dyn {cd:9.3g}; {n:8.0f} steps, {w:6.1f} s")
 
-    def transition(self):
-        """log M where M_c/M_s first exceeds 0.5, interpolated between the runs either side."""
+    def transition(self, against=None):
+        """log M (or log of `against`) where M_c/M_s first exceeds 0.5, interpolated between the runs
+        either side."""
+        x = self.log_m if against is None else np.log10(against)
         above = np.where(self.ratio > 0.5)[0]
         if not len(above) or above[0] == 0:
             return np.inf
         k = above[0]
-        return float(np.interp(0.5, [self.ratio[k - 1], self.ratio[k]], [self.log_m[k - 1], self.log_m[k]]))
+        return float(np.interp(0.5, [self.ratio[k - 1], self.ratio[k]], [x[k - 1], x[k]]))
 
     def high_transition(self):
         """log M where M_c/M_s first falls below 0.5 above the low-mass transition, interpolated."""
@@ -121,11 +130,42 @@ mixed = Series("mixed", 0.1)
 stiff = Series("pure_fluid_stiff", 1.0)
 zc1 = Series("pure_fluid_zc1", 1.0)
 ng5000 = Series("pure_fluid_ng5000", 1.0)
+zc2_scaled = Series("zc2_scaled_time", 1.0, z_end=0.5)
+zc1_scaled = Series("zc1_scaled_mass", 1.0)
 wf_csv = subprocess.run([args.onion, "white-frenk", "--from", "7", "--to", "18.5", "--step", "0.05"],
                         check=True, capture_output=True, text=True).stdout
 wf = list(csv.DictReader(io.StringIO("".join(line + "\n" for line in wf_csv.splitlines() if not line.startswith("#")))))
 wf_m = np.array([float(r["M_total_msun"]) for r in wf])
 wf_c = np.array([float(r["M_cool_msun"]) for r in wf])
+
+
+def static_halo_estimate(log_m_f):
+    """White & Frenk's argument on onion's own halo: the gas of the adiabatic pure-fluid collapse
+    (8 M_f, z_c = 2) at z = 0 that is above 1.2e4 K and has t_cool (collisional equilibrium, at its
+    own density and temperature) below t0. One run serves every M_f: at fixed z_c the densities
+    do not depend on M_f, and the temperatures scale as M_f^(2/3) (§4.2). Returns M_cool in M_f."""
+    run = ov.Run(ov.run(args.onion, os.path.join(ov.ROOT, "examples", "collapse.toml"),
+                        os.path.join(args.out, "adiabatic_8mf"),
+                        ("cooling.enabled=false", "peak.mass=8", "energy.integrator=explicit",
+                         "energy.freezing=off", "output.snapshot_every=1")))
+    with h5py.File(os.path.join(run.folder, "run.h5"), "r") as f:
+        g = f["snapshots"][run.snapshot_names[-1]]["gas"]
+        rho = g["rho"][()] * ov.code_unit(g["rho"].attrs["units"])
+        temperature, dm = g["T"][()], g["dm"][()]  # dm in M_f, the cosmic mass unit
+        t0 = ov.code_unit(f["history"]["t"].attrs["units"])  # the cosmic time unit
+    m_f = run.summary["shell_masses"]["unit_msun"]
+    curve = subprocess.run([args.onion, "cooling-curve", "--nH", "1", "--t-min", "1e3", "--t-max", "1e11"],
+                           check=True, capture_output=True, text=True).stdout
+    rows = list(csv.DictReader(io.StringIO("".join(line + "\n" for line in curve.splitlines() if not line.startswith("#")))))
+    log_t = np.log10([float(r["T"]) for r in rows])
+    log_tc = np.log10([float(r["t_cool"]) for r in rows])  # at n_H = 1; t_cool ~ 1 / n_H at fixed T
+    n_h = 0.76 * rho / 1.67262192e-24
+    out = []
+    for lm in log_m_f:
+        t = temperature * (10.0 ** lm / m_f) ** (2.0 / 3.0)
+        t_cool = 10.0 ** np.interp(np.log10(t), log_t, log_tc) / n_h
+        out.append(dm[(t > 1.2e4) & (t_cool < t0)].sum())
+    return np.array(out)
 
 c = ov.Checks("Figs 11-12: cooled mass of pure-fluid and mixed collapses, z_c = 2")
 for s in (pure, mixed):
@@ -160,12 +200,29 @@ wf_at = np.interp(pure.log_m[high], np.log10(wf_m), wf_c)
 c.true("6. pure: M_c within x2 of White & Frenk's for M_s > 10^12 (§5: they agree)",
        high.any() and np.all((pure.m_c[high] / wf_at > 0.5) & (pure.m_c[high] / wf_at < 2.0)),
        f"ratio {np.min(pure.m_c[high] / wf_at):.2f} ... {np.max(pure.m_c[high] / wf_at):.2f}")
+# Why check 6 fails at 8 M_f: White & Frenk's static argument on onion's own adiabatic halo,
+# printed, not checked. Its ratio to W&F is the halo's density profile against the isothermal
+# sphere at the z = 0 virial density; onion's M_c over it is what the dynamics adds.
+static = static_halo_estimate(np.log10(pure.m_f)) * pure.m_f
+for mf, ms, mc, st in zip(pure.m_f, pure.m_s, pure.m_c, static):
+    w = float(np.interp(np.log10(ms), np.log10(wf_m), wf_c))
+    if ms > 1e12:
+        print(f"White & Frenk: M_f = {mf:9.3g}: M_c {mc:9.3g}, W&F (isothermal sphere) {w:9.3g}, the same on onion's "
+              f"adiabatic halo {st:9.3g}: halo / W&F {st / w:.2f}, M_c / halo {mc / st:.2f}")
 t_zc1 = zc1.transition()
 c.less("7. z_c = 1: |transition - the z_c = 2 transition|, dex", abs(t_zc1 - t_pure), 0.25 + 1e-9)
 above_zc1 = zc1.log_m > t_zc1
 diff = np.abs(zc1.ratio[above_zc1] - np.interp(zc1.log_m[above_zc1], pure.log_m, pure.ratio))
 c.less("7. z_c = 1: max |M_c/M_s - the z_c = 2 series at the same M_s| above the transition",
        diff.max() if len(diff) else np.inf, 0.15)
+# 7b. Self-similarity across z_c: the same post-shock temperatures at the same scaled time and
+# scaled mass, so the same transition in M_f / (1 + z_c)^(3/2); one step of these grids.
+shift = 1.5 * np.log10(1.5)
+t_scaled = (zc1_scaled.transition(zc1_scaled.m_f) - shift, zc2_scaled.transition(zc2_scaled.m_f))
+print(f"self-similarity: transition log10 M_f: z_c = 1 at t0 {t_scaled[0] + shift:.3f} (scaled to z_c = 2: "
+      f"{t_scaled[0]:.3f}), z_c = 2 at 0.544 t0 {t_scaled[1]:.3f}, z_c = 2 at t0 {pure.transition(pure.m_f):.3f}")
+c.less("7b. z_c = 1 at t0 against z_c = 2 at the same scaled time and mass: |difference of transitions in log M_f|",
+       abs(t_scaled[0] - t_scaled[1]), 0.125)
 m_f = ng5000.m_f[np.isin(ng5000.m_f, pure.m_f)]
 coarse = np.array([pure.m_c[pure.m_f == mf][0] for mf in m_f])
 fine = np.array([ng5000.m_c[ng5000.m_f == mf][0] for mf in m_f])
@@ -180,7 +237,7 @@ for mf in both:
     a, b = pure.m_c[pure.m_f == mf][0], stiff.m_c[stiff.m_f == mf][0]
     print(f"robustness: M_f = {mf:9.3g}: M_c explicit+freezing {a:9.3g}, arkode-imex+accretion {b:9.3g}"
           + (f" (ratio {b / a:.3f})" if a > 0 else ""))
-for s in (pure, mixed, stiff, zc1, ng5000):
+for s in (pure, mixed, stiff, zc1, ng5000, zc2_scaled, zc1_scaled):
     print(f"benchmark: {s.name}: {len(s.steps)} runs, {s.steps.sum():.3g} steps, {s.wall.sum():.1f} s of run wall time")
 
 fig, ax = plt.subplots(1, 2, figsize=(12, 4.8))
@@ -202,6 +259,7 @@ ax[0].legend(fontsize=7, loc="center left", bbox_to_anchor=(0.03, 0.32))  # the 
 line = np.logspace(7, 19, 10)
 ax[1].loglog(line, line, "k--", lw=0.8, label=r"$M_c = M_s$ (pure fluid)")
 ax[1].loglog(wf_m, np.maximum(wf_c, 1e4), "C2-", lw=1, label="White & Frenk (1991), pure fluid")
+ax[1].loglog(pure.m_s, np.maximum(static, 1e4), "C2:", lw=1.2, label="the same on onion's adiabatic halo")
 ax[1].set(xlabel=r"$M_s / \Omega_b$ [$M_\odot$]", ylabel=r"$M_c$ [$M_\odot$] (zero drawn at $10^4$)", title="Fig 12",
           ylim=(1e4, 1e19))
 ax[1].legend(fontsize=7)

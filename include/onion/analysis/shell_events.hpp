@@ -49,8 +49,12 @@ class ShellEvents {
   // frozen before have left the arrays).
   void update(const GasState& gas, std::span<const double> rho_old, std::span<const double> T,
               std::span<const double> radiated, double t, std::span<const std::size_t> ids);
-  // A zone (index at t = 0) frozen at t.
-  void freeze(std::size_t zone, double t);
+  // A zone (index at t = 0) frozen at t, with rho_mean the mean density inside its outer edge.
+  // Without a recorded shock it counts as shocked at t: it has collapsed onto the centre, and
+  // was stopped there by gas whose pressure, not viscosity, took its infall (a cold sheet), or
+  // radiated the heat at once; so M_c <= M_s, as the paper's M_c (gas that "collapses, shocks,
+  // and cools", §4.2) requires. Before, such zones counted in M_c only (M_c/M_s up to 1.038).
+  void freeze(std::size_t zone, double t, double rho_mean);
 
   // NaN where the event has not happened.
   [[nodiscard]] const std::vector<double>& t_shock() const { return t_shock_; }
