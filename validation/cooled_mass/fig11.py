@@ -58,8 +58,11 @@ The paper's findings, checked point by point (README, "Figs 11-12"):
 Robustness (onion's own addition, §4.2 item 5 of the issue): the pure-fluid series again with
 ARKODE IMEX, no freezing and the wall absorbing cold gas settled on it (pure_fluid_stiff.toml):
 findings 1-3 must hold for it too, and M_c is compared with the paper's scheme mass by mass.
-Label `long`: 145 collapses; pure and mixed take about 10 minutes on 2 cores (238 s and 354 s
-of run time), z_c = 1 about 190 s, the no-freezing series 385 s, N_g = 5000 1,718 s. A run stopped by
+White & Frenk's argument is also applied to onion's own adiabatic 8 M_f halo at z = 0 (one more
+collapse; printed and drawn, not checked), which separates the halo's structure from what the
+collapse dynamics adds (README). Label `long`: 167 collapses, about 20 minutes on 2 cores (run
+time: pure 236 s, mixed 344 s, z_c = 1 152 s, no freezing 399 s, N_g = 5000 727 s, the
+scaled pair 26 s). A run stopped by
 [run] max_steps (pure_fluid_stiff.toml: 3 million) counts as unfinished.
 """
 import csv
