@@ -3,7 +3,8 @@
 Two series of `onion sweep` over examples/collapse.toml (peak profile, z_c = 2, to z = 0), at
 M_f = 1e7 ... 1e17 solar masses every --step dex (21 masses each at the default 0.5 dex):
 pure fluid (N_g = 1000) and mixed (Omega_b = 0.1, N_g = 500, N_d = 10,000), with all the
-machine's cores (--jobs). Configurations:
+machine's cores (--jobs), simulated out to --mass M_f (8 by default, as fig11.py and the
+paper's wall imply; 32 is examples/collapse.toml's). Configurations:
   explicit     the paper's scheme: eq (14), dt_cool, freezing (c_f = 1e-2)
   cvode        CVODE per zone, no dt_cool, no freezing, the wall accreting cooled gas
   arkode-imex  ARKODE IMEX over the zones, likewise
@@ -14,7 +15,7 @@ so its wall time is the figure's cost. Per run: steps, wall seconds, M_c/M_s.
 
 A benchmark measures, it does not pass or fail. The machine is shared: compare ratios taken
 in one invocation.
-usage: bench_sweep.py --onion ONION --out DIR [--configs ...] [--series pure mixed] [--step 0.5]
+usage: bench_sweep.py --onion ONION --out DIR [--configs ...] [--series pure mixed] [--step 0.5] [--mass 8]
 """
 import argparse
 import math
@@ -35,6 +36,7 @@ p.add_argument("--paper", action="store_true", help="add the explicit scheme wit
 p.add_argument("--series", nargs="+", default=["pure", "mixed"])
 p.add_argument("--step", type=float, default=0.5, help="dex between masses")
 p.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+p.add_argument("--mass", type=float, default=8.0, help="[peak] mass: the simulated mass in M_f")
 args = p.parse_args()
 
 CONFIGS = {
@@ -60,7 +62,7 @@ def toml_value(v):
 def sweep_file(path, sets):
     lines = ["[sweep]", f"input = {json.dumps(os.path.join(root, 'examples', 'collapse.toml'))}", "",
              "[sweep.set]"]
-    sets = {"output.snapshot_every": 0.25, "output.history_every": 1000, **sets}
+    sets = {"peak.mass": args.mass, "output.snapshot_every": 0.25, "output.history_every": 1000, **sets}
     lines += [f'"{k}" = {toml_value(v)}' for k, v in sets.items()]
     lines += ["", "[sweep.vary]",
               f'"peak.filter_mass" = {{ log10_from = 7.0, log10_to = 17.0, step = {args.step} }}', ""]

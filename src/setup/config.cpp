@@ -228,6 +228,7 @@ std::vector<KeySpec> make_registry() {
     energy.key(&E::max_internal_steps, "max_internal_steps", at_least(1), "steps", "", "internal steps a stiff integrator may take per zone (cvode) or system (arkode-imex) and hydro step before the run fails"),
     energy.key(&E::freezing, "freezing", one_of({"auto", "on", "off"}), "-", "", "freezing of shells whose cooling time falls below c_f t_dyn (§2.4); auto: on for explicit, off for the stiff integrators"),
     energy.key(&E::c_f, "c_f", between(excl(0), excl(1)), "-", "c_f, §2.4", "freezing threshold t_cool / t_dyn"),
+    energy.key(&E::freeze_lapse, "freeze_lapse", anything(), "-", "", "a shell flagged to freeze that has not cooled, is above 1.2e4 K and has t_cool > t_dyn (heated by its shock after the flag) loses the flag until t_cool < c_f t_dyn again; false: the flag stays, as design.md reads §2.4"),
   };
 }
 // clang-format on

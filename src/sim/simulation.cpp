@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include <fmt/format.h>
@@ -16,6 +17,7 @@
 #include "onion/setup/config.hpp"
 #include "onion/setup/initial_conditions.hpp"
 #include "onion/setup/perturbations.hpp"
+#include "onion/sim/freezing.hpp"
 #include "onion/sim/invariants.hpp"
 #include "onion/sim/progress.hpp"
 
@@ -277,12 +279,19 @@ void Simulation::make_energy_solver() {
   freeze_pending_.assign(dm0_.size(), 0.0);
 }
 
+// With [energy] freeze_lapse the flag is not final. A zone can meet t_cool < c_f t_dyn before
+// its shock, when compression in the infall takes it to the peak of the cooling curve near
+// 1e4 K (787 of the 865 zones frozen at 1e12 M_sun were flagged in their infall), and then be
+// shocked to 1e8-1e9 K, with t_cool far above t_dyn. Kept, the flag freezes such gas hot once
+// it is inside 1.1 r_min, and counts it as cooled: at 1e16-1e17 M_sun that is nearly all of M_c,
+// which then grows with the number of shells (README, "Figs 11-12").
 void Simulation::freeze_shells() {
   GasState& gas = state_.gas;
   const std::span<const double> end_rates = integrator_->end_rates();
+  const bool lapse = opts_.energy.freeze_lapse;
   for (std::size_t i = 0; i < gas.zones(); ++i) {
     double& pending = freeze_pending_[zone_id_[i]];
-    if (pending != 0.0 || !(gas.u[i] > 0.0)) continue;
+    if ((pending != 0.0 && !lapse) || !(gas.u[i] > 0.0)) continue;
     // Gas that has cooled (analysis/shell_events.hpp) qualifies too: cooling to the 1e4 K edge
     // of the curve takes it through t_cool << t_dyn, but a step can cross that phase (a stiff
     // integrator cools a shocked zone within one step), and at the edge t_cool is infinite, so
@@ -294,19 +303,17 @@ void Simulation::freeze_shells() {
     }
     // eq (21) without c_c, from the rate at the state the step ended in: the integrator's,
     // where it evaluated it on the way (per mass), else evaluated here.
-    double t_cool = 0.0;
+    double t_cool = std::numeric_limits<double>::infinity();  // where the gas heats
     if (const double rate = end_rates[i]; !std::isnan(rate)) {
-      if (!(rate < 0.0)) continue;
-      t_cool = gas.u[i] / -rate;
+      if (rate < 0.0) t_cool = gas.u[i] / -rate;
     } else {
       const cooling::NetRate net =
           cooling_->net_rate(gas.rho[i] * scales_.density, gas.u[i] * scales_.specific_energy);
-      if (!(net.rate < 0.0)) continue;
-      t_cool = gas.rho[i] * gas.u[i] / (-net.rate / scales_.rate);
+      if (net.rate < 0.0) t_cool = gas.rho[i] * gas.u[i] / (-net.rate / scales_.rate);
     }
     const double r = gas.r[i + 1];
     const double t_dyn = std::sqrt(pi * pi * r * r * r / (4.0 * gas.m[i + 1]));  // eq (19) without c_d
-    if (t_cool < opts_.energy.c_f * t_dyn) pending = 1.0;
+    pending = sim::freeze_flag(pending != 0.0, temperature_[i], t_cool, t_dyn, opts_.energy.c_f, lapse) ? 1.0 : 0.0;
   }
   const double r_min = gas.r.front();
   const auto pending = [this](std::size_t i) { return freeze_pending_[zone_id_[i]] != 0.0; };

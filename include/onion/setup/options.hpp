@@ -162,6 +162,7 @@ struct EnergyOptions {
   long max_internal_steps = 20000;      // per zone (cvode) or system (arkode-imex) and step
   std::string freezing = "auto";        // "auto" (on for explicit only), "on" or "off"
   double c_f = 1e-2;                    // freeze where t_cool < c_f t_dyn (§2.4)
+  bool freeze_lapse = false;            // a flag lapses if the gas is hot with t_cool > t_dyn
 };
 
 struct Options {
