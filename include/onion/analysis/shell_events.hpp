@@ -53,7 +53,7 @@ class ShellEvents {
   // Without a recorded shock it counts as shocked at t: it has collapsed onto the centre, and
   // was stopped there by gas whose pressure, not viscosity, took its infall (a cold sheet), or
   // radiated the heat at once; so M_c <= M_s, as the paper's M_c (gas that "collapses, shocks,
-  // and cools", §4.2) requires. Before, such zones counted in M_c only (M_c/M_s up to 1.038).
+  // and cools", §4.2) requires.
   void freeze(std::size_t zone, double t, double rho_mean);
 
   // NaN where the event has not happened.
