@@ -11,6 +11,11 @@ namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
+double mean_interior_density(const GasState& gas, std::size_t edge) {
+  const double r = gas.r[edge];
+  return gas.m[edge] / (4.0 * pi / 3.0 * r * r * r);
+}
+
 ShellEvents::ShellEvents(std::size_t zones)
     : t_shock_(zones, nan),
       t_cool_(zones, nan),
@@ -30,8 +35,7 @@ void ShellEvents::update(const GasState& gas, std::span<const double> rho_old,
     heat_q_[z] -= gas.q[i] * (1.0 / gas.rho[i] - 1.0 / rho_old[i]);
     if (std::isnan(t_shock_[z]) && kin_max_[z] > 0.0 && heat_q_[z] >= kShockFraction * kin_max_[z]) {
       t_shock_[z] = t;
-      const double r = gas.r[i + 1];
-      rho_mean_shock_[z] = gas.m[i + 1] / (4.0 * pi / 3.0 * r * r * r);
+      rho_mean_shock_[z] = mean_interior_density(gas, i + 1);
     }
     if (std::isnan(t_shock_[z]) || !std::isnan(t_cool_[z])) continue;
     if (!radiated.empty()) radiated_[z] += radiated[i];

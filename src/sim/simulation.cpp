@@ -323,8 +323,7 @@ void Simulation::freeze_shells() {
 }
 
 void Simulation::freeze_innermost_zone() {
-  const GasState& gas = state_.gas;
-  events_.freeze(zone_id_[0], state_.t, gas.m[1] / (4.0 * pi / 3.0 * cube(gas.r[1])));
+  events_.freeze(zone_id_[0], state_.t, analysis::mean_interior_density(state_.gas, 1));
   remove_innermost_zone();
 }
 

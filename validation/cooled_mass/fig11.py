@@ -135,9 +135,15 @@ zc1 = Series("pure_fluid_zc1", 1.0)
 ng5000 = Series("pure_fluid_ng5000", 1.0)
 zc2_scaled = Series("zc2_scaled_time", 1.0, z_end=0.5)
 zc1_scaled = Series("zc1_scaled_mass", 1.0)
-wf_csv = subprocess.run([args.onion, "white-frenk", "--from", "7", "--to", "18.5", "--step", "0.05"],
-                        check=True, capture_output=True, text=True).stdout
-wf = list(csv.DictReader(io.StringIO("".join(line + "\n" for line in wf_csv.splitlines() if not line.startswith("#")))))
+
+
+def onion_csv(*command):
+    """The rows of an onion subcommand's CSV output, without its # comment lines."""
+    out = subprocess.run([args.onion, *command], check=True, capture_output=True, text=True).stdout
+    return list(csv.DictReader(io.StringIO("".join(line + "\n" for line in out.splitlines() if not line.startswith("#")))))
+
+
+wf = onion_csv("white-frenk", "--from", "7", "--to", "18.5", "--step", "0.05")
 wf_m = np.array([float(r["M_total_msun"]) for r in wf])
 wf_c = np.array([float(r["M_cool_msun"]) for r in wf])
 
@@ -157,9 +163,7 @@ def static_halo_estimate(log_m_f):
         temperature, dm = g["T"][()], g["dm"][()]  # dm in M_f, the cosmic mass unit
         t0 = ov.code_unit(f["history"]["t"].attrs["units"])  # the cosmic time unit
     m_f = run.summary["shell_masses"]["unit_msun"]
-    curve = subprocess.run([args.onion, "cooling-curve", "--nH", "1", "--t-min", "1e3", "--t-max", "1e11"],
-                           check=True, capture_output=True, text=True).stdout
-    rows = list(csv.DictReader(io.StringIO("".join(line + "\n" for line in curve.splitlines() if not line.startswith("#")))))
+    rows = onion_csv("cooling-curve", "--nH", "1", "--t-min", "1e3", "--t-max", "1e11")
     log_t = np.log10([float(r["T"]) for r in rows])
     log_tc = np.log10([float(r["t_cool"]) for r in rows])  # at n_H = 1; t_cool ~ 1 / n_H at fixed T
     n_h = 0.76 * rho / 1.67262192e-24

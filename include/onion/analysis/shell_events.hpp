@@ -38,6 +38,10 @@ inline constexpr double kShockFraction = 0.25;
 inline constexpr double kCooledTemperature = 1.2e4;  // K
 inline constexpr double kCooledFraction = 0.5;
 
+// The mean density inside gas edge `edge` (core and dark mass included), the rhobar of the
+// post-shock dynamical time.
+[[nodiscard]] double mean_interior_density(const GasState& gas, std::size_t edge);
+
 class ShellEvents {
  public:
   ShellEvents() = default;
