@@ -30,7 +30,7 @@ struct OneZone {
     gas.q = {q};
     const std::vector<double> temperature{T}, lost{radiated};
     const std::vector<std::size_t> ids{0};
-    e.update(gas, rho_old, temperature, lost, t, ids);
+    e.update(gas, rho_old, [&](std::size_t i) { return temperature[i]; }, lost, t, ids);
   }
 };
 

@@ -26,20 +26,22 @@ ShellEvents::ShellEvents(std::size_t zones)
       radiated_(zones, 0.0) {}
 
 void ShellEvents::update(const GasState& gas, std::span<const double> rho_old,
-                         std::span<const double> T, std::span<const double> radiated, double t,
+                         const std::function<double(std::size_t)>& T,
+                         std::span<const double> radiated, double t,
                          std::span<const std::size_t> ids) {
   for (std::size_t i = 0; i < gas.zones(); ++i) {
     const std::size_t z = ids[i];
     const double v = 0.5 * (gas.v[i] + gas.v[i + 1]);
     if (v < 0.0) kin_max_[z] = std::max(kin_max_[z], 0.5 * v * v);
-    heat_q_[z] -= gas.q[i] * (1.0 / gas.rho[i] - 1.0 / rho_old[i]);
+    // Outside compressions q is 0 and adds nothing: the two divisions are most of the loop.
+    if (gas.q[i] != 0.0) heat_q_[z] -= gas.q[i] * (1.0 / gas.rho[i] - 1.0 / rho_old[i]);
     if (std::isnan(t_shock_[z]) && kin_max_[z] > 0.0 && heat_q_[z] >= kShockFraction * kin_max_[z]) {
       t_shock_[z] = t;
       rho_mean_shock_[z] = mean_interior_density(gas, i + 1);
     }
     if (std::isnan(t_shock_[z]) || !std::isnan(t_cool_[z])) continue;
     if (!radiated.empty()) radiated_[z] += radiated[i];
-    if (T[i] < kCooledTemperature && radiated_[z] >= kCooledFraction * heat_q_[z] && radiated_[z] > 0.0)
+    if (radiated_[z] > 0.0 && radiated_[z] >= kCooledFraction * heat_q_[z] && T(i) < kCooledTemperature)
       t_cool_[z] = t;
   }
 }

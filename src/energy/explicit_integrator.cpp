@@ -3,7 +3,7 @@
 // first order in time, with the net rate at the start of the step. It is stable only when
 // the step loop bounds dt by the cooling time (eq 21), hence needs_cooling_timestep().
 #include <cmath>
-#include <vector>
+#include <span>
 
 #include <fmt/format.h>
 
@@ -24,28 +24,20 @@ class ExplicitIntegrator final : public EnergyIntegrator {
   [[nodiscard]] std::string_view name() const override { return "explicit"; }
 
  private:
-  // The net rates of all active zones in one batch (CoolingModel::net_rates, the same bits as
-  // one call each, and some 40% faster per zone for a table with a background); if the batch
-  // throws, one call per zone finds and names the zone.
+  // The net rates of all active zones at (rho^n, u^n): those eq (21) has just evaluated, kept
+  // by the memo (EnergyIntegrator::net_rates), the rest in one batch; if the batch throws, one
+  // call per zone finds and names the zone.
   void integrate(const EnergyStep& step) override {
-    zones_.clear();
-    rho_.clear();
-    u_.clear();
-    for (std::size_t i = 0; i < step.u.size(); ++i) {
-      if (!is_active(step, i)) continue;
-      zones_.push_back(i);
-      rho_.push_back(step.rho_old[i] * scales_.density);
-      u_.push_back(step.u[i] * scales_.specific_energy);
-    }
-    rates_.resize(zones_.size());
+    std::span<const double> rates;
     try {
-      model_.net_rates(rho_, u_, rates_);
+      rates = net_rates(step.rho_old, step.u, step.active);
     } catch (const NumericalError&) {
-      for (const std::size_t i : zones_) (void)net_rate_of_zone(step, i);  // throws, naming it
+      for (std::size_t i = 0; i < step.u.size(); ++i)
+        if (is_active(step, i)) (void)net_rate_of_zone(step, i);  // throws, naming it
       throw;
     }
-    for (std::size_t k = 0; k < zones_.size(); ++k)
-      advance_zone(step, zones_[k], rates_[k].rate / scales_.rate);
+    for (std::size_t i = 0; i < step.u.size(); ++i)
+      if (is_active(step, i)) advance_zone(step, i, rates[i]);
   }
 
   double net_rate_of_zone(const EnergyStep& step, std::size_t i) const {
@@ -61,7 +53,6 @@ class ExplicitIntegrator final : public EnergyIntegrator {
   // rate: (Gamma - Lambda)(rho^n, u^n), code energy per volume per time.
   void advance_zone(const EnergyStep& step, std::size_t i, double rate) {
     const double u_n = step.u[i];
-    ++stats_.rate_evals;
     ++stats_.steps;
     // (u^n + w) first: with a zero rate this is the adiabatic update of the gas scheme,
     // u^n - (p^n + q^{n+1}) (1/rho^{n+1} - 1/rho^n), bit for bit.
@@ -73,10 +64,6 @@ class ExplicitIntegrator final : public EnergyIntegrator {
           describe_zone(step, i, u_n), rate / step.rho_new[i] * step.dt, u));
     step.u[i] = u;
   }
-
-  std::vector<std::size_t> zones_;  // the batch: active zones, their rho^n and u^n (cgs), rates
-  std::vector<double> rho_, u_;
-  std::vector<cooling::NetRate> rates_;
 };
 
 }  // namespace

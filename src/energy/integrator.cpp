@@ -91,16 +91,18 @@ double EnergyIntegrator::advance(const EnergyStep& step) {
   return radiated;
 }
 
+std::span<const double> EnergyIntegrator::net_rates(std::span<const double> rho,
+                                                    std::span<const double> u,
+                                                    std::span<const std::uint8_t> want) {
+  return rate_memo_.rates(model_, scales_, rho, u, want, stats_.rate_evals);
+}
+
 hydro::Timestep EnergyIntegrator::cooling_timestep(const GasState& gas, double redshift,
                                                    double c_cool,
                                                    std::span<const std::uint8_t> active) {
   if (model_.redshift() != redshift) model_.set_redshift(redshift);
   heating_.assign(gas.zones(), 0.0);  // an inactive zone has no cooling time
-  // One batch for the model (CoolingModel::net_rates): the same bits as a call per zone, and
-  // the same error (the zones go in order), faster for a table with a background.
-  batch_zones_.clear();
-  batch_rho_.clear();
-  batch_u_.clear();
+  warm_.assign(gas.zones(), 0);  // the zones of one batch for the model, through the memo
   std::optional<bool> heats_cold;  // as in advance(): cold gas is seeded where it is heated
   double seeded_dt = std::numeric_limits<double>::infinity();
   std::size_t seeded_zone = 0;
@@ -116,15 +118,11 @@ hydro::Timestep EnergyIntegrator::cooling_timestep(const GasState& gas, double r
       if (t < seeded_dt) seeded_dt = t, seeded_zone = i;
       continue;
     }
-    batch_zones_.push_back(i);
-    batch_rho_.push_back(gas.rho[i] * scales_.density);
-    batch_u_.push_back(gas.u[i] * scales_.specific_energy);
+    warm_[i] = 1;
   }
-  batch_rates_.resize(batch_zones_.size());
-  model_.net_rates(batch_rho_, batch_u_, batch_rates_);
-  for (std::size_t k = 0; k < batch_zones_.size(); ++k)
-    heating_[batch_zones_[k]] = batch_rates_[k].rate / scales_.rate;
-  stats_.rate_evals += static_cast<long>(batch_zones_.size());
+  const std::span<const double> rates = net_rates(gas.rho, gas.u, warm_);
+  for (std::size_t i = 0; i < gas.zones(); ++i)
+    if (warm_[i] != 0) heating_[i] = rates[i];
   hydro::Timestep dt = hydro::cooling_timestep(gas, heating_, c_cool);
   if (seeded_dt < dt.dt) dt = {seeded_dt, hydro::Limiter::cooling, seeded_zone};
   return dt;

@@ -289,6 +289,8 @@ void Simulation::freeze_shells() {
   GasState& gas = state_.gas;
   const std::span<const double> end_rates = integrator_->end_rates();
   const bool lapse = opts_.energy.freeze_lapse;
+  asked_.clear();
+  want_rate_.assign(gas.zones(), 0);
   for (std::size_t i = 0; i < gas.zones(); ++i) {
     double& pending = freeze_pending_[zone_id_[i]];
     if ((pending != 0.0 && !lapse) || !(gas.u[i] > 0.0)) continue;
@@ -301,19 +303,26 @@ void Simulation::freeze_shells() {
       pending = 1.0;
       continue;
     }
-    // eq (21) without c_c, from the rate at the state the step ended in: the integrator's,
-    // where it evaluated it on the way (per mass), else evaluated here.
+    asked_.push_back(i);
+    if (std::isnan(end_rates[i])) want_rate_[i] = 1;
+  }
+  // eq (21) without c_c, from the rate at the state the step ended in: the integrator's, where
+  // it evaluated it on the way (per mass), else from one batch through its memo (the next
+  // step's eq (21) and eq (14) start from this state and find the rates there).
+  const std::span<const double> rates = integrator_->net_rates(gas.rho, gas.u, want_rate_);
+  for (const std::size_t i : asked_) {
     double t_cool = std::numeric_limits<double>::infinity();  // where the gas heats
     if (const double rate = end_rates[i]; !std::isnan(rate)) {
       if (rate < 0.0) t_cool = gas.u[i] / -rate;
-    } else {
-      const cooling::NetRate net =
-          cooling_->net_rate(gas.rho[i] * scales_.density, gas.u[i] * scales_.specific_energy);
-      if (net.rate < 0.0) t_cool = gas.rho[i] * gas.u[i] / (-net.rate / scales_.rate);
+    } else if (rates[i] < 0.0) {
+      t_cool = gas.rho[i] * gas.u[i] / -rates[i];
     }
     const double r = gas.r[i + 1];
     const double t_dyn = std::sqrt(pi * pi * r * r * r / (4.0 * gas.m[i + 1]));  // eq (19) without c_d
-    pending = sim::freeze_flag(pending != 0.0, temperature_[i], t_cool, t_dyn, opts_.energy.c_f, lapse) ? 1.0 : 0.0;
+    double& pending = freeze_pending_[zone_id_[i]];
+    const bool flagged = pending != 0.0;  // then lapse is on, and the rule reads T
+    pending = sim::freeze_flag(flagged, flagged ? zone_temperature(i) : 0.0, t_cool, t_dyn,
+                               opts_.energy.c_f, lapse) ? 1.0 : 0.0;
   }
   const double r_min = gas.r.front();
   const auto pending = [this](std::size_t i) { return freeze_pending_[zone_id_[i]] != 0.0; };
@@ -342,7 +351,7 @@ void Simulation::freeze_innermost_zone() {
 void Simulation::accrete_onto_wall() {
   GasState& gas = state_.gas;
   const double r_min = gas.r.front();
-  const auto cold = [this](std::size_t i) { return temperature_[i] < analysis::kCooledTemperature; };
+  const auto cold = [this](std::size_t i) { return zone_temperature(i) < analysis::kCooledTemperature; };
   do {
     while (gas.zones() > 1 && cold(0) && gas.r[1] - r_min < opts_.boundary.accrete_width * r_min)
       remove_innermost_zone();
@@ -373,9 +382,8 @@ bool Simulation::sink_through_cushion() {
   std::size_t j = 1;
   for (; j <= limit; ++j) {
     densest_below = std::max(densest_below, gas.rho[j - 1]);
-    if (temperature_[j] < analysis::kCooledTemperature &&
-        densest_below < gas.rho[j] && gas.r[j + 1] - gas.r[j] < opts_.boundary.accrete_width * gas.r.front() &&
-        resting(gas, j))
+    if (densest_below < gas.rho[j] && gas.r[j + 1] - gas.r[j] < opts_.boundary.accrete_width * gas.r.front() &&
+        zone_temperature(j) < analysis::kCooledTemperature && resting(gas, j))
       break;
   }
   if (j > limit) return false;
@@ -408,6 +416,9 @@ void Simulation::remove_innermost_zone() {
   const analysis::Energies before = analysis::energies(state_, scheme_.gravity, scheme_.p_ext);
   const double r_min = gas.r.front();
   if (integrator_) integrator_->remove_front_zones(1);
+  // The zone that moves down to the wall keeps the temperature of the step's end, as every
+  // other zone does: the wall's accretion and the cushion ask it next.
+  if (temperature_.size() > 1) (void)zone_temperature(1);
   state_.core_mass += gas.dm.front();
   for (auto* edge : {&gas.r, &gas.v, &gas.m, &gas.dm_edge, &gas.accel}) edge->erase(edge->begin());
   for (auto* zone : {&gas.dm, &gas.rho, &gas.u, &gas.p, &gas.q}) zone->erase(zone->begin());
@@ -479,25 +490,33 @@ void Simulation::roll_back_step(GasState& gas, const hydro::ZoneWork& work, doub
   hydro::equation_of_state(scheme_.gamma, gas.rho, gas.u, gas.p);
 }
 
-void Simulation::compute_temperatures() {
+double Simulation::temperature_of(std::size_t i) const {
   const GasState& gas = state_.gas;
-  temperature_.resize(gas.zones());
-  if (cooling_) {
-      for (std::size_t i = 0; i < gas.zones(); ++i)
-      temperature_[i] = gas.u[i] > 0.0 ? cooling_->temperature(gas.rho[i] * scales_.density,
-                                                                gas.u[i] * scales_.specific_energy)
-                                       : 0.0;
-    return;
-  }
+  if (cooling_)
+    return gas.u[i] > 0.0 ? cooling_->temperature(gas.rho[i] * scales_.density,
+                                                  gas.u[i] * scales_.specific_energy)
+                          : 0.0;
   const double u_to_T =
       (scheme_.gamma - 1.0) * opts_.gas.mu * cgs::m_p * units_.specific_energy_cgs() / cgs::k_B;
-  for (std::size_t i = 0; i < gas.zones(); ++i) temperature_[i] = u_to_T * gas.u[i];
+  return u_to_T * gas.u[i];
+}
+
+double Simulation::zone_temperature(std::size_t i) {
+  double& T = temperature_[i];
+  if (std::isnan(T)) T = temperature_of(i);
+  return T;
+}
+
+void Simulation::compute_temperatures() {
+  temperature_.resize(state_.gas.zones());
+  for (std::size_t i = 0; i < temperature_.size(); ++i) temperature_[i] = temperature_of(i);
 }
 
 void Simulation::track_shells() {
   if (state_.gas.zones() == 0) return;
-  compute_temperatures();
-  events_.update(state_.gas, work_.rho_old, temperature_, zone_radiated_, state_.t, zone_id_);
+  temperature_.assign(state_.gas.zones(), std::numeric_limits<double>::quiet_NaN());
+  events_.update(state_.gas, work_.rho_old, [this](std::size_t i) { return zone_temperature(i); },
+                 zone_radiated_, state_.t, zone_id_);
 }
 
 void Simulation::write_shells() {

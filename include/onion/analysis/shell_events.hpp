@@ -1,5 +1,6 @@
 #pragma once
 #include <cstddef>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -48,11 +49,13 @@ class ShellEvents {
   explicit ShellEvents(std::size_t zones);
 
   // After a step from t^n to t (= t^{n+1}): `gas` at t^{n+1}, rho_old its zone densities at
-  // t^n, T the zone temperatures at t^{n+1} (K), radiated the specific energy each zone
-  // radiated over the step (empty: none), ids the index at t = 0 of each gas zone (zones
-  // frozen before have left the arrays).
-  void update(const GasState& gas, std::span<const double> rho_old, std::span<const double> T,
-              std::span<const double> radiated, double t, std::span<const std::size_t> ids);
+  // t^n, T(i) the temperature of zone i at t^{n+1} (K; asked only of zones that have shocked,
+  // not yet cooled, and radiated enough, as it costs a solve for mu), radiated the specific
+  // energy each zone radiated over the step (empty: none), ids the index at t = 0 of each gas
+  // zone (zones frozen before have left the arrays).
+  void update(const GasState& gas, std::span<const double> rho_old,
+              const std::function<double(std::size_t)>& T, std::span<const double> radiated,
+              double t, std::span<const std::size_t> ids);
   // A zone (index at t = 0) frozen at t, with rho_mean the mean density inside its outer edge.
   // Without a recorded shock it counts as shocked at t: it has collapsed onto the centre, and
   // was stopped there by gas whose pressure, not viscosity, took its infall (a cold sheet), or

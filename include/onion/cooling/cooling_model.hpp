@@ -46,6 +46,10 @@ class CoolingModel {
   // The redshift for the UV background and the Compton term; call it before evaluating.
   virtual void set_redshift(double z) = 0;
   [[nodiscard]] virtual double redshift() const = 0;
+  // Whether the rates at one (rho, u) can differ from one redshift to another (the Compton
+  // term, a UV background): where not, a rate evaluated at one redshift holds at all
+  // (energy::RateMemo keeps rates across steps on that ground).
+  [[nodiscard]] virtual bool depends_on_redshift() const { return true; }
 
   // Both throw NumericalError unless rho and u are finite and > 0.
   [[nodiscard]] virtual NetRate net_rate(double rho, double u) const = 0;

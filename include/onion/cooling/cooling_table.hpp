@@ -71,6 +71,7 @@ class CoolingTable final : public CoolingModel {
 
   void set_redshift(double z) override;
   [[nodiscard]] double redshift() const override { return z_; }
+  [[nodiscard]] bool depends_on_redshift() const override { return gas_.depends_on_redshift(); }
   [[nodiscard]] NetRate net_rate(double rho, double u) const override;
   // The same for many zones at once: out[i] = net_rate(rho[i], u[i]) bit for bit, with the
   // choice of interpolation made once for the batch; with a background, in vectorised stages

@@ -77,6 +77,9 @@ class PrimordialGas : public CoolingModel {
 
   void set_redshift(double z) override;
   [[nodiscard]] double redshift() const override { return z_; }
+  [[nodiscard]] bool depends_on_redshift() const override {
+    return physics_.compton || uvb_.enabled();
+  }
   [[nodiscard]] const PhotoRates& photo_rates() const { return photo_; }
 
   // n_H = X rho / m_p, the paper's n_H = 0.76 rho / m_p.

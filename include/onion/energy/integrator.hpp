@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "onion/cooling/cooling_model.hpp"
+#include "onion/energy/rate_memo.hpp"
 #include "onion/core/state.hpp"
 #include "onion/hydro/timestep.hpp"
 
@@ -190,6 +191,13 @@ class EnergyIntegrator {
 
   [[nodiscard]] const SolverStats& stats() const { return stats_; }
 
+  // (Gamma - Lambda) in code units at (rho[i], u[i]) where want[i] != 0 (every zone if want
+  // is empty), NaN elsewhere, at the model's redshift; counted in rate_evals. Through one
+  // RateMemo, so that eq (21), eq (14) and the freezing test after the step share the
+  // evaluations of one state (rate_memo.hpp). Valid until the next call.
+  std::span<const double> net_rates(std::span<const double> rho, std::span<const double> u,
+                                    std::span<const std::uint8_t> want = {});
+
   // (Gamma - Lambda)/rho at the end of the last advance(), at (rho^{n+1}, u^{n+1}) and the
   // step's redshift, in code units, per zone where the integrator evaluated it on the way (the
   // last stage of the explicit 3(2) step, which ends there), NaN elsewhere: the freezing test
@@ -255,10 +263,9 @@ class EnergyIntegrator {
 
  private:
   std::vector<double> u_start_;  // u^n of the step being advanced (for the radiated energy)
-  std::vector<double> heating_;  // scratch of cooling_timestep, and its batch for the model
-  std::vector<std::size_t> batch_zones_;
-  std::vector<double> batch_rho_, batch_u_;
-  std::vector<cooling::NetRate> batch_rates_;
+  std::vector<double> heating_;  // scratch of cooling_timestep
+  std::vector<std::uint8_t> warm_;  // cooling_timestep's zones for the memo: active, u^n != 0
+  RateMemo rate_memo_;
   std::vector<std::uint8_t> radiating_;  // active zones with u^n > 0: the ones integrated
 };
 

@@ -94,8 +94,12 @@ class Simulation {
   void make_energy_solver();
   // The redshift of the rates at time t: the run's clock, or z = 0 without one.
   [[nodiscard]] double cooling_redshift(double t) const;
-  // Zone temperatures into temperature_: through the cooling model's equilibrium mu with
-  // cooling on, through [gas] mu without.
+  // The temperature of zone i (K): through the cooling model's equilibrium mu with cooling
+  // on, through [gas] mu without. zone_temperature keeps it in temperature_ for the rest of
+  // the step's bookkeeping, which asks it of few zones (a mu solve each, once a quarter of an
+  // explicit run's time when made for every zone); compute_temperatures fills every zone.
+  [[nodiscard]] double temperature_of(std::size_t i) const;
+  double zone_temperature(std::size_t i);
   void compute_temperatures();
   // §2.4: flags every zone whose t_cool < c_f t_dyn, or that has cooled (for good: "we
   // continue to evolve the shell until it reaches r < 1.1 r_min"), then freezes the innermost while it is flagged
@@ -128,7 +132,9 @@ class Simulation {
   bool has_dark_ = false;  // the run started with dark shells (some may be absorbed later)
   State state_;
   hydro::ZoneWork work_;                // rho^n and the work of eq (14) of the last step
-  std::vector<double> temperature_;     // K, per zone, after the last step
+  std::vector<double> temperature_;     // K, per zone, at the end of the hydro step; NaN: not asked
+  std::vector<std::size_t> asked_;       // freeze_shells: the zones whose flag it updates,
+  std::vector<std::uint8_t> want_rate_;  // and those of them whose net rate it evaluates
   std::vector<double> u_before_;        // u^n of the step being taken (scratch)
   std::vector<double> zone_radiated_;   // specific energy each zone radiated in the last step
   analysis::ShellEvents events_;        // shock, cooling and freezing of every gas shell
