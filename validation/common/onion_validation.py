@@ -27,11 +27,14 @@ def code_unit(attr):
     return float(text.split("=")[1].split()[0])
 
 
-def arguments(description):
-    """--onion (the program) and --out (a working folder for runs and figures)."""
+def arguments(description, extra=None):
+    """--onion (the program) and --out (a working folder for runs and figures); `extra(parser)`
+    adds a script's own options."""
     p = argparse.ArgumentParser(description=description)
     p.add_argument("--onion", required=True, help="path of the onion executable")
     p.add_argument("--out", required=True, help="folder for the runs and the figure")
+    if extra:
+        extra(p)
     args = p.parse_args()
     os.makedirs(args.out, exist_ok=True)
     return args

@@ -55,15 +55,23 @@ The paper's findings, checked point by point (README, "Figs 11-12"):
    pure_fluid_ng5000.toml, 1 dex apart): M_c within 10% of the N_g = 1000 series' at the same
    M_f wherever the latter is above 0.1 M_f, 10% being the run-to-run variation with the
    number of shells that §2.4 reports in one regime.
+8b. Onion's own check behind 8: the same pair with [energy] freeze_lapse = true
+   (pure_fluid_lapse_1dex.toml, pure_fluid_ng5000_lapse.toml), the same bound. design.md's sticky
+   flag freezes gas that met t_cool < c_f t_dyn in its infall even after its shock heated it to
+   1e8 K, and how much of it reaches the wall hot depends on the number of shells; with the
+   flag lapsing while such gas is hot and slow to cool, M_c should not. The third panel shows
+   M_c / M_f of all four series against M_f.
 Robustness (onion's own addition, §4.2 item 5 of the issue): the pure-fluid series again with
 ARKODE IMEX, no freezing and the wall absorbing cold gas settled on it (pure_fluid_stiff.toml):
 findings 1-3 must hold for it too, and M_c is compared with the paper's scheme mass by mass.
 White & Frenk's argument is also applied to onion's own adiabatic 8 M_f halo at z = 0 (one more
 collapse; printed and drawn, not checked), which separates the halo's structure from what the
-collapse dynamics adds (README). Label `long`: 167 collapses, about 20 minutes on 2 cores (run
-time: pure 236 s, mixed 344 s, z_c = 1 152 s, no freezing 399 s, N_g = 5000 727 s, the
-scaled pair 26 s). A run stopped by
-[run] max_steps (pure_fluid_stiff.toml: 3 million) counts as unfinished.
+collapse dynamics adds (README). Label `long`: 190 collapses, about 45 minutes on 2 cores (the
+runs' own wall times summed: pure 218 s, mixed 275-344 s, z_c = 1 143 s, no freezing 328 s,
+N_g = 5000 925 s, the lapse pair 242 s and 2985 s, the scaled pair 21 s). A run
+stopped by [run] max_steps (pure_fluid_stiff.toml: 3 million, pure_fluid_ng5000_lapse.toml: 8
+million) counts as unfinished. With --freeze-lapse every series that freezes runs with
+[energy] freeze_lapse = true instead (the choice put to the issue; README).
 """
 import csv
 import io
@@ -75,16 +83,38 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import onion_validation as ov  # noqa: E402
 from onion_validation import h5py, np, plt  # noqa: E402
 
-args = ov.arguments(__doc__)
+args = ov.arguments(__doc__, lambda p: p.add_argument(
+    "--freeze-lapse", action="store_true",
+    help="every series that freezes with [energy] freeze_lapse = true (NAME_lapse.toml where there "
+         "is one, else a copy of NAME.toml with the key, in OUT/lapse_sweeps); same checks"))
 here = os.path.dirname(os.path.abspath(__file__))
+
+
+def sweep_file(name):
+    """The sweep file of series `name` and the folder for its runs (--freeze-lapse: see above)."""
+    path = os.path.join(here, name + ".toml")
+    with open(path) as f:
+        text = f.read()
+    if not args.freeze_lapse or '"energy.freezing" = "auto"' not in text or "freeze_lapse" in text:
+        return path, os.path.join(args.out, name)
+    own = os.path.join(here, name + "_lapse.toml")
+    if os.path.exists(own):
+        return own, os.path.join(args.out, name + "_lapse")
+    copy = os.path.join(args.out, "lapse_sweeps", name + ".toml")
+    os.makedirs(os.path.dirname(copy), exist_ok=True)
+    text = text.replace('input = "../../examples/collapse.toml"',
+                        f'input = "{os.path.join(ov.ROOT, "examples", "collapse.toml")}"')
+    with open(copy, "w") as f:
+        f.write(text.replace("[sweep.set]\n", '[sweep.set]\n"energy.freeze_lapse" = true\n', 1))
+    return copy, os.path.join(args.out, name)
 
 
 class Series:
     """One sweep's results: total mass M_s/Omega_b, M_s, M_c, M_c within t_dyn (M_sun)."""
 
     def __init__(self, name, omega_b, z_end=0.0):
-        out = os.path.join(args.out, name)
-        subprocess.run([args.onion, "sweep", os.path.join(here, name + ".toml"), "--out", out, "--quiet"], check=True)
+        path, out = sweep_file(name)
+        subprocess.run([args.onion, "sweep", path, "--out", out, "--quiet"], check=True)
         with open(os.path.join(out, "results.csv")) as f:
             rows = list(csv.DictReader(f))
         # A run stopped by [run] max_steps ends "ok" short of z_end: not finished.
@@ -133,6 +163,8 @@ mixed = Series("mixed", 0.1)
 stiff = Series("pure_fluid_stiff", 1.0)
 zc1 = Series("pure_fluid_zc1", 1.0)
 ng5000 = Series("pure_fluid_ng5000", 1.0)
+lapse = Series("pure_fluid_lapse_1dex", 1.0)
+ng5000_lapse = Series("pure_fluid_ng5000_lapse", 1.0)
 zc2_scaled = Series("zc2_scaled_time", 1.0, z_end=0.5)
 zc1_scaled = Series("zc1_scaled_mass", 1.0)
 
@@ -230,24 +262,33 @@ print(f"self-similarity: transition log10 M_f: z_c = 1 at t0 {t_scaled[0] + shif
       f"{t_scaled[0]:.3f}), z_c = 2 at 0.544 t0 {t_scaled[1]:.3f}, z_c = 2 at t0 {pure.transition(pure.m_f):.3f}")
 c.less("7b. z_c = 1 at t0 against z_c = 2 at the same scaled time and mass: |difference of transitions in log M_f|",
        abs(t_scaled[0] - t_scaled[1]), 0.125)
-m_f = ng5000.m_f[np.isin(ng5000.m_f, pure.m_f)]
-coarse = np.array([pure.m_c[pure.m_f == mf][0] for mf in m_f])
-fine = np.array([ng5000.m_c[ng5000.m_f == mf][0] for mf in m_f])
-cooling = coarse > 0.1 * m_f
-change = fine[cooling] / coarse[cooling] - 1.0
+
+
+def resolution_change(coarse_series, fine_series, label):
+    """max |M_c(N_g = 5000) / M_c(N_g = 1000) - 1| over the common M_f where M_c(1000) > 0.1 M_f."""
+    m_f = fine_series.m_f[np.isin(fine_series.m_f, coarse_series.m_f)]
+    coarse = np.array([coarse_series.m_c[coarse_series.m_f == mf][0] for mf in m_f])
+    fine = np.array([fine_series.m_c[fine_series.m_f == mf][0] for mf in m_f])
+    for mf, a, b in zip(m_f, coarse, fine):
+        print(f"resolution{label}: M_f = {mf:9.3g}: M_c N_g = 1000 {a:9.3g}, N_g = 5000 {b:9.3g}"
+              + (f" ({b / a - 1:+.3f})" if a > 0 else ""))
+    cooling = coarse > 0.1 * m_f
+    change = fine[cooling] / coarse[cooling] - 1.0
+    return np.abs(change).max() if len(change) else np.inf
+
+
 c.less("8. N_g = 5000: max |M_c / M_c(N_g = 1000) - 1| where M_c(1000) > 0.1 M_f (§4.2: essentially identical)",
-       np.abs(change).max() if len(change) else np.inf, 0.10)
-for mf, a, b in zip(m_f, coarse, fine):
-    print(f"resolution: M_f = {mf:9.3g}: M_c N_g = 1000 {a:9.3g}, N_g = 5000 {b:9.3g}" + (f" ({b / a - 1:+.3f})" if a > 0 else ""))
+       resolution_change(pure, ng5000, ""), 0.10)
+c.less("8b. the same with [energy] freeze_lapse = true in both", resolution_change(lapse, ng5000_lapse, " (lapse)"), 0.10)
 both = np.intersect1d(pure.m_f, stiff.m_f)
 for mf in both:
     a, b = pure.m_c[pure.m_f == mf][0], stiff.m_c[stiff.m_f == mf][0]
     print(f"robustness: M_f = {mf:9.3g}: M_c explicit+freezing {a:9.3g}, arkode-imex+accretion {b:9.3g}"
           + (f" (ratio {b / a:.3f})" if a > 0 else ""))
-for s in (pure, mixed, stiff, zc1, ng5000, zc2_scaled, zc1_scaled):
+for s in (pure, mixed, stiff, zc1, ng5000, lapse, ng5000_lapse, zc2_scaled, zc1_scaled):
     print(f"benchmark: {s.name}: {len(s.steps)} runs, {s.steps.sum():.3g} steps, {s.wall.sum():.1f} s of run wall time")
 
-fig, ax = plt.subplots(1, 2, figsize=(12, 4.8))
+fig, ax = plt.subplots(1, 3, figsize=(17, 4.8))
 marker = {mixed: {"mfc": "none", "color": "C3", "ms": 4}, stiff: {"mfc": "none", "color": "C4", "ms": 3},
           zc1: {"mfc": "none", "color": "C2", "ms": 4}, ng5000: {"mfc": "none", "color": "C5", "ms": 5}}
 for s, style, label in ((pure, "ko", r"pure fluid, $N_g$ = 1000"), (mixed, "s", r"$\Omega_b$ = 0.1, $N_g$ = 500, $N_d$ = 10$^4$"),
@@ -270,6 +311,14 @@ ax[1].loglog(pure.m_s, np.maximum(static, 1e4), "C2:", lw=1.2, label="the same o
 ax[1].set(xlabel=r"$M_s / \Omega_b$ [$M_\odot$]", ylabel=r"$M_c$ [$M_\odot$] (zero drawn at $10^4$)", title="Fig 12",
           ylim=(1e4, 1e19))
 ax[1].legend(fontsize=7)
+for s, style, label in ((pure, "ko-", r"$N_g$ = 1000"), (ng5000, "v-", r"$N_g$ = 5000"),
+                        (lapse, "o--", r"$N_g$ = 1000, freeze_lapse"), (ng5000_lapse, "v--", r"$N_g$ = 5000, freeze_lapse")):
+    ax[2].semilogx(s.m_f, s.m_c / s.m_f, style, ms=4, mfc="none" if s is not pure else None, lw=0.8, label=label)
+ax[2].set(xlabel=r"$M_f$ [$M_\odot$]", ylabel=r"$M_c / M_f$",
+          title="checks 8, 8b: resolution (pure fluid, 8 $M_f$ simulated)")
+ax[2].legend(fontsize=7)
+if args.freeze_lapse:
+    fig.suptitle("every series that freezes run with [energy] freeze_lapse = true", fontsize=10)
 fig.tight_layout()
 path = os.path.join(args.out, "fig11.png")
 fig.savefig(path, dpi=110)
