@@ -2,6 +2,7 @@
 // and the redshift is part of the key exactly where the model depends on it.
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 #include <doctest/doctest.h>
@@ -111,4 +112,22 @@ TEST_CASE("the primordial tables depend on redshift only through Compton or a ba
   CHECK(cooling::make_cooling_model(o, 5.0 / 3.0)->depends_on_redshift());
   o.uvb = "none";
   CHECK_FALSE(cooling::make_cooling_model(o, 5.0 / 3.0)->depends_on_redshift());
+}
+
+TEST_CASE("a memo restored from what it saved keeps its rates: a restart counts the same") {
+  CountingModel model(false);
+  const cooling::CodeUnitScales scales{};
+  const std::vector<double> rho{1.0, 2.0}, u{3.0, 4.0};
+  energy::RateMemo memo, restored, empty;
+  long evals = 0;
+  (void)memo.rates(model, scales, rho, u, {}, evals);
+  restored.restore(memo.saved());
+  long after = 0;
+  CHECK(restored.rates(model, scales, rho, u, {}, after)[1] == -8.0);
+  CHECK(after == 0);
+  empty.restore({});
+  CHECK(empty.rates(model, scales, rho, u, {}, after)[0] == -3.0);
+  CHECK(after == 2);
+  const std::vector<double> bad{1.0, 2.0};
+  CHECK_THROWS_AS(restored.restore(bad), std::invalid_argument);
 }

@@ -1,6 +1,7 @@
 #include "onion/energy/rate_memo.hpp"
 
 #include <limits>
+#include <stdexcept>
 
 namespace onion::energy {
 
@@ -40,6 +41,25 @@ std::span<const double> RateMemo::rates(const cooling::CoolingModel& model,
     rate_[i] = out_[i] = batch_rates_[k].rate / scales.rate;
   }
   return out_;
+}
+
+std::vector<double> RateMemo::saved() const {
+  std::vector<double> out{redshift_};
+  for (const std::vector<double>* a : {&rho_, &u_, &rate_}) out.insert(out.end(), a->begin(), a->end());
+  return out;
+}
+
+void RateMemo::restore(std::span<const double> values) {
+  rho_.clear();
+  u_.clear();
+  rate_.clear();
+  if (values.empty()) return;
+  if (values.size() % 3 != 1) throw std::invalid_argument("RateMemo::restore: not what saved() gave");
+  const std::size_t n = values.size() / 3;
+  redshift_ = values[0];
+  rho_.assign(values.begin() + 1, values.begin() + 1 + n);
+  u_.assign(values.begin() + 1 + n, values.begin() + 1 + 2 * n);
+  rate_.assign(values.begin() + 1 + 2 * n, values.end());
 }
 
 }  // namespace onion::energy

@@ -121,6 +121,8 @@ Simulation::Simulation(Options opts, const Checkpoint& cp)
     std::array<long, energy::SolverStats::count> counts{};
     for (std::size_t k = 0; k < counts.size(); ++k) counts[k] = static_cast<long>(values.at(k));
     integrator_->restore(cp.array("integrator.state"), energy::SolverStats::from_values(counts));
+    if (const auto memo = cp.arrays.find("integrator.rate_memo"); memo != cp.arrays.end())
+      integrator_->restore_rate_memo(memo->second);  // older checkpoints: an empty memo
   }
   e0_ = {cp.scalar("e0.kinetic"), cp.scalar("e0.thermal"), cp.scalar("e0.potential"),
          cp.scalar("e0.external")};
@@ -159,6 +161,7 @@ void Simulation::save_checkpoint(const std::filesystem::path& out_dir) {
   cp.arrays["freeze_pending"] = freeze_pending_;
   if (integrator_) {
     cp.arrays["integrator.state"] = integrator_->state();
+    cp.arrays["integrator.rate_memo"] = integrator_->rate_memo_state();
     std::vector<double>& counts = cp.arrays["integrator.stats"];
     for (const auto& [name, value] : integrator_->stats().named()) counts.push_back(static_cast<double>(value));
   }

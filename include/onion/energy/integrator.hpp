@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "onion/cooling/cooling_model.hpp"
-#include "onion/energy/rate_memo.hpp"
 #include "onion/core/state.hpp"
+#include "onion/energy/rate_memo.hpp"
 #include "onion/hydro/timestep.hpp"
 
 // The energy integrators (design.md §1): each advances the specific internal energy of every
@@ -197,6 +197,9 @@ class EnergyIntegrator {
   // evaluations of one state (rate_memo.hpp). Valid until the next call.
   std::span<const double> net_rates(std::span<const double> rho, std::span<const double> u,
                                     std::span<const std::uint8_t> want = {});
+  // The memo's contents, for checkpoints (RateMemo::saved and restore).
+  [[nodiscard]] std::vector<double> rate_memo_state() const { return rate_memo_.saved(); }
+  void restore_rate_memo(std::span<const double> values) { rate_memo_.restore(values); }
 
   // (Gamma - Lambda)/rho at the end of the last advance(), at (rho^{n+1}, u^{n+1}) and the
   // step's redshift, in code units, per zone where the integrator evaluated it on the way (the

@@ -26,6 +26,12 @@ class RateMemo {
                                 std::span<const double> rho, std::span<const double> u,
                                 std::span<const std::uint8_t> want, long& evaluations);
 
+  // What it keeps, for checkpoints (the kept rates decide how many evaluations the next steps
+  // count): the redshift, then rho, u and the rate per zone. restore() takes what saved()
+  // gave; an empty span keeps nothing.
+  [[nodiscard]] std::vector<double> saved() const;
+  void restore(std::span<const double> values);
+
  private:
   std::vector<double> rho_, u_, rate_;  // the kept keys and rates, per zone position
   double redshift_ = 0.0;               // of the kept rates
