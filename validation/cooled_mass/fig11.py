@@ -154,6 +154,10 @@ class Series:
         k = below[0]
         return float(np.interp(0.5, [self.ratio[k], self.ratio[k - 1]], [self.log_m[k], self.log_m[k - 1]]))
 
+    def m_c_at(self, m_f):
+        """M_c of the run at filter mass m_f."""
+        return self.m_c[self.m_f == m_f][0]
+
     def ratio_at(self, log_m):
         return float(np.interp(log_m, self.log_m, self.ratio))
 
@@ -267,8 +271,8 @@ c.less("7b. z_c = 1 at t0 against z_c = 2 at the same scaled time and mass: |dif
 def resolution_change(coarse_series, fine_series, label):
     """max |M_c(N_g = 5000) / M_c(N_g = 1000) - 1| over the common M_f where M_c(1000) > 0.1 M_f."""
     m_f = fine_series.m_f[np.isin(fine_series.m_f, coarse_series.m_f)]
-    coarse = np.array([coarse_series.m_c[coarse_series.m_f == mf][0] for mf in m_f])
-    fine = np.array([fine_series.m_c[fine_series.m_f == mf][0] for mf in m_f])
+    coarse = np.array([coarse_series.m_c_at(mf) for mf in m_f])
+    fine = np.array([fine_series.m_c_at(mf) for mf in m_f])
     for mf, a, b in zip(m_f, coarse, fine):
         print(f"resolution{label}: M_f = {mf:9.3g}: M_c N_g = 1000 {a:9.3g}, N_g = 5000 {b:9.3g}"
               + (f" ({b / a - 1:+.3f})" if a > 0 else ""))
@@ -282,7 +286,7 @@ c.less("8. N_g = 5000: max |M_c / M_c(N_g = 1000) - 1| where M_c(1000) > 0.1 M_f
 c.less("8b. the same with [energy] freeze_lapse = true in both", resolution_change(lapse, ng5000_lapse, " (lapse)"), 0.10)
 both = np.intersect1d(pure.m_f, stiff.m_f)
 for mf in both:
-    a, b = pure.m_c[pure.m_f == mf][0], stiff.m_c[stiff.m_f == mf][0]
+    a, b = pure.m_c_at(mf), stiff.m_c_at(mf)
     print(f"robustness: M_f = {mf:9.3g}: M_c explicit+freezing {a:9.3g}, arkode-imex+accretion {b:9.3g}"
           + (f" (ratio {b / a:.3f})" if a > 0 else ""))
 for s in (pure, mixed, stiff, zc1, ng5000, lapse, ng5000_lapse, zc2_scaled, zc1_scaled):
