@@ -43,9 +43,11 @@ TEST_CASE("each criterion of eqs (19)-(22) by hand") {
   CHECK(vel.index == 1);
   // eq (21): c_c |u rho / (Gamma - Lambda)|: zone 0: 0.1 * 1, zone 2: 0.1 * 10 / 100.
   const std::vector<double> net = {-0.9, 0.0, 100.0};
-  const hydro::Timestep cool = hydro::cooling_timestep(g, net, 0.1);
+  const std::vector<std::size_t> zones = {0, 1, 2}, first = {0};
+  const hydro::Timestep cool = hydro::cooling_timestep(g, net, zones, 0.1);
   CHECK(cool.dt == doctest::Approx(0.1 * 0.1));
   CHECK(cool.index == 2);
+  CHECK(hydro::cooling_timestep(g, net, first, 0.1).index == 0);  // only the zones listed
 }
 
 TEST_CASE("the acceleration criterion: only zones that the accelerations close") {

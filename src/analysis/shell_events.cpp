@@ -31,6 +31,7 @@ void ShellEvents::update(const GasState& gas, std::span<const double> rho_old,
                          std::span<const std::size_t> ids) {
   for (std::size_t i = 0; i < gas.zones(); ++i) {
     const std::size_t z = ids[i];
+    if (!std::isnan(t_cool_[z])) continue;  // its events are all recorded
     const double v = 0.5 * (gas.v[i] + gas.v[i + 1]);
     if (v < 0.0) kin_max_[z] = std::max(kin_max_[z], 0.5 * v * v);
     // Outside compressions q is 0 and adds nothing: the two divisions are most of the loop.
@@ -39,7 +40,7 @@ void ShellEvents::update(const GasState& gas, std::span<const double> rho_old,
       t_shock_[z] = t;
       rho_mean_shock_[z] = mean_interior_density(gas, i + 1);
     }
-    if (std::isnan(t_shock_[z]) || !std::isnan(t_cool_[z])) continue;
+    if (std::isnan(t_shock_[z])) continue;
     if (!radiated.empty()) radiated_[z] += radiated[i];
     if (radiated_[z] > 0.0 && radiated_[z] >= kCooledFraction * heat_q_[z] && T(i) < kCooledTemperature)
       t_cool_[z] = t;

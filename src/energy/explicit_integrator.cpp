@@ -28,16 +28,15 @@ class ExplicitIntegrator final : public EnergyIntegrator {
   // by the memo (EnergyIntegrator::net_rates), the rest in one batch; if the batch throws, one
   // call per zone finds and names the zone.
   void integrate(const EnergyStep& step) override {
+    const std::span<const std::size_t> zones = radiating_zones();
     std::span<const double> rates;
     try {
-      rates = net_rates(step.rho_old, step.u, step.active);
+      rates = net_rates(step.rho_old, step.u, zones);
     } catch (const NumericalError&) {
-      for (std::size_t i = 0; i < step.u.size(); ++i)
-        if (is_active(step, i)) (void)net_rate_of_zone(step, i);  // throws, naming it
+      for (const std::size_t i : zones) (void)net_rate_of_zone(step, i);  // throws, naming it
       throw;
     }
-    for (std::size_t i = 0; i < step.u.size(); ++i)
-      if (is_active(step, i)) advance_zone(step, i, rates[i]);
+    for (const std::size_t i : zones) advance_zone(step, i, rates[i]);
   }
 
   double net_rate_of_zone(const EnergyStep& step, std::size_t i) const {

@@ -58,12 +58,14 @@ double EnergyIntegrator::advance(const EnergyStep& step) {
   // (u_start_ keeps 0). Whether the background heats cold gas is asked of the first cold zone:
   // below 1e4 K there is no cooling and the photoheating per mass does not depend on density.
   radiating_.assign(n, 0);
+  radiating_zones_.clear();
   std::optional<bool> heats_cold;
   for (std::size_t i = 0; i < n; ++i) {
     if (!is_active(step, i)) continue;
     ++stats_.zone_steps;
     if (step.u[i] > 0.0) {
       radiating_[i] = 1;
+      radiating_zones_.push_back(i);
     } else if (step.u[i] == 0.0) {
       if (!heats_cold) {
         ++stats_.rate_evals;
@@ -72,6 +74,7 @@ double EnergyIntegrator::advance(const EnergyStep& step) {
       if (*heats_cold) {
         step.u[i] = kColdSeed / scales_.specific_energy;
         radiating_[i] = 1;
+        radiating_zones_.push_back(i);
       } else {
         step.u[i] += step.work[i];
       }
@@ -93,21 +96,20 @@ double EnergyIntegrator::advance(const EnergyStep& step) {
 
 std::span<const double> EnergyIntegrator::net_rates(std::span<const double> rho,
                                                     std::span<const double> u,
-                                                    std::span<const std::uint8_t> want) {
-  return rate_memo_.rates(model_, scales_, rho, u, want, stats_.rate_evals);
+                                                    std::span<const std::size_t> zones) {
+  return rate_memo_.rates(model_, scales_, rho, u, zones, stats_.rate_evals);
 }
 
 hydro::Timestep EnergyIntegrator::cooling_timestep(const GasState& gas, double redshift,
                                                    double c_cool,
                                                    std::span<const std::uint8_t> active) {
   if (model_.redshift() != redshift) model_.set_redshift(redshift);
-  heating_.assign(gas.zones(), 0.0);  // an inactive zone has no cooling time
-  warm_.assign(gas.zones(), 0);  // the zones of one batch for the model, through the memo
+  warm_.clear();  // the zones of one batch for the model, through the memo
   std::optional<bool> heats_cold;  // as in advance(): cold gas is seeded where it is heated
   double seeded_dt = std::numeric_limits<double>::infinity();
   std::size_t seeded_zone = 0;
   for (std::size_t i = 0; i < gas.zones(); ++i) {
-    if (!active.empty() && active[i] == 0) continue;
+    if (!active.empty() && active[i] == 0) continue;  // an inactive zone has no cooling time
     if (gas.u[i] == 0.0) {  // cold: no cooling, but the step that seeds it is bounded by eq (21)
       if (heats_cold && !*heats_cold) continue;
       ++stats_.rate_evals;
@@ -118,12 +120,9 @@ hydro::Timestep EnergyIntegrator::cooling_timestep(const GasState& gas, double r
       if (t < seeded_dt) seeded_dt = t, seeded_zone = i;
       continue;
     }
-    warm_[i] = 1;
+    warm_.push_back(i);
   }
-  const std::span<const double> rates = net_rates(gas.rho, gas.u, warm_);
-  for (std::size_t i = 0; i < gas.zones(); ++i)
-    if (warm_[i] != 0) heating_[i] = rates[i];
-  hydro::Timestep dt = hydro::cooling_timestep(gas, heating_, c_cool);
+  hydro::Timestep dt = hydro::cooling_timestep(gas, net_rates(gas.rho, gas.u, warm_), warm_, c_cool);
   if (seeded_dt < dt.dt) dt = {seeded_dt, hydro::Limiter::cooling, seeded_zone};
   return dt;
 }

@@ -8,7 +8,7 @@ namespace onion::energy {
 std::span<const double> RateMemo::rates(const cooling::CoolingModel& model,
                                         const cooling::CodeUnitScales& scales,
                                         std::span<const double> rho, std::span<const double> u,
-                                        std::span<const std::uint8_t> want, long& evaluations) {
+                                        std::span<const std::size_t> zones, long& evaluations) {
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   const std::size_t n = u.size();
   if (rate_.size() != n || (model.redshift() != redshift_ && model.depends_on_redshift())) {
@@ -17,12 +17,18 @@ std::span<const double> RateMemo::rates(const cooling::CoolingModel& model,
     rate_.assign(n, nan);
   }
   redshift_ = model.redshift();
-  out_.assign(n, nan);
+  // Only the last call's zones are reset: the passes stay over the asked zones, which in a
+  // cooling collapse are the few warm ones among many cold or cooled (55 of 760 at 1e12 M_sun).
+  if (out_.size() != n) {
+    out_.assign(n, nan);
+  } else {
+    for (const std::size_t i : answered_) out_[i] = nan;
+  }
+  answered_.assign(zones.begin(), zones.end());
   batch_zones_.clear();
   batch_rho_.clear();
   batch_u_.clear();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!want.empty() && want[i] == 0) continue;
+  for (const std::size_t i : zones) {
     if (rho[i] == rho_[i] && u[i] == u_[i]) {
       out_[i] = rate_[i];
       continue;

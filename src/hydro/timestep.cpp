@@ -198,9 +198,10 @@ Timestep acceleration_timestep(const GasState& gas, double c_acc) {
   return from_squared(squared_criteria(gas, 1.0).acceleration, c_acc, Limiter::acceleration);
 }
 
-Timestep cooling_timestep(const GasState& gas, std::span<const double> net_heating, double c_cool) {
+Timestep cooling_timestep(const GasState& gas, std::span<const double> net_heating,
+                          std::span<const std::size_t> zones, double c_cool) {
   Timestep best{inf, Limiter::cooling, 0};
-  for (std::size_t i = 0; i < gas.zones(); ++i) {
+  for (const std::size_t i : zones) {
     const double t = c_cool * std::abs(gas.u[i] * gas.rho[i] / net_heating[i]);  // eq (21)
     if (t < best.dt) best = {t, Limiter::cooling, i};
   }

@@ -293,7 +293,7 @@ void Simulation::freeze_shells() {
   const std::span<const double> end_rates = integrator_->end_rates();
   const bool lapse = opts_.energy.freeze_lapse;
   asked_.clear();
-  want_rate_.assign(gas.zones(), 0);
+  want_rate_.clear();
   for (std::size_t i = 0; i < gas.zones(); ++i) {
     double& pending = freeze_pending_[zone_id_[i]];
     if ((pending != 0.0 && !lapse) || !(gas.u[i] > 0.0)) continue;
@@ -307,7 +307,7 @@ void Simulation::freeze_shells() {
       continue;
     }
     asked_.push_back(i);
-    if (std::isnan(end_rates[i])) want_rate_[i] = 1;
+    if (std::isnan(end_rates[i])) want_rate_.push_back(i);
   }
   // eq (21) without c_c, from the rate at the state the step ended in: the integrator's, where
   // it evaluated it on the way (per mass), else from one batch through its memo (the next

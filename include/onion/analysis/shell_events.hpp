@@ -93,6 +93,7 @@ class ShellEvents {
 
  private:
   std::vector<double> t_shock_, t_cool_, t_frozen_, rho_mean_shock_;
+  // The sums behind the events, kept until the zone has cooled (then no event is left to find).
   std::vector<double> heat_q_;   // e_q, specific
   std::vector<double> kin_max_;  // k_max, specific
   std::vector<double> radiated_;  // specific energy radiated since the shock

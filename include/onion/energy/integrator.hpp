@@ -191,12 +191,12 @@ class EnergyIntegrator {
 
   [[nodiscard]] const SolverStats& stats() const { return stats_; }
 
-  // (Gamma - Lambda) in code units at (rho[i], u[i]) where want[i] != 0 (every zone if want
-  // is empty), NaN elsewhere, at the model's redshift; counted in rate_evals. Through one
-  // RateMemo, so that eq (21), eq (14) and the freezing test after the step share the
-  // evaluations of one state (rate_memo.hpp). Valid until the next call.
+  // (Gamma - Lambda) in code units at (rho[i], u[i]) for the listed zones (ascending), NaN
+  // elsewhere, at the model's redshift; counted in rate_evals. Through one RateMemo, so that
+  // eq (21), eq (14) and the freezing test after the step share the evaluations of one state
+  // (rate_memo.hpp). Valid until the next call.
   std::span<const double> net_rates(std::span<const double> rho, std::span<const double> u,
-                                    std::span<const std::uint8_t> want = {});
+                                    std::span<const std::size_t> zones);
   // The memo's contents, for checkpoints (RateMemo::saved and restore).
   [[nodiscard]] std::vector<double> rate_memo_state() const { return rate_memo_.saved(); }
   void restore_rate_memo(std::span<const double> values) { rate_memo_.restore(values); }
@@ -246,6 +246,9 @@ class EnergyIntegrator {
     return plan.start_rate > 0.0 ? u_n / plan.start_rate : std::numeric_limits<double>::infinity();
   }
 
+  // The zones integrate() advances, ascending: those of its step.active, listed (valid
+  // during integrate()).
+  [[nodiscard]] std::span<const std::size_t> radiating_zones() const { return radiating_zones_; }
   [[nodiscard]] bool is_active(const EnergyStep& step, std::size_t i) const {
     return step.active.empty() || step.active[i] != 0;
   }
@@ -266,10 +269,10 @@ class EnergyIntegrator {
 
  private:
   std::vector<double> u_start_;  // u^n of the step being advanced (for the radiated energy)
-  std::vector<double> heating_;  // scratch of cooling_timestep
-  std::vector<std::uint8_t> warm_;  // cooling_timestep's zones for the memo: active, u^n != 0
+  std::vector<std::size_t> warm_;  // cooling_timestep's zones for the memo: active, u^n != 0
   RateMemo rate_memo_;
   std::vector<std::uint8_t> radiating_;  // active zones with u^n > 0: the ones integrated
+  std::vector<std::size_t> radiating_zones_;  // the same, listed
 };
 
 // The integrator that options.name names, cooling with `model` (not owned; it must outlive

@@ -1,5 +1,5 @@
 #pragma once
-#include <cstdint>
+#include <cstddef>
 #include <span>
 #include <vector>
 
@@ -17,14 +17,14 @@ namespace onion::energy {
 class RateMemo {
  public:
   // (Gamma - Lambda) in code energy per code volume per code time at (rho[i], u[i]) (code
-  // units, > 0 and finite) for the zones where want[i] != 0 (every zone if want is empty),
-  // NaN elsewhere, at the model's current redshift. What is not kept is evaluated in one batch
+  // units, > 0 and finite) for the listed zones (ascending indices into rho and u), NaN
+  // elsewhere, at the model's current redshift. What is not kept is evaluated in one batch
   // (CoolingModel::net_rates, which throws NumericalError on a bad state); `evaluations`
   // counts the zones evaluated. The span is valid until the next call.
   std::span<const double> rates(const cooling::CoolingModel& model,
                                 const cooling::CodeUnitScales& scales,
                                 std::span<const double> rho, std::span<const double> u,
-                                std::span<const std::uint8_t> want, long& evaluations);
+                                std::span<const std::size_t> zones, long& evaluations);
 
   // What it keeps, for checkpoints (the kept rates decide how many evaluations the next steps
   // count): the redshift, then rho, u and the rate per zone. restore() takes what saved()
@@ -36,6 +36,7 @@ class RateMemo {
   std::vector<double> rho_, u_, rate_;  // the kept keys and rates, per zone position
   double redshift_ = 0.0;               // of the kept rates
   std::vector<double> out_;
+  std::vector<std::size_t> answered_;  // the zones of out_ that the last call set
   std::vector<std::size_t> batch_zones_;
   std::vector<double> batch_rho_, batch_u_;
   std::vector<cooling::NetRate> batch_rates_;

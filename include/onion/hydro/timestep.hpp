@@ -52,8 +52,10 @@ Timestep velocity_timestep(const GasState& gas, double c_vel);                 /
 // a cold sheet that has just sunk through it at the wall) is crushed within one step that eq
 // (20) allows from its own sound speed. In a shock it binds only below c_acc ~ 0.08.
 Timestep acceleration_timestep(const GasState& gas, double c_acc);
-// eq (21) from the net heating rate (Gamma - Lambda) per unit volume of each zone.
-Timestep cooling_timestep(const GasState& gas, std::span<const double> net_heating, double c_cool);
+// eq (21) over the listed zones (ascending; in a cooling collapse the warm few) from the net
+// heating rate (Gamma - Lambda) per unit volume of each zone.
+Timestep cooling_timestep(const GasState& gas, std::span<const double> net_heating,
+                          std::span<const std::size_t> zones, double c_cool);
 
 // eq (19) over the dark shells, with each shell's interior mass m_int (always > 0: it holds
 // half of the shell itself). A plain loop, about 1 ns a shell (bench_dark_step).

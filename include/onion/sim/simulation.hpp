@@ -134,7 +134,7 @@ class Simulation {
   hydro::ZoneWork work_;                // rho^n and the work of eq (14) of the last step
   std::vector<double> temperature_;     // K, per zone, at the end of the hydro step; NaN: not asked
   std::vector<std::size_t> asked_;       // freeze_shells: the zones whose flag it updates,
-  std::vector<std::uint8_t> want_rate_;  // and those of them whose net rate it evaluates
+  std::vector<std::size_t> want_rate_;   // and those of them whose net rate it evaluates
   std::vector<double> u_before_;        // u^n of the step being taken (scratch)
   std::vector<double> zone_radiated_;   // specific energy each zone radiated in the last step
   analysis::ShellEvents events_;        // shock, cooling and freezing of every gas shell
