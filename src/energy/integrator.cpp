@@ -57,31 +57,37 @@ double EnergyIntegrator::advance(const EnergyStep& step) {
   // the background until its shock. The seed's energy is part of the heating booked in E_rad
   // (u_start_ keeps 0). Whether the background heats cold gas is asked of the first cold zone:
   // below 1e4 K there is no cooling and the photoheating per mass does not depend on density.
+  // The loop keeps its arrays in locals: the model's call is opaque, and after it the
+  // compiler would reload every member's address on every zone's path.
   radiating_.assign(n, 0);
   radiating_zones_.clear();
+  std::uint8_t* radiating = radiating_.data();
+  double* u = step.u.data();
+  const double* work = step.work.data();
   std::optional<bool> heats_cold;
+  long active = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (!is_active(step, i)) continue;
-    ++stats_.zone_steps;
-    if (step.u[i] > 0.0) {
-      radiating_[i] = 1;
+    ++active;
+    if (u[i] > 0.0) {
+      radiating[i] = 1;
       radiating_zones_.push_back(i);
-    } else if (step.u[i] == 0.0) {
-      if (!heats_cold) {
-        ++stats_.rate_evals;
-        heats_cold = model_.net_rate(step.rho_new[i] * scales_.density, kColdSeed).rate > 0.0;
-      }
-      if (*heats_cold) {
-        step.u[i] = kColdSeed / scales_.specific_energy;
-        radiating_[i] = 1;
-        radiating_zones_.push_back(i);
-      } else {
-        step.u[i] += step.work[i];
-      }
+      continue;
+    }
+    if (!(u[i] == 0.0)) throw NumericalError(fmt::format("{}: u^n < 0", describe_zone(step, i, u[i])));
+    if (!heats_cold) {
+      ++stats_.rate_evals;
+      heats_cold = model_.net_rate(step.rho_new[i] * scales_.density, kColdSeed).rate > 0.0;
+    }
+    if (*heats_cold) {
+      u[i] = kColdSeed / scales_.specific_energy;
+      radiating[i] = 1;
+      radiating_zones_.push_back(i);
     } else {
-      throw NumericalError(fmt::format("{}: u^n < 0", describe_zone(step, i, step.u[i])));
+      u[i] += work[i];
     }
   }
+  stats_.zone_steps += active;
   EnergyStep warm = step;
   warm.active = radiating_;
   integrate(warm);
