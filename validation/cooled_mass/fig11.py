@@ -68,10 +68,10 @@ White & Frenk's argument is also applied to onion's own adiabatic 8 M_f halo at 
 collapse; printed and drawn, not checked), which separates the halo's structure from what the
 collapse dynamics adds (README). Label `long`: 190 collapses, about 45 minutes on 2 cores (the
 runs' own wall times summed: pure 218 s, mixed 275-344 s, z_c = 1 143 s, no freezing 328 s,
-N_g = 5000 925 s, the lapse pair 242 s and 2985 s, the scaled pair 21 s). A run
+N_g = 5000 904 s, the lapse pair 242 s and 3051 s, the scaled pair 21 s). A run
 stopped by [run] max_steps (pure_fluid_stiff.toml: 3 million, pure_fluid_ng5000_lapse.toml: 8
 million) counts as unfinished. With --freeze-lapse every series that freezes runs with
-[energy] freeze_lapse = true instead (the choice put to the issue; README).
+[energy] freeze_lapse = true instead (README, "Without freezing").
 """
 import csv
 import io
