@@ -99,8 +99,7 @@ class ArkodeImexIntegrator final : public EnergyIntegrator {
 void ArkodeImexIntegrator::integrate(const EnergyStep& step) {
   zones_.clear();
   plans_.clear();
-  for (std::size_t i = 0; i < step.u.size(); ++i) {
-    if (!is_active(step, i)) continue;
+  for (const std::size_t i : radiating_zones()) {
     const ZonePlan plan = plan_zone(step, i);
     if (plan.explicit_step) {
       step.u[i] = *plan.explicit_step;

@@ -108,8 +108,7 @@ void CvodeIntegrator::integrate(const EnergyStep& step) {
   if (h_first_.size() != step.u.size())
     throw std::invalid_argument(fmt::format("energy (cvode): state for {} zones, step of {}",
                                             h_first_.size(), step.u.size()));
-  for (std::size_t i = 0; i < step.u.size(); ++i) {
-    if (!is_active(step, i)) continue;
+  for (const std::size_t i : radiating_zones()) {
     const ZonePlan plan = plan_zone(step, i);
     if (plan.explicit_step) {
       step.u[i] = *plan.explicit_step;

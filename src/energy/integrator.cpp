@@ -59,9 +59,7 @@ double EnergyIntegrator::advance(const EnergyStep& step) {
   // below 1e4 K there is no cooling and the photoheating per mass does not depend on density.
   // The loop keeps its arrays in locals: the model's call is opaque, and after it the
   // compiler would reload every member's address on every zone's path.
-  radiating_.assign(n, 0);
   radiating_zones_.clear();
-  std::uint8_t* radiating = radiating_.data();
   double* u = step.u.data();
   const double* work = step.work.data();
   std::optional<bool> heats_cold;
@@ -70,7 +68,6 @@ double EnergyIntegrator::advance(const EnergyStep& step) {
     if (!is_active(step, i)) continue;
     ++active;
     if (u[i] > 0.0) {
-      radiating[i] = 1;
       radiating_zones_.push_back(i);
       continue;
     }
@@ -81,16 +78,13 @@ double EnergyIntegrator::advance(const EnergyStep& step) {
     }
     if (*heats_cold) {
       u[i] = kColdSeed / scales_.specific_energy;
-      radiating[i] = 1;
       radiating_zones_.push_back(i);
     } else {
       u[i] += work[i];
     }
   }
   stats_.zone_steps += active;
-  EnergyStep warm = step;
-  warm.active = radiating_;
-  integrate(warm);
+  integrate(step);
 
   // The radiated energy as what the energy equation did beyond the work: the budget
   // E_th + E_rad - (work) then closes to rounding whatever the integrator's own error.

@@ -229,7 +229,7 @@ class EnergyIntegrator {
   EnergyIntegrator(IntegratorOptions options, cooling::CoolingModel& model,
                    const cooling::CodeUnitScales& scales);
 
-  // Advances u of the active zones (the step is checked already); adds to stats().
+  // Advances u of radiating_zones() (the step is checked already); adds to stats().
   virtual void integrate(const EnergyStep& step) = 0;
 
   // What a stiff integrator does with zone i (see Tolerances and Slow cooling above): its
@@ -246,8 +246,8 @@ class EnergyIntegrator {
     return plan.start_rate > 0.0 ? u_n / plan.start_rate : std::numeric_limits<double>::infinity();
   }
 
-  // The zones integrate() advances, ascending: those of its step.active, listed (valid
-  // during integrate()).
+  // The zones integrate() advances, ascending: the active zones with energy (valid during
+  // integrate()).
   [[nodiscard]] std::span<const std::size_t> radiating_zones() const { return radiating_zones_; }
   [[nodiscard]] bool is_active(const EnergyStep& step, std::size_t i) const {
     return step.active.empty() || step.active[i] != 0;
@@ -271,8 +271,7 @@ class EnergyIntegrator {
   std::vector<double> u_start_;  // u^n of the step being advanced (for the radiated energy)
   std::vector<std::size_t> warm_;  // cooling_timestep's zones for the memo: active, u^n != 0
   RateMemo rate_memo_;
-  std::vector<std::uint8_t> radiating_;  // active zones with u^n > 0: the ones integrated
-  std::vector<std::size_t> radiating_zones_;  // the same, listed
+  std::vector<std::size_t> radiating_zones_;  // active zones with u^n > 0: the ones integrated
 };
 
 // The integrator that options.name names, cooling with `model` (not owned; it must outlive
