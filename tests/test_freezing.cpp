@@ -2,9 +2,9 @@
 
 #include <limits>
 
-#include "onion/sim/freezing.hpp"
+#include "onion/boundary/inner_wall.hpp"
 
-using onion::sim::freeze_flag;
+using onion::boundary::freeze_flag;
 
 namespace {
 constexpr double never = std::numeric_limits<double>::infinity();  // t_cool of gas that does not cool

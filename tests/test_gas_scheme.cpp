@@ -127,7 +127,7 @@ TEST_CASE("uniform gas held by an equal external pressure stays at rest without 
   CHECK(s.gas.v[20] > 0.0);
 }
 
-TEST_CASE("the step with the energy left to an integrator is the adiabatic step to the bit") {
+TEST_CASE("the step with the energy apart (update_zones_work, then eq 14) is the adiabatic step to the bit") {
   // A 15% mode 2 of the polytrope shocks its outer shells within a few periods: q, expanding
   // and shrinking zones all occur.
   Options o;
@@ -142,11 +142,17 @@ TEST_CASE("the step with the energy left to an integrator is the adiabatic step 
   for (int n = 0; n < 2000; ++n) {
     const double dt = hydro::gas_timestep(fused.gas, setup::timestep_params(o)).dt;
     hydro::advance(fused, params, dt, gravity::interior_mass_gas_only);
-    hydro::advance(split, params, dt, gravity::interior_mass_gas_only, work,
-                   [&](GasState& gas, const hydro::ZoneWork& w, double) {
-                     for (std::size_t i = 0; i < gas.zones(); ++i) gas.u[i] += w.work[i];
-                     rho_checked += w.rho_old[3];
-                   });
+    // The step loop's order (Simulation::step) with eq (14) as the energy.
+    GasState& gas = split.gas;
+    hydro::kick(gas, 0.5 * (split.dt_prev + dt), params.t_relax);
+    hydro::drift(gas, dt);
+    hydro::update_zones_work(gas, params, work);
+    for (std::size_t i = 0; i < gas.zones(); ++i) gas.u[i] += work.work[i];
+    rho_checked += work.rho_old[3];
+    hydro::equation_of_state(params.gamma, gas.rho, gas.u, gas.p);
+    gravity::interior_mass_gas_only(split);
+    hydro::edge_acceleration(gas, params, gas.accel);
+    split.advance_clock(dt);
   }
   CHECK(rho_checked > 0.0);
   CHECK(fused.gas.r == split.gas.r);

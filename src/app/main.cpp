@@ -129,7 +129,7 @@ int parcel_command(const std::string& input, const std::vector<std::string>& set
   request.cooling = opts.cooling;
   request.gamma = opts.gas.gamma;
   request.c_cool = opts.scheme.c_cool;
-  request.units = opts.units;
+  request.units = {opts.units.length_cm, opts.units.mass_g};
   std::ostringstream csv;
   onion::energy::write_parcel(csv, request);
   write_output("--out", out, csv.str());

@@ -39,15 +39,7 @@ class CvodeIntegrator final : public EnergyIntegrator {
   CvodeIntegrator(const IntegratorOptions& options, cooling::CoolingModel& model,
                   const cooling::CodeUnitScales& scales);
 
-  void remove_front_zones(std::size_t count) override {
-    if (h_first_.empty()) return;
-    h_first_.erase(h_first_.begin(), h_first_.begin() + static_cast<std::ptrdiff_t>(count));
-  }
-  void move_zone_to_front(std::size_t j) override {
-    if (j >= h_first_.size()) return;
-    std::rotate(h_first_.begin(), h_first_.begin() + static_cast<std::ptrdiff_t>(j),
-                h_first_.begin() + static_cast<std::ptrdiff_t>(j) + 1);
-  }
+  void register_zone_arrays(ZoneRegistry& zones) override { zones.add(h_first_); }
   [[nodiscard]] std::vector<double> state() const override { return h_first_; }
   void restore(std::span<const double> state, const SolverStats& stats) override {
     h_first_.assign(state.begin(), state.end());

@@ -1,7 +1,6 @@
 #include "onion/sim/simulation.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -17,18 +16,13 @@
 #include "onion/setup/config.hpp"
 #include "onion/setup/initial_conditions.hpp"
 #include "onion/setup/perturbations.hpp"
-#include "onion/sim/freezing.hpp"
 #include "onion/sim/invariants.hpp"
+#include "onion/sim/phase_clock.hpp"
 #include "onion/sim/progress.hpp"
 
 namespace onion {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 std::string limiter_name(hydro::Limiter l) {
   return std::string(hydro::limiter_names[static_cast<std::size_t>(l)]);
@@ -44,21 +38,46 @@ double outer_radius(const State& state) {
   return 0.0;
 }
 
+// Gas zone i is zone ids[i] at t = 0. Checkpoints from before the cushion hold the count of
+// zones removed at the wall instead: the zones left from the wall inwards.
+std::vector<std::size_t> checkpoint_zone_ids(const Checkpoint& cp, std::size_t zones) {
+  std::vector<std::size_t> ids;
+  ids.reserve(zones);
+  if (const auto saved = cp.arrays.find("zone_id"); saved != cp.arrays.end()) {
+    for (const double id : saved->second) ids.push_back(static_cast<std::size_t>(id));
+    return ids;
+  }
+  const auto offset = static_cast<std::size_t>(cp.scalar("zone_offset"));
+  for (std::size_t i = 0; i < zones; ++i) ids.push_back(offset + i);
+  return ids;
+}
+
+// The wall's rules of the input; freezing is resolved with the integrator (make_energy_solver).
+boundary::WallRules wall_rules(const Options& o) {
+  return {.freeze = false,
+          .accrete = o.boundary.accrete,
+          .accrete_width = o.boundary.accrete_width,
+          .cushion = o.boundary.cushion,
+          .c_f = o.energy.c_f,
+          .freeze_lapse = o.energy.freeze_lapse};
+}
+
 }  // namespace
 
 Simulation::Simulation(Options opts)
     : opts_(std::move(opts)),
       units_(setup::run_units(opts_)),
+      wall_rules_(wall_rules(opts_)),
       scheme_(setup::scheme_params(opts_)),
       dt_params_(setup::timestep_params(opts_)),
       centre_(setup::dark_centre(opts_)),
-      state_(setup::initial_state(opts_)) {
+      state_(setup::initial_state(opts_)),
+      temperatures_([this](std::size_t i) { return temperature_of(i); }) {
   if (setup::has_redshift(opts_)) cosmology_ = setup::run_cosmology(opts_);
   has_dark_ = state_.dark.size() > 0;
+  wall_.emplace(state_, zones_, temperatures_, scheme_, has_dark_);
   events_ = analysis::ShellEvents(state_.gas.zones());
   dm0_ = state_.gas.dm;
-  zone_id_.resize(dm0_.size());
-  std::iota(zone_id_.begin(), zone_id_.end(), std::size_t{0});
   make_energy_solver();
   e0_ = analysis::energies(state_, scheme_.gravity, scheme_.p_ext);
   s0_ = analysis::entropy(state_.gas, scheme_.gamma);
@@ -67,26 +86,6 @@ Simulation::Simulation(Options opts)
 }
 
 namespace {
-double cube(double x) { return x * x * x; }
-
-// Element j of v moves to the front, elements 0 .. j-1 one place on.
-template <class T>
-void move_to_front(std::vector<T>& v, std::size_t j) {
-  const auto at = v.begin() + static_cast<std::ptrdiff_t>(j);
-  std::rotate(v.begin(), at, at + 1);
-}
-
-// Zone j rests on the gas beneath it: both its edges move at under 5% of the free-fall speed
-// (2 G m / r)^(1/2) (G = 1). Sheets held up by a hot cushion sink at 1-3% of it (1e16 M_sun);
-// cooled gas still falling onto the cushion moves at up to 60% (1e10 M_sun), and is left to
-// land, so that the cushion takes its impact.
-bool resting(const GasState& gas, std::size_t j) {
-  constexpr double kResting = 0.05;
-  for (const std::size_t e : {j, j + 1})
-    if (!(gas.v[e] * gas.v[e] < kResting * kResting * 2.0 * gas.m[e] / gas.r[e])) return false;
-  return true;
-}
-
 // The loop's own scalars in a checkpoint, beside those of State (sim/checkpoint_state.cpp).
 std::string limiter_key(std::size_t k) { return "limiter_steps." + std::string(hydro::limiter_names[k]); }
 }  // namespace
@@ -94,28 +93,26 @@ std::string limiter_key(std::size_t k) { return "limiter_steps." + std::string(h
 Simulation::Simulation(Options opts, const Checkpoint& cp)
     : opts_(std::move(opts)),
       units_(setup::run_units(opts_)),
+      wall_rules_(wall_rules(opts_)),
       scheme_(setup::scheme_params(opts_)),
       dt_params_(setup::timestep_params(opts_)),
       centre_(setup::dark_centre(opts_)),
-      state_(unpack_state(cp)) {
+      state_(unpack_state(cp)),
+      temperatures_([this](std::size_t i) { return temperature_of(i); }) {
   if (setup::has_redshift(opts_)) cosmology_ = setup::run_cosmology(opts_);
   has_dark_ = cp.scalar("has_dark") != 0.0;
+  wall_.emplace(state_, zones_, temperatures_, scheme_, has_dark_);
   events_.for_each_array([&](const char* name, std::vector<double>& a) {
     a = cp.array(std::string("shells.") + name);
   });
   dm0_ = cp.array("shells.dm0");
   make_energy_solver();
   radiated_ = cp.scalar("radiated");
-  frozen_energy_ = cp.scalar("frozen_energy");
+  long sunk_zones = 0;
   if (const auto sunk = cp.scalars.find("sunk_zones"); sunk != cp.scalars.end())
-    sunk_zones_ = static_cast<long>(sunk->second);
-  if (const auto ids = cp.arrays.find("zone_id"); ids != cp.arrays.end()) {
-    for (const double id : ids->second) zone_id_.push_back(static_cast<std::size_t>(id));
-  } else {  // checkpoints from before the cushion: the zones left from the wall inwards only
-    zone_id_.resize(state_.gas.zones());
-    std::iota(zone_id_.begin(), zone_id_.end(), static_cast<std::size_t>(cp.scalar("zone_offset")));
-  }
-  freeze_pending_ = cp.array("freeze_pending");
+    sunk_zones = static_cast<long>(sunk->second);
+  wall_->restore(checkpoint_zone_ids(cp, state_.gas.zones()), cp.scalar("frozen_energy"), sunk_zones);
+  freeze_flags_.values() = cp.array("freeze_pending");
   if (integrator_) {
     const std::vector<double>& values = cp.array("integrator.stats");
     std::array<long, energy::SolverStats::count> counts{};
@@ -155,10 +152,10 @@ void Simulation::save_checkpoint(const std::filesystem::path& out_dir) {
   });
   cp.arrays["shells.dm0"] = dm0_;
   cp.scalars["radiated"] = radiated_;
-  cp.scalars["frozen_energy"] = frozen_energy_;
-  cp.scalars["sunk_zones"] = static_cast<double>(sunk_zones_);
-  cp.arrays["zone_id"].assign(zone_id_.begin(), zone_id_.end());
-  cp.arrays["freeze_pending"] = freeze_pending_;
+  cp.scalars["frozen_energy"] = wall_->frozen_energy();
+  cp.scalars["sunk_zones"] = static_cast<double>(wall_->sunk_zones());
+  cp.arrays["zone_id"].assign(wall_->ids().begin(), wall_->ids().end());
+  cp.arrays["freeze_pending"] = freeze_flags_.values();
   if (integrator_) {
     cp.arrays["integrator.state"] = integrator_->state();
     cp.arrays["integrator.rate_memo"] = integrator_->rate_memo_state();
@@ -214,8 +211,9 @@ JsonObject Simulation::cosmology_summary() const {
   return c;
 }
 
-hydro::Timestep Simulation::step() {
-  const Clock::time_point start = Clock::now();
+// eqs (18)-(22): the smallest of the criteria over every gas edge and zone and dark shell,
+// landing the last step on t_end.
+hydro::Timestep Simulation::choose_timestep() {
   hydro::Timestep dt = hydro::gas_timestep(state_.gas, dt_params_);
   if (has_dark_ && dt_params_.gravity)
     dt = hydro::min(dt, hydro::dark_timestep(state_.dark, dt_params_.c_dyn));  // eq (19)
@@ -234,34 +232,36 @@ hydro::Timestep Simulation::step() {
   // The last step lands on t_end: once the gas has frozen or accreted, eq (19) at the outer
   // edge alone allows steps of 0.4% of t0 (1e10 M_sun without freezing ended at z = -0.004).
   if (state_.t + dt.dt > opts_.run.t_end) dt.dt = opts_.run.t_end - state_.t;
-  const Clock::time_point dynamics = Clock::now();
-  summary_.wall_parts.timestep += std::chrono::duration<double>(dynamics - start).count();
-  double energy_seconds = 0.0;
-  auto energy = [this, &energy_seconds](GasState& gas, const hydro::ZoneWork& work, double h) {
-    const Clock::time_point t0 = Clock::now();
-    advance_energy(gas, work, h);
-    energy_seconds += seconds_since(t0);
-  };
+  return dt;
+}
+
+// §2.3's order: the step of eqs (9)-(17), then what looks at the state it ends in.
+hydro::Timestep Simulation::step() {
+  RunSummary::Parts& parts = summary_.wall_parts;
+  sim::PhaseClock clock(parts.timestep);
+  const hydro::Timestep dt = choose_timestep();
+  clock.enter(parts.dynamics);
+  GasState& gas = state_.gas;
+  hydro::kick(gas, 0.5 * (state_.dt_prev + dt.dt), scheme_.t_relax);  // eqs (9), (12)
+  hydro::drift(gas, dt.dt);                                            // eq (10)
+  hydro::update_zones_work(gas, scheme_, work_);  // eqs (11), (15) and the work of eq (14)
+  clock.enter(parts.energy);
+  advance_energy(gas, work_, dt.dt);  // eq (14), or an integrator with cooling
+  clock.enter(parts.dynamics);
+  hydro::equation_of_state(scheme_.gamma, gas.rho, gas.u, gas.p);  // eq (4)
   if (has_dark_) {
-    // The dark kick and drift run after the gas drift, on the same dt^n and dt^{n+1/2}, then
-    // the interior masses of both components from one merge (gravity/shells.hpp).
-    hydro::advance(
-        state_, scheme_, dt.dt,
-        [this, &dt](State& s) {
-          gravity::dark_step(s, dt.dt, centre_);
-          if (!scheme_.gravity) std::fill(s.dark.accel.begin(), s.dark.accel.end(), 0.0);
-        },
-        work_, energy);
+    // The dark kick and drift (eqs 16-17) on the same dt^n and dt^{n+1/2}, then the interior
+    // masses of both components from one merge (gravity/shells.hpp).
+    gravity::dark_step(state_, dt.dt, centre_);
+    if (!scheme_.gravity) std::fill(state_.dark.accel.begin(), state_.dark.accel.end(), 0.0);
   } else {
-    hydro::advance(state_, scheme_, dt.dt, gravity::interior_mass_gas_only, work_, energy);
+    gravity::interior_mass_gas_only(state_);
   }
-  const Clock::time_point shells = Clock::now();
-  summary_.wall_parts.dynamics += std::chrono::duration<double>(shells - dynamics).count() - energy_seconds;
-  summary_.wall_parts.energy += energy_seconds;
+  hydro::edge_acceleration(gas, scheme_, gas.accel);  // a^{n+1} for the next kick
+  state_.advance_clock(dt.dt);
+  clock.enter(parts.shells);
   track_shells();
-  if (freezing_) freeze_shells();
-  if (opts_.boundary.accrete) accrete_onto_wall();
-  summary_.wall_parts.shells += seconds_since(shells);
+  apply_inner_wall();
   ++summary_.limiter_steps[static_cast<std::size_t>(dt.limiter)];
   return dt;
 }
@@ -276,162 +276,16 @@ void Simulation::make_energy_solver() {
   o.max_internal_steps = opts_.energy.max_internal_steps;
   scales_ = cooling::CodeUnitScales::from(units_);
   integrator_ = energy::make_energy_integrator(o, *cooling_, scales_);
+  integrator_->register_zone_arrays(zones_);
   cooling_->set_redshift(cooling_redshift(state_.t));
   const std::string& f = opts_.energy.freezing;
-  freezing_ = f == "on" || (f == "auto" && o.name == "explicit");
-  freeze_pending_.assign(dm0_.size(), 0.0);
+  wall_rules_.freeze = f == "on" || (f == "auto" && o.name == "explicit");
+  freeze_flags_ = boundary::FreezeFlags(dm0_.size());
 }
 
-// With [energy] freeze_lapse the flag is not final. A zone can meet t_cool < c_f t_dyn before
-// its shock, when compression in the infall takes it to the peak of the cooling curve near
-// 1e4 K (787 of the 865 zones frozen at 1e12 M_sun were flagged in their infall), and then be
-// shocked to 1e8-1e9 K, with t_cool far above t_dyn. Kept, the flag freezes such gas hot once
-// it is inside 1.1 r_min, and counts it as cooled: at 1e16-1e17 M_sun that is nearly all of M_c,
-// which then grows with the number of shells (README, "Figs 11-12").
-void Simulation::freeze_shells() {
-  GasState& gas = state_.gas;
-  const std::span<const double> end_rates = integrator_->end_rates();
-  const bool lapse = opts_.energy.freeze_lapse;
-  asked_.clear();
-  want_rate_.clear();
-  for (std::size_t i = 0; i < gas.zones(); ++i) {
-    double& pending = freeze_pending_[zone_id_[i]];
-    if ((pending != 0.0 && !lapse) || !(gas.u[i] > 0.0)) continue;
-    // Gas that has cooled (analysis/shell_events.hpp) qualifies too: cooling to the 1e4 K edge
-    // of the curve takes it through t_cool << t_dyn, but a step can cross that phase (a stiff
-    // integrator cools a shocked zone within one step), and at the edge t_cool is infinite, so
-    // a check at the ends of steps alone leaves such gas to pile up on the wall in a sheet
-    // whose Courant step goes to zero (design.md).
-    if (!std::isnan(events_.t_cool()[zone_id_[i]])) {
-      pending = 1.0;
-      continue;
-    }
-    asked_.push_back(i);
-    if (std::isnan(end_rates[i])) want_rate_.push_back(i);
-  }
-  // eq (21) without c_c, from the rate at the state the step ended in: the integrator's, where
-  // it evaluated it on the way (per mass), else from one batch through its memo (the next
-  // step's eq (21) and eq (14) start from this state and find the rates there).
-  const std::span<const double> rates = integrator_->net_rates(gas.rho, gas.u, want_rate_);
-  for (const std::size_t i : asked_) {
-    double t_cool = std::numeric_limits<double>::infinity();  // where the gas heats
-    if (const double rate = end_rates[i]; !std::isnan(rate)) {
-      if (rate < 0.0) t_cool = gas.u[i] / -rate;
-    } else if (rates[i] < 0.0) {
-      t_cool = gas.rho[i] * gas.u[i] / -rates[i];
-    }
-    const double r = gas.r[i + 1];
-    const double t_dyn = std::sqrt(pi * pi * r * r * r / (4.0 * gas.m[i + 1]));  // eq (19) without c_d
-    double& pending = freeze_pending_[zone_id_[i]];
-    const bool flagged = pending != 0.0;  // then lapse is on, and the rule reads T
-    pending = sim::freeze_flag(flagged, flagged ? zone_temperature(i) : 0.0, t_cool, t_dyn,
-                               opts_.energy.c_f, lapse) ? 1.0 : 0.0;
-  }
-  const double r_min = gas.r.front();
-  const auto pending = [this](std::size_t i) { return freeze_pending_[zone_id_[i]] != 0.0; };
-  do {
-    while (gas.zones() > 1 && pending(0) && gas.r[1] < 1.1 * r_min) freeze_innermost_zone();
-  } while (sink_through_cushion());
-}
-
-void Simulation::freeze_innermost_zone() {
-  events_.freeze(zone_id_[0], state_.t, analysis::mean_interior_density(state_.gas, 1));
-  remove_innermost_zone();
-}
-
-// Without freezing, gas that cools collapses onto the wall and piles up there in a sheet
-// whose Courant step (eq 20) goes to zero as it thins (design.md). The wall is made a sink
-// for such gas: a zone that is cold (below 1.2e4 K, the edge of the cooling curve) and lies on
-// the wall thinner than accrete_width r_min has ended its collapse, and only its mass matters
-// from then on, as in freezing; unlike freezing the gas is evolved all the way down, so
-// nothing depends on c_f or on t_cool/t_dyn. The test is the temperature now, not the shell
-// event "cooled": gas that lands on the sheet is stopped by its pressure rather than by the
-// viscosity, so that it may record no shock (1e10 M_sun: three shells falling at 14 times the
-// sound speed), or keep gaining viscous heat in the sheet's jitter faster than it radiates it,
-// and then blocked the wall for all the gas above it (12 million steps and counting). The
-// events, and with them M_s and M_c, are not changed by accretion: gas below 1e4 K radiates
-// nothing more.
-void Simulation::accrete_onto_wall() {
-  GasState& gas = state_.gas;
-  const double r_min = gas.r.front();
-  const auto cold = [this](std::size_t i) { return zone_temperature(i) < analysis::kCooledTemperature; };
-  do {
-    while (gas.zones() > 1 && cold(0) && gas.r[1] - r_min < opts_.boundary.accrete_width * r_min)
-      remove_innermost_zone();
-  } while (sink_through_cushion());
-}
-
-// Gas can reach the wall hot (the first shells, heated further by the compressions at the
-// wall) and stay hot at low density while the gas above it cools: a dense cold sheet then
-// rests on a light hot cushion, which in three dimensions would be Rayleigh-Taylor unstable
-// and let the cold gas through, but in one keeps it off the wall, so that it neither freezes
-// nor accretes, and its Courant step (eq 20, a sheet 1e-7 of r_min thick) binds the run until
-// the cushion cools: 96% of the 2.3 million steps of a 1e16 M_sun collapse. The interchange
-// puts the cold zone at the wall below the cushion: each zone keeps its mass, density and u
-// (so its volume and pressure), the cushion moves out by the sheet's volume, and the energy
-// released (the sheet's fall through the cushion) is booked in E_frozen with the freezing it
-// leads to. Only a sheet thinner than accrete_width r_min sinks, so that the cushion moves
-// by no more than that, and only one at rest on it (see resting), so that gas still falling
-// in is left to the hydrodynamics. The sheet must be cold now (below 1.2e4 K), as the wall's
-// accretion asks, not have met the shell event "cooled": a sheet zone whose infall the
-// sheet's own pressure stopped records its shock late or never, and at N_g = 5000 and 1e17
-// M_sun such a zone on a lone hot innermost shell bound 5.1 million steps. The cushion may be
-// flagged to freeze (it met t_cool < c_f t_dyn on its way in, before its shock heated it).
-bool Simulation::sink_through_cushion() {
-  GasState& gas = state_.gas;
-  if (gas.zones() < 2) return false;
-  const std::size_t limit = std::min(static_cast<std::size_t>(opts_.boundary.cushion), gas.zones() - 1);
-  double densest_below = 0.0;  // of zones 0 .. j-1
-  std::size_t j = 1;
-  for (; j <= limit; ++j) {
-    densest_below = std::max(densest_below, gas.rho[j - 1]);
-    if (densest_below < gas.rho[j] && gas.r[j + 1] - gas.r[j] < opts_.boundary.accrete_width * gas.r.front() &&
-        zone_temperature(j) < analysis::kCooledTemperature && resting(gas, j))
-      break;
-  }
-  if (j > limit) return false;
-  const analysis::Energies before = analysis::energies(state_, scheme_.gravity, scheme_.p_ext);
-  const double sheet = cube(gas.r[j + 1]) - cube(gas.r[j]);  // its volume over 4 pi / 3
-  for (auto* zone : {&gas.dm, &gas.rho, &gas.u, &gas.p, &gas.q}) move_to_front(*zone, j);
-  move_to_front(zone_id_, j);
-  move_to_front(temperature_, j);
-  if (integrator_) integrator_->move_zone_to_front(j);
-  for (std::size_t k = j; k >= 1; --k) gas.r[k] = std::cbrt(cube(gas.r[k - 1]) + sheet);  // outside in
-  book_rearrangement(before);
-  ++sunk_zones_;
-  return true;
-}
-
-void Simulation::book_rearrangement(const analysis::Energies& before) {
-  GasState& gas = state_.gas;
-  hydro::edge_masses(gas.dm, gas.dm_edge);
-  if (has_dark_)
-    gravity::interior_masses(state_);
-  else
-    gravity::interior_mass_gas_only(state_);
-  hydro::edge_acceleration(gas, scheme_, gas.accel);
-  const analysis::Energies after = analysis::energies(state_, scheme_.gravity, scheme_.p_ext);
-  frozen_energy_ += before.total() - after.total();
-}
-
-void Simulation::remove_innermost_zone() {
-  GasState& gas = state_.gas;
-  const analysis::Energies before = analysis::energies(state_, scheme_.gravity, scheme_.p_ext);
-  const double r_min = gas.r.front();
-  if (integrator_) integrator_->remove_front_zones(1);
-  // The zone that moves down to the wall keeps the temperature of the step's end, as every
-  // other zone does: the wall's accretion and the cushion ask it next.
-  if (temperature_.size() > 1) (void)zone_temperature(1);
-  state_.core_mass += gas.dm.front();
-  for (auto* edge : {&gas.r, &gas.v, &gas.m, &gas.dm_edge, &gas.accel}) edge->erase(edge->begin());
-  for (auto* zone : {&gas.dm, &gas.rho, &gas.u, &gas.p, &gas.q}) zone->erase(zone->begin());
-  zone_id_.erase(zone_id_.begin());
-  if (!temperature_.empty()) temperature_.erase(temperature_.begin());  // the step's, kept in step
-  gas.r.front() = r_min;  // the outer edge moves to the wall and stops there
-  gas.v.front() = 0.0;
-  gas.rho.front() = gas.dm.front() / (4.0 * pi / 3.0 * (cube(gas.r[1]) - cube(r_min)));
-  hydro::equation_of_state(scheme_.gamma, gas.rho, gas.u, gas.p);
-  book_rearrangement(before);
+void Simulation::apply_inner_wall() {
+  if (wall_rules_.freeze) freeze_flags_.update(*wall_, events_, *integrator_, wall_rules_);
+  boundary::apply_wall_rules(*wall_, wall_rules_, &freeze_flags_, events_);
 }
 
 double Simulation::cooling_redshift(double t) const {
@@ -472,7 +326,7 @@ void Simulation::hold_preheated(GasState& gas) {
   const std::vector<double>& t_shock = events_.t_shock();
   double added = 0.0;
   for (std::size_t i = 0; i < gas.zones(); ++i) {
-    if (!std::isnan(t_shock[zone_id_[i]])) continue;
+    if (!std::isnan(t_shock[wall_->id(i)])) continue;
     added += gas.dm[i] * (u_hold - gas.u[i]);
     gas.u[i] = u_hold;
   }
@@ -504,22 +358,11 @@ double Simulation::temperature_of(std::size_t i) const {
   return u_to_T * gas.u[i];
 }
 
-double Simulation::zone_temperature(std::size_t i) {
-  double& T = temperature_[i];
-  if (std::isnan(T)) T = temperature_of(i);
-  return T;
-}
-
-void Simulation::compute_temperatures() {
-  temperature_.resize(state_.gas.zones());
-  for (std::size_t i = 0; i < temperature_.size(); ++i) temperature_[i] = temperature_of(i);
-}
-
 void Simulation::track_shells() {
   if (state_.gas.zones() == 0) return;
-  temperature_.assign(state_.gas.zones(), std::numeric_limits<double>::quiet_NaN());
-  events_.update(state_.gas, work_.rho_old, [this](std::size_t i) { return zone_temperature(i); },
-                 zone_radiated_, state_.t, zone_id_);
+  temperatures_.forget(state_.gas.zones());
+  events_.update(state_.gas, work_.rho_old, [this](std::size_t i) { return temperatures_(i); },
+                 zone_radiated_, state_.t, wall_->ids());
 }
 
 void Simulation::write_shells() {
@@ -548,8 +391,7 @@ void Simulation::write_snapshot() {
   // Velocities brought to t^n, as the energies are (analysis/energies.hpp).
   std::vector<double> v(gas.edges());
   for (std::size_t i = 0; i < v.size(); ++i) v[i] = gas.v[i] + 0.5 * state_.dt_prev * gas.accel[i];
-  compute_temperatures();
-  const std::vector<double>& T = temperature_;
+  const std::vector<double>& T = temperatures_.compute_all(gas.zones());
   const std::string L = unit_label("length", units_.length_cm, "cm");
   const std::string V = unit_label("velocity", units_.velocity_cm_s(), "cm/s");
   const std::string M = unit_label("mass", units_.mass_g, "g");
@@ -557,7 +399,7 @@ void Simulation::write_snapshot() {
   const std::string E = unit_label("specific energy", units_.specific_energy_cgs(), "erg/g");
   const std::string P = unit_label("pressure", units_.pressure_cgs(), "erg/cm^3");
   std::vector<double> zone_id(gas.zones());
-  for (std::size_t i = 0; i < zone_id.size(); ++i) zone_id[i] = static_cast<double>(zone_id_[i]);
+  for (std::size_t i = 0; i < zone_id.size(); ++i) zone_id[i] = static_cast<double>(wall_->id(i));
   std::vector<Field> fields = {
       {"r", gas.r, L},         {"v", v, V},           {"m", gas.m, M},
       {"dm", gas.dm, M},       {"rho", gas.rho, D},   {"u", gas.u, E},
@@ -589,13 +431,13 @@ void Simulation::record_history(const hydro::Timestep& dt) {
   const analysis::Energies e = analysis::energies(state_, scheme_.gravity, scheme_.p_ext);
   const double s = analysis::entropy(state_.gas, scheme_.gamma);
   // Radiated energy has left the gas: it belongs to the total that is conserved.
-  const double total = e.total() + radiated_ + frozen_energy_;
+  const double total = e.total() + radiated_ + wall_->frozen_energy();
   const double error = std::abs(total - e0_.total()) / energy_scale_;
   summary_.energy_error = std::max(summary_.energy_error, error);
   std::vector<double> row = {state_.t};
   if (cosmology_) row.push_back(*redshift());
   row.insert(row.end(), {static_cast<double>(state_.step), dt.dt, static_cast<double>(dt.limiter),
-                         e.kinetic, e.thermal, e.potential, radiated_, frozen_energy_, total, s,
+                         e.kinetic, e.thermal, e.potential, radiated_, wall_->frozen_energy(), total, s,
                          static_cast<double>(dt.index), outer_radius(state_),
                          events_.shocked_mass(dm0_), events_.cooled_mass(dm0_)});
   out_->append_history(row);
@@ -654,7 +496,7 @@ RunSummary Simulation::run(const std::filesystem::path& out_dir) {
     while (more_steps()) {
       last = step();
       check_invariants();
-      const Clock::time_point output = Clock::now();
+      const sim::PhaseClock clock(summary_.wall_parts.output);
       if (state_.step % opts_.output.history_every == 0) record_history(last);
       if (state_.t >= next_snapshot_ && more_steps()) {
         write_snapshot();
@@ -665,7 +507,6 @@ RunSummary Simulation::run(const std::filesystem::path& out_dir) {
         last_checkpoint_wall = progress.wall_seconds();
         save_checkpoint(out_dir);
       }
-      summary_.wall_parts.output += seconds_since(output);
       progress.update(state_.t, state_.step, last.dt, limiter_name(last.limiter), redshift());
     }
   } catch (const NumericalError& e) {
@@ -708,15 +549,15 @@ void Simulation::write_summary(const std::filesystem::path& out_dir) const {
   s.set("cooling", integrator_ != nullptr);
   s.set("integrator", integrator_ ? std::string(integrator_->name()) : std::string("adiabatic"));
   s.set("radiated_energy", radiated_);
-  s.set("freezing", freezing_);
-  s.set("frozen_energy", frozen_energy_);
+  s.set("freezing", wall_rules_.freeze);
+  s.set("frozen_energy", wall_->frozen_energy());
   // The zones removed at the wall were frozen (§2.4) or, with [boundary] accrete, absorbed.
   const auto t_frozen = events_.t_frozen();
   const auto frozen = std::count_if(t_frozen.begin(), t_frozen.end(), [](double t) { return !std::isnan(t); });
-  const auto removed = static_cast<long>(dm0_.size() - zone_id_.size());
+  const auto removed = static_cast<long>(dm0_.size() - wall_->ids().size());
   s.set("frozen_zones", static_cast<long>(frozen));
   s.set("accreted_zones", removed - static_cast<long>(frozen));
-  s.set("sunk_zones", sunk_zones_);
+  s.set("sunk_zones", wall_->sunk_zones());
   if (integrator_) {
     JsonObject stats;
     for (const auto& [name, value] : integrator_->stats().named()) stats.set(std::string(name), value);
@@ -744,7 +585,7 @@ void Simulation::write_summary(const std::filesystem::path& out_dir) const {
   masses.set("cooled_within_dynamical_time", events_.cooled_mass_within_dynamical_time(dm0_));
   masses.set("frozen", events_.frozen_mass(dm0_));
   std::vector<bool> left(dm0_.size(), true);
-  for (const std::size_t id : zone_id_) left[id] = false;
+  for (const std::size_t id : wall_->ids()) left[id] = false;
   double removed_mass = 0.0;
   for (std::size_t z = 0; z < dm0_.size(); ++z)
     if (left[z]) removed_mass += dm0_[z];

@@ -2,7 +2,7 @@
 #include <cstddef>
 #include <ostream>
 
-#include "onion/setup/options.hpp"
+#include "onion/cooling/cooling_options.hpp"
 
 // The data of the paper's Fig 1 and more, for `onion cooling-curve`: at one hydrogen density
 // and redshift, on a grid of temperatures, the equilibrium abundances, mu, the cooling rate of

@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-#include "onion/setup/options.hpp"
+#include "onion/cooling/cooling_options.hpp"
 
 // The interface through which the energy integrators see radiative cooling and heating: the
 // net rate (Gamma - Lambda) per unit volume of gas of density rho and specific internal energy

@@ -2,7 +2,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "onion/gravity/dark_shells.hpp"
+#include "onion/core/dark_shells.hpp"
 
 namespace onion {
 
@@ -27,6 +27,25 @@ struct GasState {
 
   // Allocates every array for n zones, zero-filled; n = 0 leaves every array empty (no edge).
   void resize(std::size_t n_zones);
+
+  // Every edge-centred and every zone-centred array with its name, for `gas` a GasState or a
+  // const one: the lists behind the checkpoint and the zone registry.
+  template <class Gas, class F>
+  static void for_each_edge_array(Gas& gas, F&& f) {
+    f("r", gas.r);
+    f("v", gas.v);
+    f("m", gas.m);
+    f("dm_edge", gas.dm_edge);
+    f("accel", gas.accel);
+  }
+  template <class Gas, class F>
+  static void for_each_zone_array(Gas& gas, F&& f) {
+    f("dm", gas.dm);
+    f("rho", gas.rho);
+    f("u", gas.u);
+    f("p", gas.p);
+    f("q", gas.q);
+  }
 };
 
 // The complete evolving state of a run.
@@ -37,6 +56,13 @@ struct State {
   double core_mass = 0.0;  // mass inside the inner wall that still gravitates
   GasState gas;
   DarkShells dark;
+
+  // The end of a step of length dt: t^{n+1} = t^n + dt, which is dt^{n+1/2} for eq (12).
+  void advance_clock(double dt) {
+    t += dt;
+    dt_prev = dt;
+    ++step;
+  }
 };
 
 }  // namespace onion

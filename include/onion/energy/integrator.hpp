@@ -13,6 +13,7 @@
 
 #include "onion/cooling/cooling_model.hpp"
 #include "onion/core/state.hpp"
+#include "onion/core/zone_registry.hpp"
 #include "onion/energy/rate_memo.hpp"
 #include "onion/hydro/timestep.hpp"
 
@@ -214,12 +215,9 @@ class EnergyIntegrator {
   [[nodiscard]] virtual std::vector<double> state() const { return {}; }
   virtual void restore(std::span<const double> state, const SolverStats& stats);
 
-  // The innermost `count` zones have left the gas (frozen, §2.4): per-zone state drops them,
-  // so that zone i of the next step is zone i + count of the last.
-  virtual void remove_front_zones(std::size_t count) { (void)count; }
-  // Zone j has moved to the front below zones 0 .. j-1 (cooled gas sunk through a lighter
-  // cushion at the wall): per-zone state moves with it.
-  virtual void move_zone_to_front(std::size_t j) { (void)j; }
+  // Registers the per-zone state, which moves with its zone when zones leave or move at the
+  // wall (the rate memo is not: a zone that moved simply misses it).
+  virtual void register_zone_arrays(ZoneRegistry& zones) { (void)zones; }
 
   [[nodiscard]] virtual std::string_view name() const = 0;
   [[nodiscard]] const IntegratorOptions& options() const { return options_; }

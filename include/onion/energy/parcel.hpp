@@ -3,7 +3,9 @@
 #include <string>
 
 #include "onion/energy/integrator.hpp"
-#include "onion/setup/options.hpp"
+#include "onion/cooling/cooling_options.hpp"
+#include "onion/core/constants.hpp"
+#include "onion/core/units.hpp"
 
 // `onion parcel`: one gas parcel cooled by the cooling model of the [cooling] keys through one
 // of the energy integrators, stepped as the step loop would step a zone, so that the
@@ -27,7 +29,7 @@ struct ParcelRequest {
   IntegratorOptions integrator;
   CoolingOptions cooling;    // the physics and the method ([cooling] keys)
   double gamma = 5.0 / 3.0;  // [gas] gamma
-  UnitOptions units;         // the code units the integrator works in ([units] keys)
+  Units units{cgs::R_sun, cgs::M_sun};  // the code units the integrator works in ([units] keys)
 };
 
 // Cools the parcel and writes CSV: '#' lines saying what was computed and the units, the header

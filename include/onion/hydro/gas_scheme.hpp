@@ -51,14 +51,8 @@ void update_zones_work(GasState& gas, const SchemeParams& params, ZoneWork& work
 template <class InteriorMass>
 void advance(State& state, const SchemeParams& params, double dt_next, InteriorMass&& interior_mass);
 
-// The same step with the energy left to `energy(GasState& gas, const ZoneWork& work, double dt)`,
-// which must take every zone's u from u^n to u^{n+1} (e.g. u^n + w plus radiative cooling and
-// heating); p then follows from eq (4), before the interior masses.
-template <class InteriorMass, class EnergyUpdate>
-void advance(State& state, const SchemeParams& params, double dt_next, InteriorMass&& interior_mass,
-             ZoneWork& work, EnergyUpdate&& energy);
-
-// The pieces of advance(), exposed for tests and benchmarks.
+// The pieces of advance(); the step loop (sim/simulation.cpp) takes them one by one, with the
+// energy between update_zones_work and eq (4).
 void kick(GasState& gas, double dt_n, double t_relax);    // eq (9)
 void drift(GasState& gas, double dt_next);                 // eq (10)
 

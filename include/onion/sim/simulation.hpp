@@ -7,11 +7,14 @@
 
 #include "onion/analysis/energies.hpp"
 #include "onion/analysis/shell_events.hpp"
+#include "onion/boundary/inner_wall.hpp"
+#include "onion/boundary/wall_zones.hpp"
 #include "onion/cooling/cooling_model.hpp"
 #include "onion/core/cosmology.hpp"
 #include "onion/energy/integrator.hpp"
 #include "onion/core/state.hpp"
 #include "onion/core/units.hpp"
+#include "onion/core/zone_registry.hpp"
 #include "onion/gravity/shells.hpp"
 #include "onion/hydro/gas_scheme.hpp"
 #include "onion/hydro/timestep.hpp"
@@ -69,6 +72,7 @@ class Simulation {
   [[nodiscard]] std::optional<double> redshift() const;
 
  private:
+  [[nodiscard]] hydro::Timestep choose_timestep();
   void write_snapshot();
   void record_history(const hydro::Timestep& dt);
   void check_invariants() const;
@@ -78,16 +82,6 @@ class Simulation {
   void advance_energy(GasState& gas, const hydro::ZoneWork& work, double dt);
   // §5's pre-heating test: holds every zone that has not shocked at [gas] preheat_temperature.
   void hold_preheated(GasState& gas);
-  // [boundary] accrete: removes cooled zones that have settled on the wall into the core.
-  void accrete_onto_wall();
-  // Moves the innermost zone's mass into the core and its energy into E_frozen.
-  void remove_innermost_zone();
-  // [boundary] cushion: moves the innermost zone that has cooled to the wall when the at most
-  // `cushion` zones beneath it are all lighter; returns whether it moved one.
-  bool sink_through_cushion();
-  // The edge and interior masses and accelerations after zones moved or left at the wall,
-  // and the energy that changed booked in E_frozen.
-  void book_rearrangement(const analysis::Energies& before);
   void track_shells();
   void roll_back_step(GasState& gas, const hydro::ZoneWork& work, double dt);
   // With [cooling] enabled: the cooling model and the [energy] integrator; else nothing.
@@ -95,18 +89,10 @@ class Simulation {
   // The redshift of the rates at time t: the run's clock, or z = 0 without one.
   [[nodiscard]] double cooling_redshift(double t) const;
   // The temperature of zone i (K): through the cooling model's equilibrium mu with cooling
-  // on, through [gas] mu without. zone_temperature keeps it in temperature_ for the rest of
-  // the step's bookkeeping, which asks it of few zones (a mu solve each, once a quarter of an
-  // explicit run's time when made for every zone); compute_temperatures fills every zone.
+  // on, through [gas] mu without.
   [[nodiscard]] double temperature_of(std::size_t i) const;
-  double zone_temperature(std::size_t i);
-  void compute_temperatures();
-  // §2.4: flags every zone whose t_cool < c_f t_dyn, or that has cooled (for good: "we
-  // continue to evolve the shell until it reaches r < 1.1 r_min"), then freezes the innermost while it is flagged
-  // and its outer edge is inside 1.1 r_min: its mass joins the core inside the wall, its outer
-  // edge becomes the wall at r_min, and the energy it takes away is booked in E_frozen.
-  void freeze_shells();
-  void freeze_innermost_zone();
+  // The rules at the inner wall at the end of a step (boundary/inner_wall.hpp).
+  void apply_inner_wall();
   void save_checkpoint(const std::filesystem::path& out_dir);
   void declare_history();
   [[nodiscard]] JsonObject cosmology_summary() const;
@@ -119,22 +105,18 @@ class Simulation {
   std::unique_ptr<energy::EnergyIntegrator> integrator_;   // null without cooling
   // Energy radiated since the start, code units (E_rad), less what the pre-heating put in.
   double radiated_ = 0.0;
-  bool freezing_ = false;  // [energy] freezing, resolved
-  double frozen_energy_ = 0.0;     // energy taken out of the gas by freezing (E_frozen)
-  long sunk_zones_ = 0;            // cooled zones sunk through a cushion (sink_through_cushion)
-  // Gas zone i is zone zone_id_[i] at t = 0: frozen and accreted zones have left the arrays,
-  // and cooled gas sunk through a lighter cushion (sink_through_cushion) has changed places.
-  std::vector<std::size_t> zone_id_;
-  std::vector<double> freeze_pending_;  // per zone at t = 0: 1 once t_cool < c_f t_dyn
+  boundary::WallRules wall_rules_;
+  boundary::FreezeFlags freeze_flags_;  // with freezing on
   hydro::SchemeParams scheme_;
   hydro::TimestepParams dt_params_;
   gravity::DarkCentre centre_;
   bool has_dark_ = false;  // the run started with dark shells (some may be absorbed later)
   State state_;
+  ZoneRegistry zones_;                  // every per-zone array beyond the gas's own
+  boundary::ZoneTemperatures temperatures_;  // of the step's end
+  // The gas zones the wall's rules remove and reorder, with their ids at t = 0 and E_frozen.
+  std::optional<boundary::WallZones> wall_;
   hydro::ZoneWork work_;                // rho^n and the work of eq (14) of the last step
-  std::vector<double> temperature_;     // K, per zone, at the end of the hydro step; NaN: not asked
-  std::vector<std::size_t> asked_;       // freeze_shells: the zones whose flag it updates,
-  std::vector<std::size_t> want_rate_;   // and those of them whose net rate it evaluates
   std::vector<double> u_before_;        // u^n of the step being taken (scratch)
   std::vector<double> zone_radiated_;   // specific energy each zone radiated in the last step
   analysis::ShellEvents events_;        // shock, cooling and freezing of every gas shell

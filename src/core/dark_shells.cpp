@@ -1,4 +1,4 @@
-#include "onion/gravity/dark_shells.hpp"
+#include "onion/core/dark_shells.hpp"
 
 #include <numeric>
 

@@ -1,0 +1,128 @@
+#!/usr/bin/python3
+"""Runs the same inputs with two onion binaries and says whether their outputs are the same bits.
+
+For a change that must not move a number (a refactoring): every dataset and attribute of run.h5
+and every value of summary.json except the wall-clock ones must be identical, NaN matching NaN.
+The cases cover each rule at the inner wall (freezing, accretion, the cushion, the lapse),
+each energy integrator, dark shells, pre-heating and the table and polytrope profiles; each
+takes a few seconds. Prints one line per case and exits 1 if any differs.
+
+usage: /usr/bin/python3 tools/same_bits.py --old OLD_ONION --new NEW_ONION [--work DIR] [--case NAME ...]
+"""
+import argparse
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+collapse = os.path.join(root, "examples", "collapse.toml")
+peak_1e9 = ["--set", "peak.filter_mass=1e9"]
+CASES = {
+    "explicit-freeze": (collapse, ["--set", "energy.integrator=explicit"]),
+    "explicit-freeze-1e9-lapse": (collapse, ["--set", "energy.integrator=explicit",
+                                             "--set", "energy.freeze_lapse=true"] + peak_1e9),
+    "imex-accrete-cushion": (collapse, ["--set", "energy.freezing=off", "--set", "boundary.accrete=true",
+                                        "--set", "boundary.cushion=5", "--set", "peak.filter_mass=1e14"]),
+    "cvode-freeze-cushion": (collapse, ["--set", "energy.integrator=cvode", "--set", "boundary.cushion=3",
+                                        "--set", "initial.n_shells=300"] + peak_1e9),
+    "cvode-accrete-cushion": (collapse, ["--set", "energy.integrator=cvode", "--set", "energy.freezing=off",
+                                         "--set", "boundary.accrete=true", "--set", "boundary.cushion=5",
+                                         "--set", "initial.n_shells=300", "--set", "peak.filter_mass=1e14"]),
+    "imex-nofreeze-capped": (collapse, ["--set", "energy.freezing=off", "--set", "run.max_steps=20000"]),
+    "mixed-explicit": (collapse, ["--set", "energy.integrator=explicit", "--set", "cosmology.omega_b=0.1",
+                                  "--set", "dark.n_shells=1000", "--set", "peak.filter_mass=1e11"]),
+    "preheat": (collapse, ["--set", "energy.integrator=explicit", "--set", "gas.preheat_temperature=1e5",
+                           "--set", "initial.n_shells=300"]),
+    "adiabatic-peak": (collapse, ["--set", "cooling.enabled=false", "--set", "run.t_end=0.5"]),
+    "polytrope-mode": (os.path.join(root, "tests", "regression", "polytrope_mode2.toml"), []),
+    "mixed-tophat": (os.path.join(root, "tests", "regression", "mixed_tophat.toml"), []),
+    "table-collapse": (os.path.join(root, "tests", "regression", "table_collapse.toml"), []),
+}
+WALL_KEYS = {"wall_seconds", "wall_seconds_parts"}
+
+
+def run(onion, toml, sets, out):
+    shutil.rmtree(out, ignore_errors=True)
+    cmd = [onion, "run", toml, "--out", out, "--quiet", "--set", "output.checkpoint_every=0"] + sets
+    return subprocess.run(cmd, capture_output=True, text=True).returncode
+
+
+def same(a, b):
+    a, b = np.asarray(a), np.asarray(b)
+    if a.shape != b.shape or a.dtype != b.dtype:
+        return False
+    if a.dtype.kind == "f":
+        return bool(np.array_equal(a, b, equal_nan=True))
+    return bool(np.array_equal(a, b))
+
+
+def h5_differences(path_a, path_b):
+    out = []
+    with h5py.File(path_a, "r") as fa, h5py.File(path_b, "r") as fb:
+        def visit(name, obj):
+            if name not in fb:
+                out.append(f"{name} missing")
+                return
+            other = fb[name]
+            for k, v in obj.attrs.items():
+                if k not in other.attrs or not same(v, other.attrs[k]):
+                    out.append(f"{name}@{k}")
+            if isinstance(obj, h5py.Dataset) and not same(obj[()], other[()]):
+                out.append(name)
+        fa.visititems(visit)
+        extra = []
+        fb.visit(lambda name: extra.append(name) if name not in fa else None)
+        out += [f"{n} extra" for n in extra]
+    return out
+
+
+def json_differences(a, b, path=""):
+    if isinstance(a, dict) and isinstance(b, dict):
+        out = []
+        for k in sorted(set(a) | set(b)):
+            if k in WALL_KEYS:
+                continue
+            if k not in a or k not in b:
+                out.append(f"{path}{k} only in one")
+            else:
+                out += json_differences(a[k], b[k], f"{path}{k}.")
+        return out
+    if isinstance(a, float) and isinstance(b, float) and math.isnan(a) and math.isnan(b):
+        return []
+    return [] if a == b and type(a) is type(b) else [f"{path[:-1]}: {a!r} != {b!r}"]
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--old", required=True)
+    p.add_argument("--new", required=True)
+    p.add_argument("--work", default="same-bits")
+    p.add_argument("--case", nargs="*", default=list(CASES))
+    args = p.parse_args()
+    failed = 0
+    for name in args.case:
+        toml, sets = CASES[name]
+        dirs = [os.path.join(args.work, name, which) for which in ("old", "new")]
+        codes = [run(binary, toml, sets, d) for binary, d in zip((args.old, args.new), dirs)]
+        diffs = [] if codes[0] == codes[1] else [f"exit codes {codes[0]} != {codes[1]}"]
+        diffs += h5_differences(*(os.path.join(d, "run.h5") for d in dirs))
+        summaries = []
+        for d in dirs:
+            with open(os.path.join(d, "summary.json")) as f:
+                summaries.append(json.load(f))
+        diffs += json_differences(*summaries)
+        steps = summaries[1].get("steps")
+        print(f"{name:28s} {'same' if not diffs else 'DIFFERENT'}  ({steps} steps, exit {codes[1]})"
+              + ("" if not diffs else ": " + "; ".join(diffs[:8])), flush=True)
+        failed += bool(diffs)
+    sys.exit(1 if failed else 0)
+
+
+if __name__ == "__main__":
+    main()
