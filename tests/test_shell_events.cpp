@@ -29,8 +29,9 @@ struct OneZone {
     gas.rho = {rho};
     gas.q = {q};
     const std::vector<double> temperature{T}, lost{radiated};
+    const std::vector<double> viscous_work{-q * (1.0 / rho - 1.0 / rho_old[0])};
     const std::vector<std::size_t> ids{0};
-    e.update(gas, rho_old, [&](std::size_t i) { return temperature[i]; }, lost, t, ids);
+    e.update(gas, viscous_work, [&](std::size_t i) { return temperature[i]; }, lost, t, ids);
   }
 };
 
@@ -85,7 +86,7 @@ TEST_CASE("cooled: below 1.2e4 K after the shock, having radiated half the shock
 
   // Frozen without a recorded shock: shocked, cooled (within its dynamical time) at the freeze.
   analysis::ShellEvents f(1);
-  f.freeze(0, 7.0, 0.5);
+  f.freeze(0, 0, 7.0, 0.5);
   CHECK(f.t_frozen()[0] == 7.0);
   CHECK(f.t_shock()[0] == 7.0);
   CHECK(f.rho_mean_shock()[0] == 0.5);
@@ -95,7 +96,7 @@ TEST_CASE("cooled: below 1.2e4 K after the shock, having radiated half the shock
 
   // Frozen after its shock: the shock's time and density stay.
   const double rho_at = e.rho_mean_shock()[0];
-  e.freeze(0, 10.0, 99.0);
+  e.freeze(0, 0, 10.0, 99.0);
   CHECK(e.t_shock()[0] == 2.0);
   CHECK(e.rho_mean_shock()[0] == rho_at);
   CHECK(e.t_cool()[0] == 6.0);

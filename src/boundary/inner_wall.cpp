@@ -35,7 +35,7 @@ void freeze_flagged(WallZones& zones, const FreezeFlags& flags, analysis::ShellE
   const double r_min = gas.r.front();
   do {
     while (gas.zones() > 1 && flags.flagged(zones.id(0)) && gas.r[1] < 1.1 * r_min) {
-      events.freeze(zones.id(0), zones.t(), analysis::mean_interior_density(gas, 1));
+      events.freeze(0, zones.id(0), zones.t(), analysis::mean_interior_density(gas, 1));
       zones.remove_innermost();
     }
   } while (sink_through_cushion(zones, rules));

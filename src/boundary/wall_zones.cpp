@@ -18,18 +18,24 @@ double cube(double x) {
 }  // namespace
 
 void ZoneTemperatures::forget(std::size_t zones) {
+  if (!asked_ && values_.size() == zones) return;  // all NaN already
   values_.assign(zones, std::numeric_limits<double>::quiet_NaN());
+  asked_ = false;
 }
 
 const std::vector<double>& ZoneTemperatures::compute_all(std::size_t zones) {
   values_.resize(zones);
   for (std::size_t i = 0; i < zones; ++i) values_[i] = temperature_of_(i);
+  asked_ = true;
   return values_;
 }
 
 double ZoneTemperatures::operator()(std::size_t i) {
   double& T = values_[i];
-  if (std::isnan(T)) T = temperature_of_(i);
+  if (std::isnan(T)) {
+    T = temperature_of_(i);
+    asked_ = true;
+  }
   return T;
 }
 

@@ -117,14 +117,16 @@ ONION_MULTIVERSION
 void zone_work_loop(const double* __restrict r, const double* __restrict v,
                     const double* __restrict dm, double* __restrict rho,
                     const double* __restrict p, double* __restrict q,
-                    double* __restrict rho_old, double* __restrict work, std::size_t n,
-                    double c_q) {
+                    double* __restrict rho_old, double* __restrict work,
+                    double* __restrict viscous_work, std::size_t n, double c_q) {
   for (std::size_t i = 0; i < n; ++i) {
     const ZoneChange z = zone_change(r, v, dm, rho, i, c_q);
     work[i] = -((p[i] + z.q) * (z.vol_new - z.vol_old));
     rho_old[i] = rho[i];
     rho[i] = 1.0 / z.vol_new;
     q[i] = z.q;
+    // From rho^{n+1} as stored, as the shell events read the zone (1/rho^n is vol_old).
+    viscous_work[i] = -(z.q * (1.0 / rho[i] - z.vol_old));
   }
 }
 
@@ -153,8 +155,10 @@ void update_zones(GasState& gas, const SchemeParams& params) {
 void update_zones_work(GasState& gas, const SchemeParams& params, ZoneWork& work) {
   work.rho_old.resize(gas.zones());
   work.work.resize(gas.zones());
+  work.viscous_work.resize(gas.zones());
   zone_work_loop(gas.r.data(), gas.v.data(), gas.dm.data(), gas.rho.data(), gas.p.data(),
-                 gas.q.data(), work.rho_old.data(), work.work.data(), gas.zones(), params.c_q);
+                 gas.q.data(), work.rho_old.data(), work.work.data(), work.viscous_work.data(),
+                 gas.zones(), params.c_q);
 }
 
 }  // namespace onion::hydro

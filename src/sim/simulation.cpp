@@ -77,6 +77,7 @@ Simulation::Simulation(Options opts)
   has_dark_ = state_.dark.size() > 0;
   wall_.emplace(state_, zones_, temperatures_, scheme_, has_dark_);
   events_ = analysis::ShellEvents(state_.gas.zones());
+  events_.register_zone_arrays(zones_);
   dm0_ = state_.gas.dm;
   make_energy_solver();
   e0_ = analysis::energies(state_, scheme_.gravity, scheme_.p_ext);
@@ -102,7 +103,8 @@ Simulation::Simulation(Options opts, const Checkpoint& cp)
   if (setup::has_redshift(opts_)) cosmology_ = setup::run_cosmology(opts_);
   has_dark_ = cp.scalar("has_dark") != 0.0;
   wall_.emplace(state_, zones_, temperatures_, scheme_, has_dark_);
-  events_.for_each_array([&](const char* name, std::vector<double>& a) {
+  events_.register_zone_arrays(zones_);
+  events_.for_each_event_array([&](const char* name, std::vector<double>& a) {
     a = cp.array(std::string("shells.") + name);
   });
   dm0_ = cp.array("shells.dm0");
@@ -112,6 +114,14 @@ Simulation::Simulation(Options opts, const Checkpoint& cp)
   if (const auto sunk = cp.scalars.find("sunk_zones"); sunk != cp.scalars.end())
     sunk_zones = static_cast<long>(sunk->second);
   wall_->restore(checkpoint_zone_ids(cp, state_.gas.zones()), cp.scalar("frozen_energy"), sunk_zones);
+  if (cp.arrays.contains("zones.stage")) {
+    events_.for_each_sum_array([&](const char* name, std::vector<double>& a) {
+      a = cp.array(std::string("zones.") + name);
+    });
+  } else {  // checkpoints from before the sums moved with their zones
+    events_.sums_from_ids(wall_->ids(), cp.array("shells.heat_q"), cp.array("shells.kin_max"),
+                          cp.array("shells.radiated"));
+  }
   freeze_flags_.values() = cp.array("freeze_pending");
   if (integrator_) {
     const std::vector<double>& values = cp.array("integrator.stats");
@@ -147,8 +157,11 @@ void Simulation::save_checkpoint(const std::filesystem::path& out_dir) {
   cp.config_toml = to_toml(opts_);
   cp.source_file = source_file_.empty() ? opts_.source_file : source_file_;
   pack_state(state_, cp);
-  events_.for_each_array([&](const char* name, std::vector<double>& a) {
+  events_.for_each_event_array([&](const char* name, std::vector<double>& a) {
     cp.arrays[std::string("shells.") + name] = a;
+  });
+  events_.for_each_sum_array([&](const char* name, std::vector<double>& a) {
+    cp.arrays[std::string("zones.") + name] = a;
   });
   cp.arrays["shells.dm0"] = dm0_;
   cp.scalars["radiated"] = radiated_;
@@ -361,7 +374,7 @@ double Simulation::temperature_of(std::size_t i) const {
 void Simulation::track_shells() {
   if (state_.gas.zones() == 0) return;
   temperatures_.forget(state_.gas.zones());
-  events_.update(state_.gas, work_.rho_old, [this](std::size_t i) { return temperatures_(i); },
+  events_.update(state_.gas, work_.viscous_work, [this](std::size_t i) { return temperatures_(i); },
                  zone_radiated_, state_.t, wall_->ids());
 }
 

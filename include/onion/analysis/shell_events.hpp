@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "onion/core/state.hpp"
+#include "onion/core/zone_registry.hpp"
 
 // When each gas shell (zone, by its index at t = 0) shocked, cooled and froze (§4.2, §5): the
 // quantities the shocked mass M_s and the cooled mass M_c are read off.
@@ -48,12 +49,12 @@ class ShellEvents {
   ShellEvents() = default;
   explicit ShellEvents(std::size_t zones);
 
-  // After a step from t^n to t (= t^{n+1}): `gas` at t^{n+1}, rho_old its zone densities at
-  // t^n, T(i) the temperature of zone i at t^{n+1} (K; asked only of zones that have shocked,
-  // not yet cooled, and radiated enough, as it costs a solve for mu), radiated the specific
-  // energy each zone radiated over the step (empty: none), ids the index at t = 0 of each gas
-  // zone (zones frozen before have left the arrays).
-  void update(const GasState& gas, std::span<const double> rho_old,
+  // After a step from t^n to t (= t^{n+1}): `gas` at t^{n+1}, viscous_work the work q did on
+  // each zone over the step (hydro::ZoneWork), T(i) the temperature of zone i at t^{n+1} (K; asked
+  // only of zones that have shocked, not yet cooled, and radiated enough, as it costs a solve for
+  // mu), radiated the specific energy each zone radiated over the step (empty: none), ids the index
+  // at t = 0 of each gas zone (zones frozen before have left the arrays).
+  void update(const GasState& gas, std::span<const double> viscous_work,
               const std::function<double(std::size_t)>& T, std::span<const double> radiated,
               double t, std::span<const std::size_t> ids);
   // A zone (index at t = 0) frozen at t, with rho_mean the mean density inside its outer edge.
@@ -61,7 +62,8 @@ class ShellEvents {
   // was stopped there by gas whose pressure, not viscosity, took its infall (a cold sheet), or
   // radiated the heat at once; so M_c <= M_s, as the paper's M_c (gas that "collapses, shocks,
   // and cools", §4.2) requires.
-  void freeze(std::size_t zone, double t, double rho_mean);
+  // `zone` is the index at t = 0 of the gas's zone `position`.
+  void freeze(std::size_t position, std::size_t zone, double t, double rho_mean);
 
   // NaN where the event has not happened.
   [[nodiscard]] const std::vector<double>& t_shock() const { return t_shock_; }
@@ -79,24 +81,37 @@ class ShellEvents {
   [[nodiscard]] double cooled_mass_within_dynamical_time(std::span<const double> dm0) const;
   [[nodiscard]] double frozen_mass(std::span<const double> dm0) const;
 
-  // Every array with its name, for checkpoints (the same list packs and unpacks).
+  // The events of every zone by its index at t = 0, with their names, for checkpoints (the
+  // same list packs and unpacks).
   template <class F>
-  void for_each_array(F&& f) {
+  void for_each_event_array(F&& f) {
     f("t_shock", t_shock_);
     f("t_cool", t_cool_);
     f("t_frozen", t_frozen_);
     f("rho_mean_shock", rho_mean_shock_);
+  }
+  // The sums behind the events, per zone as the gas holds them now (they move with their
+  // zones: register_zone_arrays), for checkpoints.
+  template <class F>
+  void for_each_sum_array(F&& f) {
     f("heat_q", heat_q_);
     f("kin_max", kin_max_);
     f("radiated", radiated_);
+    f("stage", stage_);
   }
+  void register_zone_arrays(ZoneRegistry& zones);
+  // A checkpoint from before the sums moved with their zones held them by index at t = 0:
+  // places them, and the stage from the events, by `ids`.
+  void sums_from_ids(std::span<const std::size_t> ids, std::span<const double> heat_q,
+                     std::span<const double> kin_max, std::span<const double> radiated);
 
  private:
   std::vector<double> t_shock_, t_cool_, t_frozen_, rho_mean_shock_;
-  // The sums behind the events, kept until the zone has cooled (then no event is left to find).
-  std::vector<double> heat_q_;   // e_q, specific
-  std::vector<double> kin_max_;  // k_max, specific
+  // Per zone as the gas holds it now: one pass over the zones reads them in order.
+  std::vector<double> heat_q_;    // e_q, specific
+  std::vector<double> kin_max_;   // k_max, specific
   std::vector<double> radiated_;  // specific energy radiated since the shock
+  std::vector<double> stage_;     // kInfall, kShocked or kCooled (then no event is left to find)
 };
 
 }  // namespace onion::analysis

@@ -30,6 +30,7 @@ class ZoneTemperatures {
  private:
   std::function<double(std::size_t)> temperature_of_;
   std::vector<double> values_;
+  bool asked_ = true;  // false: every value is NaN (a step of an adiabatic run asks none)
 };
 
 class WallZones {

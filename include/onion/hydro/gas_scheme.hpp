@@ -38,6 +38,7 @@ void update_zones(GasState& gas, const SchemeParams& params);
 struct ZoneWork {
   std::vector<double> rho_old;
   std::vector<double> work;
+  std::vector<double> viscous_work;  // its part from q: -q^{n+1} (1/rho^{n+1} - 1/rho^n)
 };
 
 // eqs (11) and (15), and the work of eq (14) into `work`, leaving u (and p) at t^n: rho and q
