@@ -28,19 +28,32 @@ inline std::optional<Budget> parse_budget(int argc, char** argv, double default_
   return b;
 }
 
-inline JsonObject build_info() {
-  JsonObject build;
-  build.set("build_type", build_type);
-  build.set("compiler", cxx_compiler);
-  build.set("CMAKE_CXX_FLAGS", cxx_flags);
-  build.set(cxx_flags_config_name, cxx_flags_config);
+inline nlohmann::ordered_json build_info() {
+  nlohmann::ordered_json build;
+  build["build_type"] = build_type;
+  build["compiler"] = cxx_compiler;
+  build["CMAKE_CXX_FLAGS"] = cxx_flags;
+  build[cxx_flags_config_name] = cxx_flags_config;
   // Which variant of the hot loops this machine runs (core/multiversion.hpp).
 #if defined(ONION_MULTIVERSION_X86)
-  build.set("hot_loops", __builtin_cpu_supports("avx2") ? "avx2" : "baseline");
+  build["hot_loops"] = __builtin_cpu_supports("avx2") ? "avx2" : "baseline";
 #else
-  build.set("hot_loops", "baseline (no multiversioning)");
+  build["hot_loops"] = "baseline (no multiversioning)";
 #endif
   return build;
+}
+
+// What every benchmark prints ahead of its figures: what it measures, its budget (the seconds
+// go under `seconds_key`, after what they are spent on) and the build.
+inline nlohmann::ordered_json report_head(const char* benchmark, const char* description,
+                                          const char* seconds_key, const Budget& budget) {
+  nlohmann::ordered_json out;
+  out["benchmark"] = benchmark;
+  out["description"] = description;
+  out[seconds_key] = budget.seconds;
+  out["repetitions"] = budget.repetitions;
+  out["build"] = build_info();
+  return out;
 }
 
 }  // namespace onion::bench

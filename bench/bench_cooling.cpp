@@ -112,31 +112,29 @@ UVBackground synthetic_treecool() {
   return UVBackground::table(rows);
 }
 
-JsonObject measure_case(const std::string& name, PrimordialGas gas, double z, double seconds,
-                        int repetitions) {
+nlohmann::ordered_json measure_case(const std::string& name, PrimordialGas gas, double z,
+                                    double seconds, int repetitions) {
   gas.set_redshift(z);
   const Points points = make_points(gas, 4096);
   Points few = points;  // the direct evaluation is slow: fewer points
   few.rho.resize(256);
   few.u.resize(256);
-  JsonObject out;
-  out.set("case", name);
-  out.set("z", z);
-  out.set("direct_ns",
-          time_per_eval([&](double rho, double u) { return gas.net_rate(rho, u).rate; }, few,
-                        seconds, repetitions));
+  nlohmann::ordered_json out;
+  out["case"] = name;
+  out["z"] = z;
+  out["direct_ns"] = time_per_eval([&](double rho, double u) { return gas.net_rate(rho, u).rate; },
+                                   few, seconds, repetitions);
   const auto t0 = Clock::now();
   CoolingTable table(gas, TableGrid{});
   table.set_redshift(z);
-  out.set("table_build_seconds", std::chrono::duration<double>(Clock::now() - t0).count());
-  out.set("table_nodes", static_cast<long>(table.nodes_built()));
+  out["table_build_seconds"] = std::chrono::duration<double>(Clock::now() - t0).count();
+  out["table_nodes"] = static_cast<long>(table.nodes_built());
   const CoolingModel& model = table;
-  out.set("table_ns_virtual",
-          time_per_eval([&](double rho, double u) { return model.net_rate(rho, u).rate; }, points,
-                        seconds, repetitions));
-  out.set("table_ns",
-          time_per_eval([&](double rho, double u) { return table.net_rate(rho, u).rate; }, points,
-                        seconds, repetitions));
+  out["table_ns_virtual"] =
+      time_per_eval([&](double rho, double u) { return model.net_rate(rho, u).rate; }, points,
+                    seconds, repetitions);
+  out["table_ns"] = time_per_eval([&](double rho, double u) { return table.net_rate(rho, u).rate; },
+                                  points, seconds, repetitions);
   {  // the batch interface, over the whole array at once
     std::vector<NetRate> rates(points.u.size());
     const std::size_t n = points.u.size();
@@ -153,11 +151,11 @@ JsonObject measure_case(const std::string& name, PrimordialGas gas, double z, do
       sink = sink + s;
       best = std::min(best, (cpu_seconds() - start) * 1e9 / static_cast<double>(sweeps * n));
     }
-    out.set("table_batch_ns", best);
+    out["table_batch_ns"] = best;
   }
-  out.set("table_temperature_ns",
-          time_per_eval([&](double rho, double u) { return table.temperature(rho, u); }, points,
-                        seconds, repetitions));
+  out["table_temperature_ns"] =
+      time_per_eval([&](double rho, double u) { return table.temperature(rho, u); }, points,
+                    seconds, repetitions);
   return out;
 }
 
@@ -168,7 +166,7 @@ int main(int argc, char** argv) {
   if (!budget) return 2;
   const auto [seconds, repetitions] = *budget;
   const UVBackground power_law = UVBackground::power_law(1.0, 1.0, 6.0, CrossSections::osterbrock);
-  std::vector<JsonObject> cases;
+  std::vector<nlohmann::ordered_json> cases;
   cases.push_back(
       measure_case("no UV background", make_gas(UVBackground{}), 0.0, seconds, repetitions));
   cases.push_back(measure_case("no UV background, Compton", make_gas(UVBackground{}, true), 3.0,
@@ -178,19 +176,15 @@ int main(int argc, char** argv) {
   cases.push_back(measure_case("TREECOOL-like table, between two slices",
                                make_gas(synthetic_treecool()), 2.345, seconds, repetitions));
 
-  const JsonObject build = onion::bench::build_info();
-  JsonObject results;
-  for (std::size_t i = 0; i < cases.size(); ++i) results.set(std::to_string(i), cases[i]);
-  JsonObject out;
-  out.set("benchmark", "cooling");
-  out.set("description",
-          "ns per net-rate evaluation (Gamma - Lambda and d/du at given rho, u), direct and "
-          "tabulated, 4096 points log-uniform in T 1e3-1e8 K and n_H 1e-6-1e2 cm^-3, one core, "
-          "thread CPU time, best of repetitions");
-  out.set("seconds_per_case", seconds);
-  out.set("repetitions", repetitions);
-  out.set("build", build);
-  out.set("results", results);
-  std::cout << out.dump() << '\n';
+  nlohmann::ordered_json results;
+  for (std::size_t i = 0; i < cases.size(); ++i) results[std::to_string(i)] = cases[i];
+  nlohmann::ordered_json out = onion::bench::report_head(
+      "cooling",
+      "ns per net-rate evaluation (Gamma - Lambda and d/du at given rho, u), direct and "
+      "tabulated, 4096 points log-uniform in T 1e3-1e8 K and n_H 1e-6-1e2 cm^-3, one core, "
+      "thread CPU time, best of repetitions",
+      "seconds_per_case", *budget);
+  out["results"] = results;
+  std::cout << json_text(out) << '\n';
   return 0;
 }

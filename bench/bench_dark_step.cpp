@@ -184,7 +184,7 @@ State make_tophat(std::size_t n_dark) {
   return setup::initial_state(o);
 }
 
-JsonObject measure(const State& initial, double seconds, int repetitions) {
+nlohmann::ordered_json measure(const State& initial, double seconds, int repetitions) {
   const std::size_t n_dark = initial.dark.size(), n_gas = initial.gas.zones();
   long steps = 0;
   {
@@ -219,18 +219,18 @@ JsonObject measure(const State& initial, double seconds, int repetitions) {
   }
   const double crossings = static_cast<double>(inversions(s.dark.r)) / static_cast<double>(n_dark);
   const double shells = static_cast<double>(n_dark);
-  JsonObject result;
-  result.set("dark_shells", static_cast<long>(n_dark));
-  result.set("gas_zones", static_cast<long>(n_gas));
-  result.set("steps_per_repetition", steps);
-  result.set("ns_per_step", best_total * per_step);
-  result.set("inversions_per_shell_step", crossings);
+  nlohmann::ordered_json result;
+  result["dark_shells"] = static_cast<long>(n_dark);
+  result["gas_zones"] = static_cast<long>(n_gas);
+  result["steps_per_repetition"] = steps;
+  result["ns_per_step"] = best_total * per_step;
+  result["inversions_per_shell_step"] = crossings;
   if (n_gas == 0) {
-    result.set("ns_per_dark_shell_step", best_total * per_step / shells);
-    JsonObject parts;
+    result["ns_per_dark_shell_step"] = best_total * per_step / shells;
+    nlohmann::ordered_json parts;
     for (const Part p : {dark_timestep, dark_kick_drift, sort, merge, invariants_dark})
-      parts.set(part_names[p], best_part[p] * per_step / shells);
-    result.set("parts_ns_per_dark_shell_step", parts);
+      parts[part_names[p]] = best_part[p] * per_step / shells;
+    result["parts_ns_per_dark_shell_step"] = parts;
   } else {
     const double gas = best_part[gas_timestep] + best_part[gas_kick_drift_zones] +
                        best_part[gas_acceleration] + best_part[invariants_gas];
@@ -238,14 +238,14 @@ JsonObject measure(const State& initial, double seconds, int repetitions) {
                         best_part[invariants_dark];
     const double interior = best_part[sort] + best_part[merge];
     const double sum = gas + dark + interior;
-    JsonObject split;
-    split.set("gas", gas / sum);
-    split.set("dark", dark / sum);
-    split.set("interior_mass", interior / sum);
-    result.set("fraction_of_step", split);
-    JsonObject parts;
-    for (std::size_t p = 0; p < n_parts; ++p) parts.set(part_names[p], best_part[p] * per_step);
-    result.set("parts_ns_per_step", parts);
+    nlohmann::ordered_json split;
+    split["gas"] = gas / sum;
+    split["dark"] = dark / sum;
+    split["interior_mass"] = interior / sum;
+    result["fraction_of_step"] = split;
+    nlohmann::ordered_json parts;
+    for (std::size_t p = 0; p < n_parts; ++p) parts[part_names[p]] = best_part[p] * per_step;
+    result["parts_ns_per_step"] = parts;
   }
   return result;
 }
@@ -256,29 +256,26 @@ int main(int argc, char** argv) {
   const auto budget = onion::bench::parse_budget(argc, argv, 0.6, "bench_dark_step [seconds_per_repetition [repetitions]]");
   if (!budget) return 2;
   const auto [seconds, repetitions] = *budget;
-  const JsonObject build = onion::bench::build_info();
-  JsonObject dark;
-  JsonObject cold;
+  nlohmann::ordered_json dark;
+  nlohmann::ordered_json cold;
   for (const std::size_t n : {10000UL, 100000UL, 1000000UL}) {
-    dark.set(std::to_string(n), measure(make_state(n, 0), seconds, repetitions));
-    cold.set(std::to_string(n), measure(make_tophat(n), seconds, repetitions));
+    dark[std::to_string(n)] = measure(make_state(n, 0), seconds, repetitions);
+    cold[std::to_string(n)] = measure(make_tophat(n), seconds, repetitions);
   }
-  JsonObject mixed;
+  nlohmann::ordered_json mixed;
   for (const std::size_t n : {10000UL, 100000UL})
-    mixed.set("N_g=10000,N_d=" + std::to_string(n), measure(make_state(n, 10000), seconds, repetitions));
-  JsonObject out;
-  out.set("benchmark", "dark_step");
-  out.set("description",
-          "pure dark step (dark_timestep, kick-drift with reflection, incremental sort, merged "
-          "interior masses, invariants) per dark shell, on a relaxed halo with crossing; and "
-          "the split of a mixed step between gas, dark shells and interior masses; one core, "
-          "best of repetitions");
-  out.set("seconds_per_repetition", seconds);
-  out.set("repetitions", repetitions);
-  out.set("build", build);
-  out.set("pure_dark", dark);
-  out.set("cold_tophat", cold);
-  out.set("mixed", mixed);
-  std::cout << out.dump() << '\n';
+    mixed["N_g=10000,N_d=" + std::to_string(n)] =
+        measure(make_state(n, 10000), seconds, repetitions);
+  nlohmann::ordered_json out = onion::bench::report_head(
+      "dark_step",
+      "pure dark step (dark_timestep, kick-drift with reflection, incremental sort, merged "
+      "interior masses, invariants) per dark shell, on a relaxed halo with crossing; and "
+      "the split of a mixed step between gas, dark shells and interior masses; one core, "
+      "best of repetitions",
+      "seconds_per_repetition", *budget);
+  out["pure_dark"] = dark;
+  out["cold_tophat"] = cold;
+  out["mixed"] = mixed;
+  std::cout << json_text(out) << '\n';
   return 0;
 }

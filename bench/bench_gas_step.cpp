@@ -112,7 +112,7 @@ void timed_step(State& state, const hydro::SchemeParams& scheme, const hydro::Ti
   lap(invariants);
 }
 
-JsonObject measure(long n_zones, const Options& opts, double seconds, int repetitions) {
+nlohmann::ordered_json measure(long n_zones, const Options& opts, double seconds, int repetitions) {
   const hydro::SchemeParams scheme = setup::scheme_params(opts);
   const hydro::TimestepParams dtp = setup::timestep_params(opts);
   const State initial = make_state(n_zones, opts);
@@ -153,14 +153,14 @@ JsonObject measure(long n_zones, const Options& opts, double seconds, int repeti
   }
 
   const double to_ns = 1e9 / (static_cast<double>(steps) * zones);
-  JsonObject parts;
-  for (std::size_t p = 0; p < n_parts; ++p) parts.set(part_names[p], best_part[p] * to_ns);
-  JsonObject result;
-  result.set("zones", n_zones);
-  result.set("steps_per_repetition", steps);
-  result.set("ns_per_zone_step", best_total * to_ns);
-  result.set("parts_ns_per_zone_step", parts);
-  result.set("parts_sum_ns_per_zone_step", best_parts_sum * to_ns);
+  nlohmann::ordered_json parts;
+  for (std::size_t p = 0; p < n_parts; ++p) parts[part_names[p]] = best_part[p] * to_ns;
+  nlohmann::ordered_json result;
+  result["zones"] = n_zones;
+  result["steps_per_repetition"] = steps;
+  result["ns_per_zone_step"] = best_total * to_ns;
+  result["parts_ns_per_zone_step"] = parts;
+  result["parts_sum_ns_per_zone_step"] = best_parts_sum * to_ns;
   return result;
 }
 
@@ -174,20 +174,16 @@ int main(int argc, char** argv) {
   opts.polytrope.relax_time = 0.0;
   opts.polytrope.mode = 0;  // motion comes from make_state instead
 
-  const JsonObject build = onion::bench::build_info();
-  JsonObject results;
+  nlohmann::ordered_json results;
   for (const long n : {1000L, 10000L, 100000L, 1000000L})
-    results.set(std::to_string(n), measure(n, opts, seconds, repetitions));
+    results[std::to_string(n)] = measure(n, opts, seconds, repetitions);
 
-  JsonObject out;
-  out.set("benchmark", "gas_step");
-  out.set("description",
-          "adiabatic gas step with self-gravity (gas_timestep, hydro::advance with "
-          "interior_mass_gas_only, check_gas_invariants), one core, best of repetitions");
-  out.set("seconds_per_repetition", seconds);
-  out.set("repetitions", repetitions);
-  out.set("build", build);
-  out.set("results", results);
-  std::cout << out.dump() << '\n';
+  nlohmann::ordered_json out = onion::bench::report_head(
+      "gas_step",
+      "adiabatic gas step with self-gravity (gas_timestep, hydro::advance with "
+      "interior_mass_gas_only, check_gas_invariants), one core, best of repetitions",
+      "seconds_per_repetition", *budget);
+  out["results"] = results;
+  std::cout << json_text(out) << '\n';
   return 0;
 }

@@ -8,7 +8,7 @@ target_include_directories(onion_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_compile_definitions(onion_core PUBLIC ONION_VERSION="${PROJECT_VERSION}")
 target_link_libraries(onion_core
-  PUBLIC fmt::fmt Eigen3::Eigen onion_sanitizers
+  PUBLIC fmt::fmt Eigen3::Eigen nlohmann_json::nlohmann_json onion_sanitizers
   PRIVATE onion_warnings toml11::toml11 hdf5::hdf5
           SUNDIALS::arkode SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixsparse
           SUNDIALS::sunlinsolklu onion_klu)

@@ -1,97 +1,103 @@
+// JSON as onion writes it (io/json.hpp) and summary.json through a run and back through the
+// sweep's reader.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <sstream>
-#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <doctest/doctest.h>
 
 #include "onion/io/json.hpp"
+#include "onion/setup/config.hpp"
+#include "onion/sim/simulation.hpp"
+#include "onion/sweep/sweep.hpp"
+#include "scratch_dir.hpp"
 
 using namespace onion;
+using nlohmann::ordered_json;
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string read_all(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+std::vector<std::string> keys_of(const ordered_json& object) {
+  std::vector<std::string> keys;
+  for (const auto& item : object.items()) keys.push_back(item.key());
+  return keys;
 }
 
 }  // namespace
 
-TEST_CASE("scalars keep insertion order and their types") {
-  JsonObject o;
-  o.set("zeta", 1).set("alpha", 2L).set("yes", true).set("no", false).set("name", "run");
-  CHECK(o.dump(0) == R"({"zeta": 1, "alpha": 2, "yes": true, "no": false, "name": "run"})");
-}
-
-TEST_CASE("an existing key is replaced in place") {
-  JsonObject o;
-  o.set("a", 1).set("b", 2).set("a", std::string("x"));
-  CHECK(o.dump(0) == R"({"a": "x", "b": 2})");
-}
-
-TEST_CASE("doubles round-trip and non-finite values become null") {
-  JsonObject o;
-  o.set("tenth", 0.1)
-      .set("third", 1.0 / 3.0)
-      .set("big", 1e300)
-      .set("tiny", -5e-324)
-      .set("nan", std::nan(""))
-      .set("inf", std::numeric_limits<double>::infinity())
-      .set("list", std::vector<double>{1.5, -std::numeric_limits<double>::infinity(), 2.0});
-  const std::string text = o.dump(0);
-  CHECK(text == R"({"tenth": 0.1, "third": 0.3333333333333333, "big": 1e+300, "tiny": -5e-324, )"
-                R"("nan": null, "inf": null, "list": [1.5, null, 2]})");
-  CHECK(std::stod("0.3333333333333333") == 1.0 / 3.0);
-}
-
-TEST_CASE("strings are escaped") {
-  JsonObject o;
-  o.set("quote \" backslash \\", "tab\there\nnew line \x01 \x1f caf\xc3\xa9 /");
-  CHECK(o.dump(0) ==
-        "{\"quote \\\" backslash \\\\\": \"tab\\there\\nnew line \\u0001 \\u001f caf\xc3\xa9 /\"}");
-}
-
-TEST_CASE("nested objects are indented") {
-  JsonObject inner;
-  inner.set("M_s", 2.5).set("empty", JsonObject{});
-  JsonObject o;
-  o.set("run", "t").set("result", inner).set("v", std::vector<double>{});
-  CHECK(o.dump() ==
+TEST_CASE("json_text: keys in the order set, integers as integers, non-finite as null") {
+  ordered_json o;
+  o["zeta"] = 1;
+  o["alpha"] = 2.0;
+  o["run"] = {{"name", "t"}, {"empty", ordered_json::object()}};
+  o["nan"] = std::nan("");
+  o["list"] = {1.5, -std::numeric_limits<double>::infinity()};
+  CHECK(json_text(o) ==
         "{\n"
-        "  \"run\": \"t\",\n"
-        "  \"result\": {\n"
-        "    \"M_s\": 2.5,\n"
+        "  \"zeta\": 1,\n"
+        "  \"alpha\": 2.0,\n"
+        "  \"run\": {\n"
+        "    \"name\": \"t\",\n"
         "    \"empty\": {}\n"
         "  },\n"
-        "  \"v\": []\n"
+        "  \"nan\": null,\n"
+        "  \"list\": [\n"
+        "    1.5,\n"
+        "    null\n"
+        "  ]\n"
         "}");
-  CHECK(o.dump(0) == R"({"run": "t", "result": {"M_s": 2.5, "empty": {}}, "v": []})");
-  CHECK(JsonObject{}.dump() == "{}");
 }
 
-TEST_CASE("atomic write replaces the file and leaves no temporary behind") {
-  const fs::path dir = fs::path(ONION_BINARY_DIR) / "test-output" / "json";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const fs::path file = dir / "summary.json";
-  write_text_atomic(file, "old");
-  write_text_atomic(file, "{\"new\": 1}\n");
-  CHECK(read_all(file) == "{\"new\": 1}\n");
-  CHECK_FALSE(fs::exists(dir / "summary.json.tmp"));
+TEST_CASE("json_text: doubles read back to the same double") {
+  const std::vector<double> values = {0.1, 1.0 / 3.0, 1e300, -5e-324, 1e12, 2.0 / 3.0 * 1e-17};
+  const ordered_json back = ordered_json::parse(json_text(ordered_json(values)));
+  REQUIRE(back.size() == values.size());
+  for (std::size_t i = 0; i < values.size(); ++i) CHECK(back[i].get<double>() == values[i]);
+}
 
-  const fs::path missing = dir / "no-such-dir" / "summary.json";
-  try {
-    write_text_atomic(missing, "x");
-    FAIL("no exception");
-  } catch (const std::runtime_error& e) {
-    CHECK(std::string(e.what()) ==
-          "cannot write '" + missing.string() + ".tmp': No such file or directory");
-  }
+TEST_CASE("json_text: bytes that are not UTF-8 become U+FFFD instead of an exception") {
+  const ordered_json o = {{"name", "caf\xe9"}};
+  std::string text;
+  REQUIRE_NOTHROW(text = json_text(o));
+  CHECK(text == "{\n  \"name\": \"caf\xef\xbf\xbd\"\n}");
+}
+
+TEST_CASE("summary.json of a run holds its summary, in order, and the sweep reads it back") {
+  const onion::testing::ScratchDir dir("json", "");
+  Options opts;
+  opts.initial.n_shells = 20;
+  opts.run.t_end = 0.2;
+  opts.polytrope.relax_time = 0.0;
+  opts.output.progress = false;
+  validate_options(opts);
+  Simulation sim(opts);
+  const RunSummary summary = sim.run(dir.path());
+
+  const fs::path file = dir.path() / "summary.json";
+  const ordered_json json = ordered_json::parse(std::ifstream(file));
+  const std::vector<std::string> keys = keys_of(json);
+  REQUIRE(keys.size() > 4);
+  CHECK(std::vector<std::string>(keys.begin(), keys.begin() + 4) ==
+        std::vector<std::string>{"name", "onion_version", "status", "inputs"});
+  CHECK(keys_of(json["shell_masses"]).front() == "shocked");
+  CHECK(json["steps"].is_number_integer());
+  CHECK(json["steps"].get<long>() == summary.steps);
+  CHECK(json["inputs"]["n_shells"].is_number_integer());
+  CHECK(json["t"].get<double>() == summary.t);
+  CHECK(json["energy_error"].get<double>() == summary.energy_error);
+  CHECK(json["limiter_steps"]["courant"].get<long>() ==
+        summary.limiter_steps[static_cast<std::size_t>(hydro::Limiter::courant)]);
+
+  const auto record = sweep::read_run_record(file);
+  REQUIRE(record);
+  CHECK(record->status == "ok");
+  CHECK(record->steps == summary.steps);
+  CHECK(record->wall_seconds == summary.wall_seconds);
+  CHECK(record->energy_error == summary.energy_error);
+  CHECK(record->unit_msun == json["shell_masses"]["unit_msun"].get<double>());
+  CHECK_FALSE(record->z);  // no cosmological clock
 }

@@ -15,6 +15,7 @@
 
 #include "onion/core/error.hpp"
 #include "onion/io/json.hpp"
+#include "onion/io/text_file.hpp"
 #include "onion/sweep/sweep.hpp"
 
 using namespace onion;
@@ -265,15 +266,22 @@ TEST_CASE("every run's options are checked before anything is written or run") {
 
 TEST_CASE("a run's record comes from its summary.json") {
   const TempDir dir;
-  JsonObject masses;
-  masses.set("shocked", 0.5).set("cooled", 0.25).set("cooled_within_dynamical_time", 0.125);
-  masses.set("gas", 1.0).set("unit_msun", 1e12);
-  JsonObject summary;
-  summary.set("name", "x \"quoted\" \\ \u00e9").set("status", "ok").set("steps", 1234L);
-  summary.set("wall_seconds", 1.5).set("energy_error", std::numeric_limits<double>::quiet_NaN());
-  summary.set("limiter_steps", JsonObject().set("courant", 3L)).set("shell_masses", masses);
-  summary.set("z", 0.0).set("profile", std::vector<double>{1.0, 2.0});
-  write_text_atomic(dir.path() / "summary.json", summary.dump());
+  const nlohmann::ordered_json summary = {
+      {"name", "x \"quoted\" \\ \u00e9"},
+      {"status", "ok"},
+      {"steps", 1234},
+      {"wall_seconds", 1.5},
+      {"energy_error", std::numeric_limits<double>::quiet_NaN()},
+      {"limiter_steps", {{"courant", 3}}},
+      {"shell_masses",
+       {{"shocked", 0.5},
+        {"cooled", 0.25},
+        {"cooled_within_dynamical_time", 0.125},
+        {"gas", 1.0},
+        {"unit_msun", 1e12}}},
+      {"z", 0.0},
+      {"profile", {1.0, 2.0}}};
+  write_text_atomic(dir.path() / "summary.json", json_text(summary));
   const auto r = read_run_record(dir.path() / "summary.json");
   REQUIRE(r);
   CHECK(r->status == "ok");
@@ -285,9 +293,15 @@ TEST_CASE("a run's record comes from its summary.json") {
   REQUIRE(r->z);
   CHECK(*r->z == 0.0);
 
-  std::ofstream(dir.path() / "torn.json") << summary.dump().substr(0, 100);
+  std::ofstream(dir.path() / "torn.json") << json_text(summary).substr(0, 100);
   CHECK_FALSE(read_run_record(dir.path() / "torn.json"));
   CHECK_FALSE(read_run_record(dir.path() / "absent.json"));
+  // Valid JSON that is not a summary is no record either, and no exception.
+  for (const char* foreign : {R"({"status": "ok", "steps": 1, "shell_masses": 3})",
+                              R"({"status": 1})", "[1, 2]", "null"}) {
+    std::ofstream(dir.path() / "foreign.json") << foreign;
+    CHECK_FALSE(read_run_record(dir.path() / "foreign.json"));
+  }
 }
 
 TEST_CASE("results.csv: one row per run in grid order, unfinished runs pending") {

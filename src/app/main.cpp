@@ -19,6 +19,7 @@
 #include "onion/energy/parcel.hpp"
 #include "onion/io/checkpoint.hpp"
 #include "onion/io/json.hpp"
+#include "onion/io/text_file.hpp"
 #include "onion/setup/initial_conditions.hpp"
 #include "onion/setup/config.hpp"
 #include "onion/sim/simulation.hpp"
@@ -79,11 +80,11 @@ int modes_command(const std::string& input, const std::vector<std::string>& sets
     omega.push_back(m.omega);
     period.push_back(2.0 * onion::pi / m.omega);
   }
-  onion::JsonObject out;
-  out.set("n_shells", opts.initial.n_shells);
-  out.set("omega", omega);
-  out.set("period", period);
-  fmt::print("{}\n", out.dump());
+  nlohmann::ordered_json out;
+  out["n_shells"] = opts.initial.n_shells;
+  out["omega"] = omega;
+  out["period"] = period;
+  fmt::print("{}\n", onion::json_text(out));
   return 0;
 }
 

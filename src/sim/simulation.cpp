@@ -12,6 +12,7 @@
 #include "onion/core/error.hpp"
 #include "onion/gravity/interior_mass.hpp"
 #include "onion/io/json.hpp"
+#include "onion/io/text_file.hpp"
 #include "onion/sim/checkpoint_state.hpp"
 #include "onion/io/run_output.hpp"
 #include "onion/setup/config.hpp"
@@ -195,22 +196,22 @@ std::optional<double> Simulation::redshift() const {
 
 // The derived parameters of a peak run in physical units: what eqs (39)-(41) made of the
 // input, for the reader of summary.json.
-JsonObject Simulation::cosmology_summary() const {
+nlohmann::ordered_json Simulation::cosmology_summary() const {
   const setup::PeakCollapse pc = setup::peak_parameters(opts_);
   const double yr = units_.time_s() / cgs::yr, kpc = units_.length_cm / cgs::kpc;
-  JsonObject c;
-  c.set("model", cosmology_->name());
-  c.set("h0_km_s_Mpc", opts_.cosmology.h0);
-  c.set("t0_yr", cosmology_->age() * yr);
-  c.set("z_i", pc.z_i);
-  c.set("t_i_yr", pc.t_i * yr);
-  c.set("z_c", pc.z_c);
-  c.set("t_c_yr", pc.t_c * yr);
-  c.set("delta_p", pc.delta_p);
-  c.set("filter_ratio", pc.filter_ratio);
-  c.set("filter_mass_msun", pc.filter_mass * units_.mass_g / cgs::M_sun);
-  c.set("filter_radius_kpc", pc.filter_radius * kpc);
-  c.set("r_min_kpc", setup::wall_radius(opts_) * kpc);
+  nlohmann::ordered_json c;
+  c["model"] = cosmology_->name();
+  c["h0_km_s_Mpc"] = opts_.cosmology.h0;
+  c["t0_yr"] = cosmology_->age() * yr;
+  c["z_i"] = pc.z_i;
+  c["t_i_yr"] = pc.t_i * yr;
+  c["z_c"] = pc.z_c;
+  c["t_c_yr"] = pc.t_c * yr;
+  c["delta_p"] = pc.delta_p;
+  c["filter_ratio"] = pc.filter_ratio;
+  c["filter_mass_msun"] = pc.filter_mass * units_.mass_g / cgs::M_sun;
+  c["filter_radius_kpc"] = pc.filter_radius * kpc;
+  c["r_min_kpc"] = setup::wall_radius(opts_) * kpc;
   return c;
 }
 
@@ -688,75 +689,75 @@ RunSummary Simulation::run(const std::filesystem::path& out_dir) {
 }
 
 void Simulation::write_summary(const std::filesystem::path& out_dir) const {
-  JsonObject limiters;
+  auto limiters = nlohmann::ordered_json::object();
   for (std::size_t k = 0; k < hydro::limiter_names.size(); ++k)
-    limiters.set(std::string(hydro::limiter_names[k]), summary_.limiter_steps[k]);
-  JsonObject inputs;
-  inputs.set("profile", opts_.initial.profile);
-  inputs.set("n_shells", opts_.initial.n_shells);
-  inputs.set("n_dark_shells", opts_.dark.n_shells);
-  inputs.set("omega_b", opts_.cosmology.omega_b);
-  inputs.set("gamma", opts_.gas.gamma);
-  inputs.set("t_end", opts_.run.t_end);
-  inputs.set("input_file", source_file_.empty() ? opts_.source_file : source_file_);
-  JsonObject s;
-  s.set("name", opts_.run.name);
-  s.set("onion_version", std::string(ONION_VERSION));
-  s.set("status", summary_.status);
-  if (!summary_.failure.empty()) s.set("failure", summary_.failure);
-  s.set("inputs", inputs);
-  s.set("cooling", integrator_ != nullptr);
-  s.set("integrator", integrator_ ? std::string(integrator_->name()) : std::string("adiabatic"));
-  s.set("radiated_energy", radiated_);
-  s.set("freezing", freezing_);
-  s.set("frozen_energy", frozen_energy_);
+    limiters[std::string(hydro::limiter_names[k])] = summary_.limiter_steps[k];
+  nlohmann::ordered_json inputs;
+  inputs["profile"] = opts_.initial.profile;
+  inputs["n_shells"] = opts_.initial.n_shells;
+  inputs["n_dark_shells"] = opts_.dark.n_shells;
+  inputs["omega_b"] = opts_.cosmology.omega_b;
+  inputs["gamma"] = opts_.gas.gamma;
+  inputs["t_end"] = opts_.run.t_end;
+  inputs["input_file"] = source_file_.empty() ? opts_.source_file : source_file_;
+  nlohmann::ordered_json s;
+  s["name"] = opts_.run.name;
+  s["onion_version"] = std::string(ONION_VERSION);
+  s["status"] = summary_.status;
+  if (!summary_.failure.empty()) s["failure"] = summary_.failure;
+  s["inputs"] = inputs;
+  s["cooling"] = integrator_ != nullptr;
+  s["integrator"] = integrator_ ? std::string(integrator_->name()) : std::string("adiabatic");
+  s["radiated_energy"] = radiated_;
+  s["freezing"] = freezing_;
+  s["frozen_energy"] = frozen_energy_;
   // The zones removed at the wall were frozen (§2.4) or, with [boundary] accrete, absorbed.
   const auto t_frozen = events_.t_frozen();
   const auto frozen = std::count_if(t_frozen.begin(), t_frozen.end(), [](double t) { return !std::isnan(t); });
   const auto removed = static_cast<long>(dm0_.size() - zone_id_.size());
-  s.set("frozen_zones", static_cast<long>(frozen));
-  s.set("accreted_zones", removed - static_cast<long>(frozen));
-  s.set("sunk_zones", sunk_zones_);
+  s["frozen_zones"] = static_cast<long>(frozen);
+  s["accreted_zones"] = removed - static_cast<long>(frozen);
+  s["sunk_zones"] = sunk_zones_;
   if (integrator_) {
-    JsonObject stats;
-    for (const auto& [name, value] : integrator_->stats().named()) stats.set(std::string(name), value);
-    s.set("solver_stats", stats);
+    auto stats = nlohmann::ordered_json::object();
+    for (const auto& [name, value] : integrator_->stats().named()) stats[std::string(name)] = value;
+    s["solver_stats"] = stats;
   }
-  s.set("steps", summary_.steps);
-  s.set("t", summary_.t);
-  s.set("wall_seconds", summary_.wall_seconds);
-  JsonObject parts;
-  parts.set("timestep", summary_.wall_parts.timestep);
-  parts.set("dynamics", summary_.wall_parts.dynamics);
-  parts.set("energy", summary_.wall_parts.energy);
-  parts.set("shells", summary_.wall_parts.shells);
-  parts.set("output", summary_.wall_parts.output);
-  s.set("wall_seconds_parts", parts);
-  s.set("energy_error", summary_.energy_error);
-  s.set("entropy_change_per_mass", summary_.entropy_change);
-  s.set("limiter_steps", limiters);
-  s.set("core_mass", state_.core_mass);
-  s.set("dark_shells", static_cast<long>(state_.dark.size()));
-  JsonObject masses;
+  s["steps"] = summary_.steps;
+  s["t"] = summary_.t;
+  s["wall_seconds"] = summary_.wall_seconds;
+  nlohmann::ordered_json parts;
+  parts["timestep"] = summary_.wall_parts.timestep;
+  parts["dynamics"] = summary_.wall_parts.dynamics;
+  parts["energy"] = summary_.wall_parts.energy;
+  parts["shells"] = summary_.wall_parts.shells;
+  parts["output"] = summary_.wall_parts.output;
+  s["wall_seconds_parts"] = parts;
+  s["energy_error"] = summary_.energy_error;
+  s["entropy_change_per_mass"] = summary_.entropy_change;
+  s["limiter_steps"] = limiters;
+  s["core_mass"] = state_.core_mass;
+  s["dark_shells"] = static_cast<long>(state_.dark.size());
+  nlohmann::ordered_json masses;
   const double msun = units_.mass_g / cgs::M_sun;
-  masses.set("shocked", events_.shocked_mass(dm0_));
-  masses.set("cooled", events_.cooled_mass(dm0_));
-  masses.set("cooled_within_dynamical_time", events_.cooled_mass_within_dynamical_time(dm0_));
-  masses.set("frozen", events_.frozen_mass(dm0_));
+  masses["shocked"] = events_.shocked_mass(dm0_);
+  masses["cooled"] = events_.cooled_mass(dm0_);
+  masses["cooled_within_dynamical_time"] = events_.cooled_mass_within_dynamical_time(dm0_);
+  masses["frozen"] = events_.frozen_mass(dm0_);
   std::vector<bool> left(dm0_.size(), true);
   for (const std::size_t id : zone_id_) left[id] = false;
   double removed_mass = 0.0;
   for (std::size_t z = 0; z < dm0_.size(); ++z)
     if (left[z]) removed_mass += dm0_[z];
-  masses.set("accreted", removed_mass - events_.frozen_mass(dm0_));
-  masses.set("gas", std::accumulate(dm0_.begin(), dm0_.end(), 0.0));
-  masses.set("unit_msun", msun);
-  s.set("shell_masses", masses);
+  masses["accreted"] = removed_mass - events_.frozen_mass(dm0_);
+  masses["gas"] = std::accumulate(dm0_.begin(), dm0_.end(), 0.0);
+  masses["unit_msun"] = msun;
+  s["shell_masses"] = masses;
   if (cosmology_) {
-    s.set("z", *redshift());
-    s.set("cosmology", cosmology_summary());
+    s["z"] = *redshift();
+    s["cosmology"] = cosmology_summary();
   }
-  write_text_atomic(out_dir / "summary.json", s.dump());
+  write_text_atomic(out_dir / "summary.json", json_text(s));
 }
 
 }  // namespace onion

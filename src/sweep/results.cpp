@@ -7,9 +7,9 @@
 #include <variant>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "../io/hdf5_file.hpp"
-#include "json_reader.hpp"
 #include "onion/sweep/sweep.hpp"
 
 namespace onion::sweep {
@@ -17,12 +17,19 @@ namespace fs = std::filesystem;
 
 namespace {
 
-using sweep_detail::FlatJson;
+using Json = nlohmann::ordered_json;
 
-std::optional<double> number_at(const FlatJson& json, std::string_view pointer) {
-  const auto it = json.find(pointer);
-  if (it == json.end() || !std::holds_alternative<double>(it->second)) return std::nullopt;
-  return std::get<double>(it->second);
+// The value at a JSON pointer ("/shell_masses/shocked"), or null where the document has none:
+// a foreign file may hold a number where a summary has an object, which is no exception here.
+const Json* value_at(const Json& json, const char* pointer) {
+  const Json::json_pointer at(pointer);
+  return json.contains(at) ? &json.at(at) : nullptr;
+}
+
+std::optional<double> number_at(const Json& json, const char* pointer) {
+  const Json* value = value_at(json, pointer);
+  if (value == nullptr || !value->is_number()) return std::nullopt;
+  return value->get<double>();
 }
 
 // A CSV field: quoted when it holds a separator, a quote or a line break.
@@ -55,21 +62,21 @@ std::optional<RunRecord> read_run_record(const fs::path& summary_json) {
   if (!in) return std::nullopt;
   std::ostringstream text;
   text << in.rdbuf();
-  const auto json = sweep_detail::parse_json(text.str());
-  if (!json) return std::nullopt;
-  const auto status = json->find("/status");
-  if (status == json->end() || !std::holds_alternative<std::string>(status->second))
-    return std::nullopt;
+  // A torn or foreign file is no record: the sweep runs that run again.
+  const Json json = Json::parse(text.str(), nullptr, false);
+  if (json.is_discarded()) return std::nullopt;
+  const Json* status = value_at(json, "/status");
+  if (status == nullptr || !status->is_string()) return std::nullopt;
   RunRecord r;
-  r.status = std::get<std::string>(status->second);
-  const auto steps = number_at(*json, "/steps");
-  const auto wall = number_at(*json, "/wall_seconds");
-  const auto energy = number_at(*json, "/energy_error");
-  const auto shocked = number_at(*json, "/shell_masses/shocked");
-  const auto cooled = number_at(*json, "/shell_masses/cooled");
-  const auto cooled_dyn = number_at(*json, "/shell_masses/cooled_within_dynamical_time");
-  const auto gas = number_at(*json, "/shell_masses/gas");
-  const auto unit = number_at(*json, "/shell_masses/unit_msun");
+  r.status = status->get<std::string>();
+  const auto steps = number_at(json, "/steps");
+  const auto wall = number_at(json, "/wall_seconds");
+  const auto energy = number_at(json, "/energy_error");
+  const auto shocked = number_at(json, "/shell_masses/shocked");
+  const auto cooled = number_at(json, "/shell_masses/cooled");
+  const auto cooled_dyn = number_at(json, "/shell_masses/cooled_within_dynamical_time");
+  const auto gas = number_at(json, "/shell_masses/gas");
+  const auto unit = number_at(json, "/shell_masses/unit_msun");
   if (!steps || !wall || !shocked || !cooled || !cooled_dyn || !gas || !unit) return std::nullopt;
   r.steps = static_cast<long>(*steps);
   r.wall_seconds = *wall;
@@ -80,7 +87,7 @@ std::optional<RunRecord> read_run_record(const fs::path& summary_json) {
   r.cooled_within_dynamical_time = *cooled_dyn;
   r.gas = *gas;
   r.unit_msun = *unit;
-  r.z = number_at(*json, "/z");
+  r.z = number_at(json, "/z");
   return r;
 }
 

@@ -21,7 +21,7 @@
 #include <fmt/ranges.h>
 
 #include "onion/core/error.hpp"
-#include "onion/io/json.hpp"
+#include "onion/io/text_file.hpp"
 #include "onion/setup/perturbations.hpp"
 #include "processes.hpp"
 

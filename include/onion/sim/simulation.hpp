@@ -5,6 +5,8 @@
 #include <optional>
 #include <string>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "onion/analysis/energies.hpp"
 #include "onion/analysis/shell_events.hpp"
 #include "onion/cooling/cooling_model.hpp"
@@ -21,7 +23,6 @@
 namespace onion {
 
 class RunOutput;
-class JsonObject;
 
 // What a finished (or failed) run reports; also the content of summary.json.
 struct RunSummary {
@@ -109,7 +110,7 @@ class Simulation {
   void freeze_innermost_zone();
   void save_checkpoint(const std::filesystem::path& out_dir);
   void declare_history();
-  [[nodiscard]] JsonObject cosmology_summary() const;
+  [[nodiscard]] nlohmann::ordered_json cosmology_summary() const;
 
   Options opts_;
   Units units_;
