@@ -16,6 +16,7 @@
 #include "onion/core/error.hpp"
 #include "onion/io/json.hpp"
 #include "onion/io/text_file.hpp"
+#include "onion/setup/config.hpp"
 #include "onion/sweep/sweep.hpp"
 
 using namespace onion;
@@ -242,6 +243,22 @@ TEST_CASE(
         }(),
         {"sweep.toml:2", "[sweep] input = \"missing.toml\"", "no such file"});
   }
+}
+
+TEST_CASE("a TOML syntax error reads as in an input file, toml11's note included") {
+  const std::string text = "[sweep]\ninput = \"base.toml\"\n[sweep.vary\n";
+  const TempDir dir;
+  std::string as_input;
+  try {
+    load_options(dir.write(text, "input.toml"));
+  } catch (const InputError& e) {
+    as_input = e.what();
+  }
+  const std::string as_sweep = sweep_error("[sweep.vary\n");
+  check_message(as_input, {"input.toml:3: TOML syntax error: ", "("});
+  check_message(as_sweep, {"sweep.toml:3: "});
+  CHECK(as_sweep.substr(as_sweep.find("sweep.toml:3: ") + 14) ==
+        as_input.substr(as_input.find("input.toml:3: ") + 14));
 }
 
 TEST_CASE("every run's options are checked before anything is written or run") {

@@ -15,7 +15,7 @@
 #include <fmt/format.h>
 #include <toml.hpp>
 
-#include "onion/core/error.hpp"
+#include "input_text.hpp"
 #include "key_values.hpp"
 
 namespace onion {
@@ -236,19 +236,8 @@ std::vector<KeySpec> make_registry() {
 // ---------------------------------------------------------------------------------------------
 // Text
 
-// Every message goes through here, so that it is one line whatever the user typed.
-[[noreturn]] void fail(std::string message) {
-  std::replace_if(
-      message.begin(), message.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
-  throw InputError(message);
-}
-
-std::string trim(std::string_view text) {
-  const auto begin = text.find_first_not_of(" \t");
-  if (begin == std::string_view::npos) return "";
-  const auto end = text.find_last_not_of(" \t");
-  return std::string(text.substr(begin, end - begin + 1));
-}
+using input_text::fail;
+using input_text::trim;
 
 template <class Range>
 std::string join(const Range& items, std::string_view separator = ", ") {
@@ -455,80 +444,6 @@ void apply(Options& options, const KeySpec& key, KeyValue value, const std::stri
 // ---------------------------------------------------------------------------------------------
 // The input file
 
-// toml11 explains a syntax error over several lines, drawing the offending line with a marker
-// and a note under it; keep its headline, the line number and the note.
-std::string condense_toml_error(const std::string& file, const toml::exception& error) {
-  std::istringstream lines(error.what());
-  std::string headline;
-  std::getline(lines, headline);
-  for (const std::string_view prefix : {"[error] ", "toml::"}) {
-    if (headline.starts_with(prefix)) headline.erase(0, prefix.size());
-  }
-  if (const auto colon = headline.find(": ");
-      colon != std::string::npos && colon < headline.find(' '))
-    headline.erase(0, colon + 2);  // the name of toml11's parsing function
-  headline = trim(headline);
-  while (headline.ends_with('.')) headline.pop_back();
-
-  std::string note;
-  for (std::string line; std::getline(lines, line);) {
-    const auto bar = line.find('|');
-    if (bar == std::string::npos || line.find_first_not_of(' ') != bar) continue;
-    const std::string marked = trim(std::string_view(line).substr(bar + 1));
-    if (marked.empty() || (marked[0] != '^' && marked[0] != '~')) continue;
-    const auto text = marked.find_first_not_of("^~-");
-    note = text == std::string::npos ? "" : trim(std::string_view(marked).substr(text));
-  }
-  while (note.ends_with('.')) note.pop_back();
-
-  std::string message = headline.empty() ? note : headline;
-  if (!headline.empty() && !note.empty() && note != "here") message += " (" + note + ")";
-  const auto& where = error.location();
-  const std::string at =
-      where.file_name() == file ? fmt::format("{}:{}", file, where.line()) : file;
-  return fmt::format("{}: TOML syntax error: {}", at, message);
-}
-
-// TOML files must be UTF-8, and toml11 3.7 reads past the end of its buffer on some invalid
-// sequences inside strings (found by fuzz/fuzz_input_file): invalid UTF-8 is rejected before
-// toml11 sees it. Returns the 1-based line of the first invalid byte, or 0 if there is none.
-std::size_t first_invalid_utf8_line(std::string_view text) {
-  std::size_t line = 1;
-  for (std::size_t i = 0; i < text.size();) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    std::size_t extra = 0;
-    std::uint32_t min = 0;
-    if (c < 0x80) {
-      if (c == '\n') ++line;
-      ++i;
-      continue;
-    }
-    if ((c & 0xE0) == 0xC0) {
-      extra = 1;
-      min = 0x80;
-    } else if ((c & 0xF0) == 0xE0) {
-      extra = 2;
-      min = 0x800;
-    } else if ((c & 0xF8) == 0xF0) {
-      extra = 3;
-      min = 0x10000;
-    } else {
-      return line;
-    }
-    if (i + extra >= text.size()) return line;  // truncated sequence
-    std::uint32_t code = c & (0x3Fu >> extra);
-    for (std::size_t k = 1; k <= extra; ++k) {
-      const auto d = static_cast<unsigned char>(text[i + k]);
-      if ((d & 0xC0) != 0x80) return line;
-      code = (code << 6) | (d & 0x3Fu);
-    }
-    // Overlong forms, UTF-16 surrogates and values beyond Unicode are not UTF-8 either.
-    if (code < min || (code >= 0xD800 && code <= 0xDFFF) || code > 0x10FFFF) return line;
-    i += extra + 1;
-  }
-  return 0;
-}
-
 toml::value parse_file(const fs::path& file) {
   const std::string name = file.string();
   std::error_code ignored;
@@ -544,15 +459,7 @@ toml::value parse_file(const fs::path& file) {
                      std::generic_category().message(errno)));
   std::ostringstream whole;
   whole << in.rdbuf();
-  const std::string text = whole.str();
-  if (const std::size_t line = first_invalid_utf8_line(text); line > 0)
-    fail(fmt::format("{}:{}: not valid UTF-8 (a TOML file must be UTF-8)", name, line));
-  std::istringstream parsed(text);
-  try {
-    return toml::parse(parsed, name);
-  } catch (const toml::exception& error) {
-    fail(condense_toml_error(name, error));
-  }
+  return input_text::parse_document(whole.str(), name);
 }
 
 // So that the first error reported is the first in the file.
@@ -613,7 +520,7 @@ void apply_file(Options& options, const toml::value& root, const std::string& fi
 
 std::optional<toml::value> parse_toml_value(const std::string& text) {
   if (text.find('\n') != std::string::npos) return std::nullopt;  // one value, not a document
-  if (first_invalid_utf8_line(text) > 0) return std::nullopt;
+  if (input_text::first_invalid_utf8_line(text) > 0) return std::nullopt;
   std::istringstream in("value = " + text);
   try {
     const toml::value document = toml::parse(in, "--set");

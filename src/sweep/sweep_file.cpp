@@ -1,7 +1,6 @@
 // The sweep file ([sweep], [sweep.set], [sweep.vary]) and the grid of runs it describes.
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -14,8 +13,8 @@
 #include <fmt/format.h>
 #include <toml.hpp>
 
-#include "onion/core/error.hpp"
 #include "onion/sweep/sweep.hpp"
+#include "../setup/input_text.hpp"
 #include "../setup/key_values.hpp"
 
 namespace onion::sweep {
@@ -26,11 +25,7 @@ namespace {
 // ---------------------------------------------------------------------------------------------
 // Messages: one line, "file:line: [where] key = value: what is allowed", as for input files.
 
-[[noreturn]] void fail(std::string message) {
-  std::replace_if(
-      message.begin(), message.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
-  throw InputError(message);
-}
+using input_text::fail;
 
 std::string line_of(const std::string& file, const toml::value& value) {
   return fmt::format("{}:{}", file, value.location().line());
@@ -50,45 +45,6 @@ std::string source_text(const toml::value& value) {
 // ---------------------------------------------------------------------------------------------
 // Reading the file
 
-// toml11 3.7 reads past the end of its buffer on some invalid UTF-8 inside strings (found by
-// fuzzing the input files, setup/config.cpp), so the text is checked before toml11 sees it.
-// Returns the 1-based line of the first byte that does not belong to valid UTF-8, or 0.
-std::size_t first_invalid_utf8_line(std::string_view text) {
-  std::size_t line = 1;
-  for (std::size_t i = 0; i < text.size();) {
-    const auto lead = static_cast<unsigned char>(text[i]);
-    if (lead < 0x80) {
-      line += lead == '\n' ? 1 : 0;
-      ++i;
-      continue;
-    }
-    // Lead byte: the number of continuation bytes and the smallest code point of that length
-    // (anything smaller is an overlong form).
-    const std::size_t extra = lead >= 0xF0 ? 3 : lead >= 0xE0 ? 2 : lead >= 0xC0 ? 1 : 0;
-    const std::uint32_t smallest = extra == 3 ? 0x10000 : extra == 2 ? 0x800 : 0x80;
-    if (extra == 0 || lead >= 0xF8 || i + extra >= text.size()) return line;
-    std::uint32_t code = lead & (0x3Fu >> extra);
-    for (std::size_t k = 1; k <= extra; ++k) {
-      const auto next = static_cast<unsigned char>(text[i + k]);
-      if ((next & 0xC0) != 0x80) return line;
-      code = (code << 6) | (next & 0x3Fu);
-    }
-    if (code < smallest || (code >= 0xD800 && code <= 0xDFFF) || code > 0x10FFFF) return line;
-    i += extra + 1;
-  }
-  return 0;
-}
-
-// toml11 explains a syntax error over several lines; its headline and line suffice here.
-std::string syntax_error(const std::string& file, const toml::exception& error) {
-  std::string headline = error.what();
-  headline = headline.substr(0, headline.find('\n'));
-  if (headline.starts_with("[error] ")) headline.erase(0, 8);
-  if (headline.starts_with("toml::")) headline.erase(0, headline.find(": ") + 2);
-  while (headline.ends_with('.') || headline.ends_with(' ')) headline.pop_back();
-  return fmt::format("{}:{}: TOML syntax error: {}", file, error.location().line(), headline);
-}
-
 toml::value parse_file(const fs::path& file) {
   const std::string name = file.string();
   std::error_code ec;
@@ -99,15 +55,7 @@ toml::value parse_file(const fs::path& file) {
   std::ostringstream whole;
   whole << in.rdbuf();
   if (!in) fail(fmt::format("cannot read sweep file '{}'", name));
-  const std::string text = whole.str();
-  if (const std::size_t line = first_invalid_utf8_line(text); line > 0)
-    fail(fmt::format("{}:{}: not valid UTF-8 (a TOML file must be UTF-8)", name, line));
-  std::istringstream parsed(text);
-  try {
-    return toml::parse(parsed, name);
-  } catch (const toml::exception& error) {
-    fail(syntax_error(name, error));
-  }
+  return input_text::parse_document(whole.str(), name);
 }
 
 using Entry = std::pair<std::string, const toml::value*>;

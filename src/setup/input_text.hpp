@@ -1,0 +1,29 @@
+#pragma once
+// What every reader of TOML text shares: the input-file loader and its --set values
+// (config.cpp) and the sweep file (sweep/sweep_file.cpp), so that both reject the same text
+// with the same one-line messages.
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+#include <toml.hpp>
+
+namespace onion::input_text {
+
+// Every message goes through here, so that it is one line whatever the user typed.
+[[noreturn]] void fail(std::string message);
+
+// `text` without the spaces and tabs at either end.
+std::string trim(std::string_view text);
+
+// TOML text must be UTF-8, and toml11 3.7 reads past the end of its buffer on some invalid
+// sequences inside strings (found by fuzz/fuzz_input_file), so text is checked with this
+// before toml11 sees it. The 1-based line of the first byte that does not belong to valid
+// UTF-8; 0 if there is none.
+std::size_t first_invalid_utf8_line(std::string_view text);
+
+// The TOML document `text` of the file `name`. Fails with "name:line: not valid UTF-8 ..." or
+// "name:line: TOML syntax error: ...".
+toml::value parse_document(const std::string& text, const std::string& name);
+
+}  // namespace onion::input_text
