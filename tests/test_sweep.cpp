@@ -15,6 +15,8 @@
 
 #include "onion/core/error.hpp"
 #include "onion/io/json.hpp"
+#include "onion/io/text_file.hpp"
+#include "onion/setup/config.hpp"
 #include "onion/sweep/sweep.hpp"
 
 using namespace onion;
@@ -243,6 +245,22 @@ TEST_CASE(
   }
 }
 
+TEST_CASE("a TOML syntax error reads as in an input file, toml11's note included") {
+  const std::string text = "[sweep]\ninput = \"base.toml\"\n[sweep.vary\n";
+  const TempDir dir;
+  std::string as_input;
+  try {
+    load_options(dir.write(text, "input.toml"));
+  } catch (const InputError& e) {
+    as_input = e.what();
+  }
+  const std::string as_sweep = sweep_error("[sweep.vary\n");
+  check_message(as_input, {"input.toml:3: TOML syntax error: ", "("});
+  check_message(as_sweep, {"sweep.toml:3: "});
+  CHECK(as_sweep.substr(as_sweep.find("sweep.toml:3: ") + 14) ==
+        as_input.substr(as_input.find("input.toml:3: ") + 14));
+}
+
 TEST_CASE("every run's options are checked before anything is written or run") {
   // A value out of its key's range, at its line of the sweep file.
   check_message(sweep_error("[sweep.vary]\n\"polytrope.amplitude\" = [0.01, 0.7]\n", true),
@@ -265,15 +283,22 @@ TEST_CASE("every run's options are checked before anything is written or run") {
 
 TEST_CASE("a run's record comes from its summary.json") {
   const TempDir dir;
-  JsonObject masses;
-  masses.set("shocked", 0.5).set("cooled", 0.25).set("cooled_within_dynamical_time", 0.125);
-  masses.set("gas", 1.0).set("unit_msun", 1e12);
-  JsonObject summary;
-  summary.set("name", "x \"quoted\" \\ \u00e9").set("status", "ok").set("steps", 1234L);
-  summary.set("wall_seconds", 1.5).set("energy_error", std::numeric_limits<double>::quiet_NaN());
-  summary.set("limiter_steps", JsonObject().set("courant", 3L)).set("shell_masses", masses);
-  summary.set("z", 0.0).set("profile", std::vector<double>{1.0, 2.0});
-  write_text_atomic(dir.path() / "summary.json", summary.dump());
+  const nlohmann::ordered_json summary = {
+      {"name", "x \"quoted\" \\ \u00e9"},
+      {"status", "ok"},
+      {"steps", 1234},
+      {"wall_seconds", 1.5},
+      {"energy_error", std::numeric_limits<double>::quiet_NaN()},
+      {"limiter_steps", {{"courant", 3}}},
+      {"shell_masses",
+       {{"shocked", 0.5},
+        {"cooled", 0.25},
+        {"cooled_within_dynamical_time", 0.125},
+        {"gas", 1.0},
+        {"unit_msun", 1e12}}},
+      {"z", 0.0},
+      {"profile", {1.0, 2.0}}};
+  write_text_atomic(dir.path() / "summary.json", json_text(summary));
   const auto r = read_run_record(dir.path() / "summary.json");
   REQUIRE(r);
   CHECK(r->status == "ok");
@@ -285,9 +310,15 @@ TEST_CASE("a run's record comes from its summary.json") {
   REQUIRE(r->z);
   CHECK(*r->z == 0.0);
 
-  std::ofstream(dir.path() / "torn.json") << summary.dump().substr(0, 100);
+  std::ofstream(dir.path() / "torn.json") << json_text(summary).substr(0, 100);
   CHECK_FALSE(read_run_record(dir.path() / "torn.json"));
   CHECK_FALSE(read_run_record(dir.path() / "absent.json"));
+  // Valid JSON that is not a summary is no record either, and no exception.
+  for (const char* foreign : {R"({"status": "ok", "steps": 1, "shell_masses": 3})",
+                              R"({"status": 1})", "[1, 2]", "null"}) {
+    std::ofstream(dir.path() / "foreign.json") << foreign;
+    CHECK_FALSE(read_run_record(dir.path() / "foreign.json"));
+  }
 }
 
 TEST_CASE("results.csv: one row per run in grid order, unfinished runs pending") {

@@ -95,7 +95,12 @@ def json_differences(a, b, path=""):
         return out
     if isinstance(a, float) and isinstance(b, float) and math.isnan(a) and math.isnan(b):
         return []
-    return [] if a == b and type(a) is type(b) else [f"{path[:-1]}: {a!r} != {b!r}"]
+    return [] if a == b and kind(a) == kind(b) else [f"{path[:-1]}: {a!r} != {b!r}"]
+
+
+def kind(x):
+    """A JSON value's type, integers and floats as one: a writer may print 45.0 or 45."""
+    return "number" if isinstance(x, (int, float)) and not isinstance(x, bool) else type(x).__name__
 
 
 def main():
