@@ -17,11 +17,13 @@ if(ONION_FUZZ)
   set(ONION_SANITIZE "fuzzer-no-link,address,undefined")
 endif()
 
+include(GNUInstallDirs)
 include(cmake/OnionDependencies.cmake)
 include(cmake/OnionWarnings.cmake)
 
 add_subdirectory(src)
 add_subdirectory(src/app)
+include(cmake/OnionInstall.cmake)
 
 if(ONION_BUILD_TESTS)
   enable_testing()

@@ -4,14 +4,20 @@ list(FILTER ONION_SOURCES EXCLUDE REGEX "/src/app/")
 
 add_library(onion_core ${ONION_SOURCES})
 add_library(onion::core ALIAS onion_core)
+# Installed and exported as onion::core (cmake/OnionInstall.cmake).
+set_target_properties(onion_core PROPERTIES EXPORT_NAME core)
 target_include_directories(onion_core PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_definitions(onion_core PUBLIC ONION_VERSION="${PROJECT_VERSION}")
+# The public headers are C++20 (std::span and the like): a consumer compiles them as such.
+target_compile_features(onion_core PUBLIC cxx_std_20)
+# onion_core is static, so its private dependencies are link-only parts of its exported
+# interface (onionConfig.cmake finds them again); the warning flags are for this build alone.
 target_link_libraries(onion_core
   PUBLIC fmt::fmt Eigen3::Eigen onion_sanitizers
-  PRIVATE onion_warnings toml11::toml11 hdf5::hdf5
+  PRIVATE $<BUILD_INTERFACE:onion_warnings> toml11::toml11 hdf5::hdf5
           SUNDIALS::arkode SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixsparse
-          SUNDIALS::sunlinsolklu onion_klu)
+          SUNDIALS::sunlinsolklu KLU::KLU)
 
 # The batch lookups of the cooling table with a UV background vectorise only where gcc may
 # compute both sides of a select (a clamp, the edge cases of the stencil) and keep one, which
