@@ -54,12 +54,6 @@ WallZones::WallZones(State& state, ZoneRegistry& zones, ZoneTemperatures& temper
   zones_.add(temperatures_.values());
 }
 
-void WallZones::restore(std::vector<std::size_t> ids, double frozen_energy, long sunk_zones) {
-  ids_ = std::move(ids);
-  frozen_energy_ = frozen_energy;
-  sunk_zones_ = sunk_zones;
-}
-
 double WallZones::total_energy() const {
   return analysis::energies(state_, scheme_.gravity, scheme_.p_ext).total();
 }

@@ -12,6 +12,7 @@
 #include "onion/gravity/interior_mass.hpp"
 #include "onion/io/json.hpp"
 #include "onion/io/text_file.hpp"
+#include "onion/sim/checkpoint_fields.hpp"
 #include "onion/sim/checkpoint_state.hpp"
 #include "onion/io/run_output.hpp"
 #include "onion/setup/config.hpp"
@@ -37,20 +38,6 @@ double outer_radius(const State& state) {
   if (state.gas.edges() > 0) return state.gas.r.back();
   if (state.dark.size() > 0) return state.dark.r.back();  // sorted by radius
   return 0.0;
-}
-
-// Gas zone i is zone ids[i] at t = 0. Checkpoints from before the cushion hold the count of
-// zones removed at the wall instead: the zones left from the wall inwards.
-std::vector<std::size_t> checkpoint_zone_ids(const Checkpoint& cp, std::size_t zones) {
-  std::vector<std::size_t> ids;
-  ids.reserve(zones);
-  if (const auto saved = cp.arrays.find("zone_id"); saved != cp.arrays.end()) {
-    for (const double id : saved->second) ids.push_back(static_cast<std::size_t>(id));
-    return ids;
-  }
-  const auto offset = static_cast<std::size_t>(cp.scalar("zone_offset"));
-  for (std::size_t i = 0; i < zones; ++i) ids.push_back(offset + i);
-  return ids;
 }
 
 // The wall's rules of the input; freezing is resolved with the integrator (make_energy_solver).
@@ -102,55 +89,48 @@ Simulation::Simulation(Options opts, const Checkpoint& cp)
       state_(unpack_state(cp)),
       temperatures_([this](std::size_t i) { return temperature_of(i); }) {
   if (setup::has_redshift(opts_)) cosmology_ = setup::run_cosmology(opts_);
-  has_dark_ = cp.scalar("has_dark") != 0.0;
+  has_dark_ = cp.scalar("has_dark") != 0.0;  // the wall's bookkeeping needs it first
   wall_.emplace(state_, zones_, temperatures_, scheme_, has_dark_);
   events_.register_zone_arrays(zones_);
-  events_.for_each_event_array([&](const char* name, std::vector<double>& a) {
-    a = cp.array(std::string("shells.") + name);
-  });
-  dm0_ = cp.array("shells.dm0");
   make_energy_solver();
-  radiated_ = cp.scalar("radiated");
-  long sunk_zones = 0;
-  if (const auto sunk = cp.scalars.find("sunk_zones"); sunk != cp.scalars.end())
-    sunk_zones = static_cast<long>(sunk->second);
-  wall_->restore(checkpoint_zone_ids(cp, state_.gas.zones()), cp.scalar("frozen_energy"), sunk_zones);
-  if (cp.arrays.contains("zones.stage")) {
-    events_.for_each_sum_array([&](const char* name, std::vector<double>& a) {
-      a = cp.array(std::string("zones.") + name);
-    });
-  } else {  // checkpoints from before the sums moved with their zones
-    events_.sums_from_ids(wall_->ids(), cp.array("shells.heat_q"), cp.array("shells.kin_max"),
-                          cp.array("shells.radiated"));
-  }
-  freeze_flags_.values() = cp.array("freeze_pending");
-  if (integrator_) {
-    const std::vector<double>& values = cp.array("integrator.stats");
-    std::array<long, energy::SolverStats::count> counts{};
-    for (std::size_t k = 0; k < counts.size(); ++k) counts[k] = static_cast<long>(values.at(k));
-    integrator_->restore(cp.array("integrator.state"), energy::SolverStats::from_values(counts));
-    if (const auto memo = cp.arrays.find("integrator.rate_memo"); memo != cp.arrays.end())
-      integrator_->restore_rate_memo(memo->second);  // older checkpoints: an empty memo
-  }
-  e0_ = {cp.scalar("e0.kinetic"), cp.scalar("e0.thermal"), cp.scalar("e0.potential"),
-         cp.scalar("e0.external")};
-  s0_ = cp.scalar("s0");
-  energy_scale_ = cp.scalar("energy_scale");
-  summary_.energy_error = cp.scalar("energy_error");
-  for (std::size_t k = 0; k < hydro::limiter_names.size(); ++k) {
-    // Checkpoints from before the acceleration criterion have no count for it.
-    if (k == static_cast<std::size_t>(hydro::Limiter::acceleration) && !cp.scalars.contains(limiter_key(k)))
-      continue;
-    summary_.limiter_steps[k] = static_cast<long>(cp.scalar(limiter_key(k)));
-  }
-  next_snapshot_ = cp.scalar("next_snapshot");
-  last_ = {cp.scalar("last.dt"), static_cast<hydro::Limiter>(static_cast<int>(cp.scalar("last.limiter"))),
-           static_cast<std::size_t>(cp.scalar("last.index"))};
-  wall_before_ = cp.scalar("wall_seconds");
-  resume_snapshots_ = static_cast<std::size_t>(cp.scalar("output.snapshots"));
-  resume_segments_ = cp.array("output.segment_rows");
+  sim::CheckpointReader fields(cp);
+  checkpoint_fields(fields);
   source_file_ = cp.source_file;
   resumed_ = true;
+}
+
+// The loop's own part of a checkpoint, beside State's (sim/checkpoint_state.cpp): one list for
+// saving and restoring (sim/checkpoint_fields.hpp).
+template <class Fields>
+void Simulation::checkpoint_fields(Fields& f) {
+  f.value("has_dark", has_dark_);
+  f.values("shells.dm0", dm0_);
+  wall_->checkpoint(f);
+  events_.checkpoint(f, wall_->ids());
+  f.values("freeze_pending", freeze_flags_.values());
+  if (integrator_) integrator_->checkpoint(f);
+  f.value("radiated", radiated_);
+  f.value("e0.kinetic", e0_.kinetic);
+  f.value("e0.thermal", e0_.thermal);
+  f.value("e0.potential", e0_.potential);
+  f.value("e0.external", e0_.external);
+  f.value("s0", s0_);
+  f.value("energy_scale", energy_scale_);
+  f.value("energy_error", summary_.energy_error);
+  for (std::size_t k = 0; k < hydro::limiter_names.size(); ++k) {
+    // Checkpoints from before the acceleration criterion have no count for it.
+    if (k == static_cast<std::size_t>(hydro::Limiter::acceleration))
+      f.optional_value(limiter_key(k), summary_.limiter_steps[k]);
+    else
+      f.value(limiter_key(k), summary_.limiter_steps[k]);
+  }
+  f.value("next_snapshot", next_snapshot_);
+  f.value("last.dt", last_.dt);
+  f.value("last.limiter", last_.limiter);
+  f.value("last.index", last_.index);
+  f.value("output.snapshots", output_position_.snapshots);
+  f.values("output.segment_rows", output_position_.segment_rows);
+  f.value("wall_seconds", wall_before_);  // a restarted run adds its own
 }
 
 void Simulation::save_checkpoint(const std::filesystem::path& out_dir) {
@@ -158,42 +138,9 @@ void Simulation::save_checkpoint(const std::filesystem::path& out_dir) {
   cp.config_toml = to_toml(opts_);
   cp.source_file = source_file_.empty() ? opts_.source_file : source_file_;
   pack_state(state_, cp);
-  events_.for_each_event_array([&](const char* name, std::vector<double>& a) {
-    cp.arrays[std::string("shells.") + name] = a;
-  });
-  events_.for_each_sum_array([&](const char* name, std::vector<double>& a) {
-    cp.arrays[std::string("zones.") + name] = a;
-  });
-  cp.arrays["shells.dm0"] = dm0_;
-  cp.scalars["radiated"] = radiated_;
-  cp.scalars["frozen_energy"] = wall_->frozen_energy();
-  cp.scalars["sunk_zones"] = static_cast<double>(wall_->sunk_zones());
-  cp.arrays["zone_id"].assign(wall_->ids().begin(), wall_->ids().end());
-  cp.arrays["freeze_pending"] = freeze_flags_.values();
-  if (integrator_) {
-    cp.arrays["integrator.state"] = integrator_->state();
-    cp.arrays["integrator.rate_memo"] = integrator_->rate_memo_state();
-    std::vector<double>& counts = cp.arrays["integrator.stats"];
-    for (const auto& [name, value] : integrator_->stats().named()) counts.push_back(static_cast<double>(value));
-  }
-  cp.scalars["has_dark"] = has_dark_ ? 1.0 : 0.0;
-  cp.scalars["e0.kinetic"] = e0_.kinetic;
-  cp.scalars["e0.thermal"] = e0_.thermal;
-  cp.scalars["e0.potential"] = e0_.potential;
-  cp.scalars["e0.external"] = e0_.external;
-  cp.scalars["s0"] = s0_;
-  cp.scalars["energy_scale"] = energy_scale_;
-  cp.scalars["energy_error"] = summary_.energy_error;
-  for (std::size_t k = 0; k < hydro::limiter_names.size(); ++k)
-    cp.scalars[limiter_key(k)] = static_cast<double>(summary_.limiter_steps[k]);
-  cp.scalars["next_snapshot"] = next_snapshot_;
-  cp.scalars["last.dt"] = last_.dt;
-  cp.scalars["last.limiter"] = static_cast<double>(last_.limiter);
-  cp.scalars["last.index"] = static_cast<double>(last_.index);
-  const RunOutput::Position at = out_->checkpoint_position();
-  cp.scalars["output.snapshots"] = static_cast<double>(at.snapshots);
-  cp.arrays["output.segment_rows"] = at.segment_rows;
-  cp.scalars["wall_seconds"] = wall_before_;  // the restarted run adds its own
+  output_position_ = out_->checkpoint_position();
+  sim::CheckpointWriter fields(cp);
+  checkpoint_fields(fields);
   write_checkpoint(out_dir / "checkpoint.h5", cp);
 }
 
@@ -481,10 +428,8 @@ void Simulation::declare_history() {
 RunSummary Simulation::run(const std::filesystem::path& out_dir) {
   const double every = opts_.output.snapshot_every;
   if (resumed_) {
-    RunOutput::Position at;
-    at.snapshots = resume_snapshots_;
-    at.segment_rows = resume_segments_;
-    out_ = std::make_unique<RunOutput>(RunOutput::resume(out_dir, to_toml(opts_), ONION_VERSION, at));
+    out_ = std::make_unique<RunOutput>(
+        RunOutput::resume(out_dir, to_toml(opts_), ONION_VERSION, output_position_));
     declare_history();
   } else {
     out_ = std::make_unique<RunOutput>(out_dir, to_toml(opts_), ONION_VERSION);

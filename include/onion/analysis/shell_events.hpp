@@ -2,6 +2,7 @@
 #include <cstddef>
 #include <functional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "onion/core/state.hpp"
@@ -100,10 +101,19 @@ class ShellEvents {
     f("stage", stage_);
   }
   void register_zone_arrays(ZoneRegistry& zones);
-  // A checkpoint from before the sums moved with their zones held them by index at t = 0:
-  // places them, and the stage from the events, by `ids`.
-  void sums_from_ids(std::span<const std::size_t> ids, std::span<const double> heat_q,
-                     std::span<const double> kin_max, std::span<const double> radiated);
+  // Its fields in a checkpoint (sim/checkpoint_fields.hpp); ids: gas zone i is zone ids[i] at
+  // t = 0, which places the sums of a checkpoint written before they moved with their zones.
+  template <class Fields>
+  void checkpoint(Fields& f, std::span<const std::size_t> ids) {
+    for_each_event_array([&](const char* name, std::vector<double>& a) { f.values(std::string("shells.") + name, a); });
+    if constexpr (Fields::reading) {
+      if (!f.has_array("zones.stage")) {
+        sums_from_ids(ids, f.array("shells.heat_q"), f.array("shells.kin_max"), f.array("shells.radiated"));
+        return;
+      }
+    }
+    for_each_sum_array([&](const char* name, std::vector<double>& a) { f.values(std::string("zones.") + name, a); });
+  }
 
  private:
   std::vector<double> t_shock_, t_cool_, t_frozen_, rho_mean_shock_;
@@ -112,6 +122,11 @@ class ShellEvents {
   std::vector<double> kin_max_;   // k_max, specific
   std::vector<double> radiated_;  // specific energy radiated since the shock
   std::vector<double> stage_;     // kInfall, kShocked or kCooled (then no event is left to find)
+
+  // The sums of a checkpoint that holds them by index at t = 0, placed by `ids`, and the stage
+  // from the events.
+  void sums_from_ids(std::span<const std::size_t> ids, std::span<const double> heat_q,
+                     std::span<const double> kin_max, std::span<const double> radiated);
 };
 
 }  // namespace onion::analysis

@@ -1,6 +1,7 @@
 #pragma once
 #include <cstddef>
 #include <functional>
+#include <numeric>
 #include <vector>
 
 #include "onion/core/state.hpp"
@@ -35,8 +36,8 @@ class ZoneTemperatures {
 
 class WallZones {
  public:
-  // `zones` holds every per-zone array beyond the gas's own (registered here with the ids);
-  // state, registry and temperatures must outlive this object.
+  // Registers the gas's zone arrays, the ids and the temperatures in `zones`, beside what
+  // other owners register there; state, registry and temperatures must outlive this object.
   WallZones(State& state, ZoneRegistry& zones, ZoneTemperatures& temperatures,
             const hydro::SchemeParams& scheme, bool has_dark);
   WallZones(const WallZones&) = delete;
@@ -58,8 +59,23 @@ class WallZones {
   // Energy taken out of the gas by the changes (E_frozen), and the zones sunk.
   [[nodiscard]] double frozen_energy() const { return frozen_energy_; }
   [[nodiscard]] long sunk_zones() const { return sunk_zones_; }
-  // A restarted run's: the ids, E_frozen and the count of sunk zones.
-  void restore(std::vector<std::size_t> ids, double frozen_energy, long sunk_zones);
+  // Its fields in a checkpoint (sim/checkpoint_fields.hpp): the ids, E_frozen, the zones sunk.
+  template <class Fields>
+  void checkpoint(Fields& f) {
+    if constexpr (Fields::reading) {
+      if (!f.has_array("zone_id")) {  // from before the cushion: the zones left, from the wall out
+        std::size_t removed = 0;
+        f.value("zone_offset", removed);
+        std::iota(ids_.begin(), ids_.end(), removed);
+      } else {
+        f.values("zone_id", ids_);
+      }
+    } else {
+      f.values("zone_id", ids_);
+    }
+    f.value("frozen_energy", frozen_energy_);
+    f.optional_value("sunk_zones", sunk_zones_);
+  }
 
  private:
   // The edge and interior masses and accelerations after zones moved or left, and the energy

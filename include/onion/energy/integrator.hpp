@@ -198,9 +198,26 @@ class EnergyIntegrator {
   // (rate_memo.hpp). Valid until the next call.
   std::span<const double> net_rates(std::span<const double> rho, std::span<const double> u,
                                     std::span<const std::size_t> zones);
-  // The memo's contents, for checkpoints (RateMemo::saved and restore).
-  [[nodiscard]] std::vector<double> rate_memo_state() const { return rate_memo_.saved(); }
-  void restore_rate_memo(std::span<const double> values) { rate_memo_.restore(values); }
+  // Its fields in a checkpoint (sim/checkpoint_fields.hpp): the statistics, state() and the
+  // rate memo's contents (RateMemo::saved; older checkpoints have none: an empty memo).
+  template <class Fields>
+  void checkpoint(Fields& f) {
+    std::vector<long> counts;
+    std::vector<double> solver_state, memo;
+    if constexpr (Fields::reading) {
+      f.values("integrator.stats", counts);
+      f.values("integrator.state", solver_state);
+      std::array<long, SolverStats::count> c{};
+      for (std::size_t k = 0; k < c.size(); ++k) c[k] = counts.at(k);
+      restore(solver_state, SolverStats::from_values(c));
+      if (f.has_array("integrator.rate_memo")) rate_memo_.restore(f.array("integrator.rate_memo"));
+    } else {
+      for (const auto& [name, value] : stats_.named()) counts.push_back(value);
+      f.values("integrator.stats", counts);
+      f.values("integrator.state", state());
+      f.values("integrator.rate_memo", rate_memo_.saved());
+    }
+  }
 
   // (Gamma - Lambda)/rho at the end of the last advance(), at (rho^{n+1}, u^{n+1}) and the
   // step's redshift, in code units, per zone where the integrator evaluated it on the way (the

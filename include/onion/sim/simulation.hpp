@@ -21,11 +21,11 @@
 #include "onion/hydro/gas_scheme.hpp"
 #include "onion/hydro/timestep.hpp"
 #include "onion/io/checkpoint.hpp"
+#include "onion/io/run_output.hpp"
 #include "onion/setup/options.hpp"
 
 namespace onion {
 
-class RunOutput;
 
 // What a finished (or failed) run reports; also the content of summary.json.
 struct RunSummary {
@@ -69,6 +69,7 @@ class Simulation {
 
   [[nodiscard]] const State& state() const { return state_; }
   [[nodiscard]] const Options& options() const { return opts_; }
+  [[nodiscard]] const analysis::ShellEvents& shell_events() const { return events_; }
   // The redshift of the current time in a run with a cosmological clock (the peak profile).
   [[nodiscard]] std::optional<double> redshift() const;
 
@@ -95,6 +96,8 @@ class Simulation {
   // The rules at the inner wall at the end of a step (boundary/inner_wall.hpp).
   void apply_inner_wall();
   void save_checkpoint(const std::filesystem::path& out_dir);
+  template <class Fields>
+  void checkpoint_fields(Fields& f);
   void declare_history();
   [[nodiscard]] nlohmann::ordered_json cosmology_summary() const;
 
@@ -113,7 +116,7 @@ class Simulation {
   gravity::DarkCentre centre_;
   bool has_dark_ = false;  // the run started with dark shells (some may be absorbed later)
   State state_;
-  ZoneRegistry zones_;                  // every per-zone array beyond the gas's own
+  ZoneRegistry zones_;  // every per-zone array that moves with its zone at the wall
   boundary::ZoneTemperatures temperatures_;  // of the step's end
   // The gas zones the wall's rules remove and reorder, with their ids at t = 0 and E_frozen.
   std::optional<boundary::WallZones> wall_;
@@ -132,8 +135,7 @@ class Simulation {
   hydro::Timestep last_{0.0, hydro::Limiter::maximum, 0};
   double wall_before_ = 0.0;  // wall seconds of the run before its last restart
   bool resumed_ = false;
-  std::size_t resume_snapshots_ = 0;
-  std::vector<double> resume_segments_;
+  RunOutput::Position output_position_;  // where the output stood at the last checkpoint
   std::string source_file_;
 };
 
