@@ -20,7 +20,8 @@ struct Budget {
 // `program [seconds [repetitions]]`; prints the usage and returns nothing on bad arguments.
 inline std::optional<Budget> parse_budget(int argc, char** argv, double default_seconds,
                                           const char* usage) {
-  const Budget b{argc > 1 ? std::atof(argv[1]) : default_seconds, argc > 2 ? std::atoi(argv[2]) : 5};
+  const Budget b{argc > 1 ? std::atof(argv[1]) : default_seconds,
+                 argc > 2 ? std::atoi(argv[2]) : 5};
   if (!(b.seconds > 0.0) || b.repetitions < 1) {
     std::cerr << "usage: " << usage << "\n";
     return std::nullopt;

@@ -23,11 +23,11 @@
 #include <string>
 #include <vector>
 
+#include "bench_common.hpp"
 #include "onion/cooling/cooling_table.hpp"
 #include "onion/cooling/primordial_gas.hpp"
 #include "onion/core/constants.hpp"
 #include "onion/io/json.hpp"
-#include "bench_common.hpp"
 
 namespace {
 
@@ -162,7 +162,8 @@ nlohmann::ordered_json measure_case(const std::string& name, PrimordialGas gas, 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const auto budget = onion::bench::parse_budget(argc, argv, 0.2, "bench_cooling [seconds_per_case [repetitions]]");
+  const auto budget =
+      onion::bench::parse_budget(argc, argv, 0.2, "bench_cooling [seconds_per_case [repetitions]]");
   if (!budget) return 2;
   const auto [seconds, repetitions] = *budget;
   const UVBackground power_law = UVBackground::power_law(1.0, 1.0, 6.0, CrossSections::osterbrock);

@@ -25,6 +25,7 @@
 #include <random>
 #include <string>
 
+#include "bench_common.hpp"
 #include "onion/core/constants.hpp"
 #include "onion/core/state.hpp"
 #include "onion/gravity/shells.hpp"
@@ -34,7 +35,6 @@
 #include "onion/setup/config.hpp"
 #include "onion/setup/initial_conditions.hpp"
 #include "onion/sim/invariants.hpp"
-#include "bench_common.hpp"
 
 namespace {
 
@@ -69,7 +69,8 @@ State make_state(std::size_t n_dark, std::size_t n_gas) {
       s.gas.r[i] = r_c + (1.0 - r_c) * static_cast<double>(i) / static_cast<double>(n_gas);
     for (std::size_t i = 0; i < n_gas; ++i) {
       s.gas.dm[i] = dm;
-      s.gas.rho[i] = dm / (4.0 * pi / 3.0 * (std::pow(s.gas.r[i + 1], 3) - std::pow(s.gas.r[i], 3)));
+      s.gas.rho[i] =
+          dm / (4.0 * pi / 3.0 * (std::pow(s.gas.r[i + 1], 3) - std::pow(s.gas.r[i], 3)));
     }
     hydro::edge_masses(s.gas.dm, s.gas.dm_edge);
   }
@@ -86,7 +87,8 @@ std::size_t inversions(std::vector<double> r) {
   std::size_t count = 0;
   for (std::size_t width = 1; width < r.size(); width *= 2) {
     for (std::size_t lo = 0; lo < r.size(); lo += 2 * width) {
-      const std::size_t mid = std::min(lo + width, r.size()), hi = std::min(lo + 2 * width, r.size());
+      const std::size_t mid = std::min(lo + width, r.size()),
+                        hi = std::min(lo + 2 * width, r.size());
       std::size_t a = lo, b = mid, out = lo;
       while (a < mid && b < hi) {
         if (r[b] < r[a]) {
@@ -117,8 +119,8 @@ enum Part : std::size_t {
   n_parts
 };
 constexpr std::array<const char*, n_parts> part_names = {
-    "gas_timestep",    "dark_timestep",    "gas_kick_drift_zones", "dark_kick_drift", "sort",
-    "merge_interior_masses", "gas_acceleration", "gas_invariants", "dark_invariants"};
+    "gas_timestep",          "dark_timestep",    "gas_kick_drift_zones", "dark_kick_drift", "sort",
+    "merge_interior_masses", "gas_acceleration", "gas_invariants",       "dark_invariants"};
 
 const hydro::SchemeParams scheme{};
 const hydro::TimestepParams dt_params{};
@@ -234,8 +236,8 @@ nlohmann::ordered_json measure(const State& initial, double seconds, int repetit
   } else {
     const double gas = best_part[gas_timestep] + best_part[gas_kick_drift_zones] +
                        best_part[gas_acceleration] + best_part[invariants_gas];
-    const double dark = best_part[dark_timestep] + best_part[dark_kick_drift] +
-                        best_part[invariants_dark];
+    const double dark =
+        best_part[dark_timestep] + best_part[dark_kick_drift] + best_part[invariants_dark];
     const double interior = best_part[sort] + best_part[merge];
     const double sum = gas + dark + interior;
     nlohmann::ordered_json split;
@@ -253,7 +255,8 @@ nlohmann::ordered_json measure(const State& initial, double seconds, int repetit
 }  // namespace
 
 int main(int argc, char** argv) {
-  const auto budget = onion::bench::parse_budget(argc, argv, 0.6, "bench_dark_step [seconds_per_repetition [repetitions]]");
+  const auto budget = onion::bench::parse_budget(
+      argc, argv, 0.6, "bench_dark_step [seconds_per_repetition [repetitions]]");
   if (!budget) return 2;
   const auto [seconds, repetitions] = *budget;
   nlohmann::ordered_json dark;

@@ -19,6 +19,7 @@
 #include <limits>
 #include <string>
 
+#include "bench_common.hpp"
 #include "onion/core/constants.hpp"
 #include "onion/core/error.hpp"
 #include "onion/core/multiversion.hpp"
@@ -30,7 +31,6 @@
 #include "onion/setup/initial_conditions.hpp"
 #include "onion/setup/options.hpp"
 #include "onion/sim/invariants.hpp"
-#include "bench_common.hpp"
 
 namespace {
 
@@ -167,7 +167,8 @@ nlohmann::ordered_json measure(long n_zones, const Options& opts, double seconds
 }  // namespace
 
 int main(int argc, char** argv) {
-  const auto budget = onion::bench::parse_budget(argc, argv, 0.6, "bench_gas_step [seconds_per_repetition [repetitions]]");
+  const auto budget = onion::bench::parse_budget(
+      argc, argv, 0.6, "bench_gas_step [seconds_per_repetition [repetitions]]");
   if (!budget) return 2;
   const auto [seconds, repetitions] = *budget;
   Options opts;  // the defaults: adiabatic gamma = 5/3 gas with self-gravity, a free surface

@@ -18,7 +18,8 @@ namespace onion::fuzz {
 // Writes the input to /tmp/onion-fuzz-<name>-<pid><extension> and returns that path.
 inline std::string write_scratch(const std::uint8_t* data, std::size_t size, const char* name,
                                  const char* extension) {
-  const std::string path = "/tmp/onion-fuzz-" + std::string(name) + "-" + std::to_string(getpid()) + extension;
+  const std::string path =
+      "/tmp/onion-fuzz-" + std::string(name) + "-" + std::to_string(getpid()) + extension;
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   return path;

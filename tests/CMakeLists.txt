@@ -19,3 +19,12 @@ add_subdirectory(survival)
 add_subdirectory(sweep)
 add_subdirectory(docs)
 add_subdirectory(install)
+
+# The tree's C++ follows .clang-format (label `format`); clang-format 14 is Debian 12's.
+find_program(ONION_CLANG_FORMAT NAMES clang-format-14 clang-format)
+if(ONION_CLANG_FORMAT)
+  add_test(NAME format.check COMMAND sh ${PROJECT_SOURCE_DIR}/tools/check-format ${ONION_CLANG_FORMAT})
+  set_tests_properties(format.check PROPERTIES LABELS format)
+else()
+  message(STATUS "onion: clang-format not found; the format check is not registered")
+endif()

@@ -14,7 +14,8 @@ namespace onion::testing {
 class ScratchDir {
  public:
   // /tmp/onion-test-<prefix>-<pid>-<count>; write() without a name writes `default_name`.
-  ScratchDir(std::string_view prefix, std::string default_name) : default_name_(std::move(default_name)) {
+  ScratchDir(std::string_view prefix, std::string default_name)
+      : default_name_(std::move(default_name)) {
     static int count = 0;
     path_ = std::filesystem::temp_directory_path() /
             ("onion-test-" + std::string(prefix) + "-" + std::to_string(::getpid()) + "-" +

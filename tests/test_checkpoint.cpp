@@ -19,7 +19,8 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path scratch(const char* name) {
-  const fs::path dir = fs::temp_directory_path() / ("onion-test-checkpoint-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("onion-test-checkpoint-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return dir / name;
 }
@@ -35,9 +36,9 @@ State awkward_state() {
   s.core_mass = 2e-300;
   s.gas.resize(7);
   s.dark.resize(5);
-  for (auto* a : {&s.gas.r, &s.gas.v, &s.gas.m, &s.gas.dm_edge, &s.gas.accel, &s.gas.dm, &s.gas.rho,
-                  &s.gas.u, &s.gas.p, &s.gas.q, &s.dark.r, &s.dark.v, &s.dark.m, &s.dark.m_int,
-                  &s.dark.accel})
+  for (auto* a :
+       {&s.gas.r, &s.gas.v, &s.gas.m, &s.gas.dm_edge, &s.gas.accel, &s.gas.dm, &s.gas.rho, &s.gas.u,
+        &s.gas.p, &s.gas.q, &s.dark.r, &s.dark.v, &s.dark.m, &s.dark.m_int, &s.dark.accel})
     for (double& x : *a) x = uni(rng) * std::pow(10.0, 40.0 * uni(rng));
   s.dark.id = {7, 8, 11, 12, 40};
   return s;

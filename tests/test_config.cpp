@@ -8,8 +8,8 @@
 
 #include <doctest/doctest.h>
 
-#include "scratch_dir.hpp"
 #include <unistd.h>
+#include "scratch_dir.hpp"
 
 #include "onion/core/error.hpp"
 #include "onion/setup/config.hpp"
@@ -84,7 +84,8 @@ TEST_CASE("every key can be set and read back through its binding") {
   CHECK(describe_allowed(*find_key("polytrope", "index")) == "in [0, 5)");
   CHECK(describe_allowed(*find_key("gas", "gamma")) == "> 1");
   CHECK(describe_allowed(*find_key("initial", "n_shells")) == "in [0, 100000000]");
-  CHECK(describe_allowed(*find_key("initial", "profile")) == "one of polytrope, table, tophat, gaussian, peak");
+  CHECK(describe_allowed(*find_key("initial", "profile")) ==
+        "one of polytrope, table, tophat, gaussian, peak");
 }
 
 TEST_CASE("an empty file gives the defaults") {
@@ -156,7 +157,8 @@ TEST_CASE("a value of the wrong kind names the key, the value and the kind expec
   check_message(error_for("[run]\ngravity = 1\n"),
                 {"input.toml:2: [run] gravity = 1: expected true or false"});
   check_message(error_for("[initial]\nprofile = 3\n"),
-                {"[initial] profile = 3: expected a string, one of polytrope, table, tophat, gaussian, peak"});
+                {"[initial] profile = 3: expected a string, one of polytrope, table, tophat, "
+                 "gaussian, peak"});
 }
 
 TEST_CASE("a value out of range names what is allowed") {
@@ -171,7 +173,8 @@ TEST_CASE("a value out of range names what is allowed") {
   check_message(error_for("[scheme]\nc_q = -1\n"), {"[scheme] c_q = -1: must be >= 0"});
   check_message(error_for("[run]\nt_end = inf\n"), {"[run] t_end = inf: must be finite"});
   check_message(error_for("[initial]\nprofile = \"sphere\"\n"),
-                {"input.toml:2: [initial] profile = \"sphere\": must be one of polytrope, table, tophat, gaussian, peak"});
+                {"input.toml:2: [initial] profile = \"sphere\": must be one of polytrope, table, "
+                 "tophat, gaussian, peak"});
 }
 
 TEST_CASE("a TOML syntax error is one line with the file and line number") {
@@ -222,8 +225,9 @@ TEST_CASE("bad overrides are named as typed") {
   check_message(load_error(file, {"gas.gamma=0.5"}), {"--set gas.gamma=0.5: must be > 1"});
   check_message(load_error(file, {"initial.n_shells=2.5"}),
                 {"--set initial.n_shells=2.5: expected an integer"});
-  check_message(load_error(file, {"initial.profile=sphere"}),
-                {"--set initial.profile=sphere: must be one of polytrope, table, tophat, gaussian, peak"});
+  check_message(
+      load_error(file, {"initial.profile=sphere"}),
+      {"--set initial.profile=sphere: must be one of polytrope, table, tophat, gaussian, peak"});
   check_message(load_error(file, {"scheme.c_q=1\n2"}),
                 {"--set scheme.c_q=1 2: expected a real number"});
 }
@@ -309,7 +313,9 @@ TEST_CASE("the markdown key table has a row per key") {
 TEST_CASE("invalid UTF-8 is a one-line error naming the line, not a crash in the parser") {
   // The input that crashed toml11 3.7 (heap overflow in its literal-string parser), found by
   // fuzz/fuzz_input_file: an unterminated literal string holding bytes that are not UTF-8.
-  const std::string text = "# fine\n'## \xc2\xa7 3.1: th\xff\xff\xff\xff\xff\xff\xff\xff" "d\n";
+  const std::string text =
+      "# fine\n'## \xc2\xa7 3.1: th\xff\xff\xff\xff\xff\xff\xff\xff"
+      "d\n";
   const fs::path file = fs::temp_directory_path() / "onion-test-utf8.toml";
   std::ofstream(file, std::ios::binary) << text;
   try {

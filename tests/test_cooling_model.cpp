@@ -206,8 +206,9 @@ TEST_CASE("[cooling] keys: checked ranges and consistency, one-line errors") {
         std::string::npos);
   CHECK(error({"cooling.hydrogen_fraction=0"}).find("must be in (0, 1]") != std::string::npos);
   CHECK(error({"cooling.alpha=-2"}).find("must be > -1") != std::string::npos);
-  CHECK(error({"cooling.table_t_min=1e9"}).find("table_t_min = 1000000000.0 must be < table_t_max") !=
-        std::string::npos);
+  CHECK(
+      error({"cooling.table_t_min=1e9"}).find("table_t_min = 1000000000.0 must be < table_t_max") !=
+      std::string::npos);
   const Options o =
       default_options({"cooling.uvb=powerlaw", "cooling.j21=0.5", "cooling.method=direct"});
   CHECK(o.cooling.j21 == 0.5);

@@ -116,9 +116,10 @@ UVBackground synthetic_treecool() {
 // The two backgrounds whose lookups differ: kind 0, one slice (a power law, at z = 0); kind 1,
 // two slices blended in z (the table background at z = 2.345, between slices).
 CoolingTable table_with_background(int kind) {
-  CoolingTable table(gas_with(kind == 0 ? UVBackground::power_law(1.0, 1.0, 6.0, CrossSections::osterbrock)
-                                        : synthetic_treecool()),
-                     TableGrid{});
+  CoolingTable table(
+      gas_with(kind == 0 ? UVBackground::power_law(1.0, 1.0, 6.0, CrossSections::osterbrock)
+                         : synthetic_treecool()),
+      TableGrid{});
   table.set_redshift(kind == 0 ? 0.0 : 2.345);
   return table;
 }
@@ -302,21 +303,23 @@ TEST_CASE("the cell-coefficient lookups give the interpolation of the general pa
       const double rho = rho_of(std::pow(10.0, log_n(rng)));
       const double u = table.gas().specific_energy(rho, std::pow(10.0, log_t(rng)));
       const ThermalSummary s = table.evaluate(rho, u);
-      worst = std::max(worst, std::abs(s.net.rate - (s.heating - s.cooling)) /
-                                  (s.heating + s.cooling));
+      worst =
+          std::max(worst, std::abs(s.net.rate - (s.heating - s.cooling)) / (s.heating + s.cooling));
     }
-    MESSAGE(std::string(kind == 0 ? "one slice" : "two slices"), ": largest |net - (Gamma - Lambda)| / "
-            "(Lambda + Gamma) ", worst);
+    MESSAGE(std::string(kind == 0 ? "one slice" : "two slices"),
+            ": largest |net - (Gamma - Lambda)| / "
+            "(Lambda + Gamma) ",
+            worst);
     CHECK(worst < 1e-7);
   }
 }
 
 TEST_CASE("the batch interface gives the same rates") {
   for (const int uv : {0, 1, 2}) {
-    PrimordialGas gas = gas_with(
-        uv == 1   ? UVBackground::power_law(1.0, 1.0, 6.0, CrossSections::osterbrock)
-        : uv == 2 ? synthetic_treecool()
-                  : UVBackground{});
+    PrimordialGas gas =
+        gas_with(uv == 1   ? UVBackground::power_law(1.0, 1.0, 6.0, CrossSections::osterbrock)
+                 : uv == 2 ? synthetic_treecool()
+                           : UVBackground{});
     CoolingTable table(gas, TableGrid{});
     if (uv == 2) table.set_redshift(2.345);
     std::vector<double> rho, u;

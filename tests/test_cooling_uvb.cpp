@@ -177,7 +177,8 @@ TEST_CASE("spectrum table written from power laws reproduces their rates") {
     REQUIRE(rows.size() == 3);
     for (std::size_t k = 0; k < z.size(); ++k) {
       CHECK(rows[k].log1pz == doctest::Approx(std::log10(1.0 + z[k])));
-      const double d = largest_difference(rows[k].rates, power_law_photo_rates(j21[k], alpha[k], set));
+      const double d =
+          largest_difference(rows[k].rates, power_law_photo_rates(j21[k], alpha[k], set));
       MESSAGE("alpha = ", alpha[k], ": largest relative difference of the six rates ", d);
       // Quadrature to 1e-10 per segment; J cut at 1e6 nu_L: the He I heating integrand (in
       // ln nu) falls as nu^-(alpha + 1.05) (Osterbrock's sigma ~ nu^-2.05), so for alpha = 0.5
@@ -188,9 +189,11 @@ TEST_CASE("spectrum table written from power laws reproduces their rates") {
     }
   }
   // Between redshifts, the rates are interpolated as for a TREECOOL table.
-  const UVBackground uvb = UVBackground::table(
-      read_spectrum(write_file(power_law_spectrum(z, j21, alpha), "spec"), CrossSections::osterbrock));
-  CHECK(uvb.rates(3.0).gamma_HI == doctest::Approx(power_law_photo_rates(2.0, 0.5, CrossSections::osterbrock).gamma_HI).epsilon(1e-6));
+  const UVBackground uvb = UVBackground::table(read_spectrum(
+      write_file(power_law_spectrum(z, j21, alpha), "spec"), CrossSections::osterbrock));
+  CHECK(uvb.rates(3.0).gamma_HI ==
+        doctest::Approx(power_law_photo_rates(2.0, 0.5, CrossSections::osterbrock).gamma_HI)
+            .epsilon(1e-6));
   CHECK_FALSE(uvb.rates(3.5).any());  // off above the last redshift
 }
 
@@ -202,7 +205,8 @@ TEST_CASE("J_21 history: the power law scaled by J_21(z)") {
   CHECK(rows[1].rates.gamma_HI == doctest::Approx(0.5 * unit.gamma_HI).epsilon(1e-14));
   const UVBackground uvb = UVBackground::table(rows);
   const double w = std::log10(2.0) / std::log10(3.0);  // z = 1 between the rows at 0 and 2
-  CHECK(uvb.rates(1.0).heat_HeI == doctest::Approx(std::pow(0.5, w) * unit.heat_HeI).epsilon(1e-12));
+  CHECK(uvb.rates(1.0).heat_HeI ==
+        doctest::Approx(std::pow(0.5, w) * unit.heat_HeI).epsilon(1e-12));
   CHECK(uvb.rates(4.0).gamma_HI > 0.0);  // linear towards J_21 = 0 at z = 6
   CHECK_FALSE(uvb.rates(6.5).any());
 }

@@ -37,7 +37,9 @@ Options tophat_options(long n_gas, long n_dark, double omega_b) {
   return o;
 }
 
-double sum(const std::vector<double>& x) { return std::accumulate(x.begin(), x.end(), 0.0); }
+double sum(const std::vector<double>& x) {
+  return std::accumulate(x.begin(), x.end(), 0.0);
+}
 
 bool sorted_by_radius(const DarkShells& d) {
   for (std::size_t k = 1; k < d.size(); ++k)
@@ -71,7 +73,8 @@ TEST_CASE("the top hat of eq (35): masses, Omega_b split, positions and velociti
   const setup::Tophat hat(0.3, 1.0, setup::Background::einstein_de_sitter(1.0));
   CHECK(hat.background().rho_H == doctest::Approx(1.0 / (6.0 * pi)));
   // (4 pi / 3) rho_H = H^2 / 2: an unperturbed shell has zero energy.
-  CHECK(4.0 * pi / 3.0 * hat.background().rho_H == doctest::Approx(0.5 * hat.background().hubble * hat.background().hubble));
+  CHECK(4.0 * pi / 3.0 * hat.background().rho_H ==
+        doctest::Approx(0.5 * hat.background().hubble * hat.background().hubble));
   CHECK(hat.radius_enclosing(hat.enclosed_mass(0.7)) == doctest::Approx(0.7));
   CHECK(hat.radius_enclosing(hat.enclosed_mass(1.7)) == doctest::Approx(1.7));
   const double m_total = hat.enclosed_mass(2.0);
@@ -118,7 +121,7 @@ TEST_CASE("a warm top hat: u from [tophat] temperature through [gas] mu") {
   Options o = tophat_options(50, 0, 1.0);
   o.tophat.temperature = 1e4;
   o.units.length_cm = 3.0856775814913673e21;  // 1 kpc
-  o.units.mass_g = 1.98847e41;                 // 1e8 solar masses
+  o.units.mass_g = 1.98847e41;                // 1e8 solar masses
   const State s = setup::initial_state(o);
   const Units units = Units::from_cgs(o.units.length_cm, o.units.mass_g);
   const double u_cgs = s.gas.u[7] * units.specific_energy_cgs();
@@ -202,7 +205,7 @@ TEST_CASE("a mixed top hat: dark shells cross the gas, energy is conserved") {
     REQUIRE_NOTHROW(check_gas_invariants(s));
   }
   const analysis::Energies e = analysis::energies(s, true);
-  CHECK(e0.thermal == 0.0);  // cold at the start ...
+  CHECK(e0.thermal == 0.0);                         // cold at the start ...
   CHECK(e.thermal > 5e-3 * std::abs(e.potential));  // ... shocked by now
   CHECK(std::abs(e.total() - e0.total()) / scale < 2e-3);
   CHECK(sorted_by_radius(s.dark));

@@ -83,7 +83,8 @@ TEST_CASE("the incremental sort is the stable sort after small random moves") {
 TEST_CASE("a thorough shuffle hands over to the radix sort and still sorts exactly") {
   std::mt19937 rng(99);
   std::uniform_real_distribution<double> uni(1e-3, 50.0);
-  for (const std::size_t n : {std::size_t{1}, std::size_t{2}, std::size_t{1000}, std::size_t{20000}}) {
+  for (const std::size_t n :
+       {std::size_t{1}, std::size_t{2}, std::size_t{1000}, std::size_t{20000}}) {
     std::vector<double> r(n);
     for (auto& x : r) x = uni(rng);
     if (n > 0) r.front() = 0.0;  // the centre itself must order first

@@ -7,7 +7,8 @@
 using onion::boundary::freeze_flag;
 
 namespace {
-constexpr double never = std::numeric_limits<double>::infinity();  // t_cool of gas that does not cool
+constexpr double never =
+    std::numeric_limits<double>::infinity();  // t_cool of gas that does not cool
 }
 
 TEST_CASE("freezing flag: set once t_cool < c_f t_dyn") {

@@ -127,7 +127,9 @@ TEST_CASE("uniform gas held by an equal external pressure stays at rest without 
   CHECK(s.gas.v[20] > 0.0);
 }
 
-TEST_CASE("the step with the energy apart (update_zones_work, then eq 14) is the adiabatic step to the bit") {
+TEST_CASE(
+    "the step with the energy apart (update_zones_work, then eq 14) is the adiabatic step to the "
+    "bit") {
   // A 15% mode 2 of the polytrope shocks its outer shells within a few periods: q, expanding
   // and shrinking zones all occur.
   Options o;

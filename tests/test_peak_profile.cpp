@@ -19,8 +19,8 @@ TEST_CASE("kummer_m against mpmath hyp1f1") {
     double a, b, z, ref;
   };
   const Case cases[] = {
-      {0.5, 1.5, -3.0, 0.50434356023143881},     {1.5, 2.5, -80.0, 0.0018578096707528177},
-      {1.0, 1.5, -10.0, 0.053037580992901645},   {2.0, 1.5, -70.0, -5.3332639039883304e-5},
+      {0.5, 1.5, -3.0, 0.50434356023143881},      {1.5, 2.5, -80.0, 0.0018578096707528177},
+      {1.0, 1.5, -10.0, 0.053037580992901645},    {2.0, 1.5, -70.0, -5.3332639039883304e-5},
       {1.25, 2.5, -100.0, 0.0046232151985671168}, {0.75, 1.5, -0.3, 0.86458600659542527},
       {2.5, 1.5, -45.0, -8.3013038835932416e-19}, {0.5, 2.5, 5.0, 6.0720864614519677},
   };
@@ -44,8 +44,7 @@ TEST_CASE("n = -2: the erf closed forms agree with the numerical 1F1 series") {
     CHECK(p.psi(s) == doctest::Approx(kummer_m(0.5, 1.5, x)).epsilon(1e-13));
     CHECK(p.laplacian_psi(s) == doctest::Approx(-0.5 * kummer_m(1.5, 1.5, x)).epsilon(1e-13));
     CHECK(p.mean_psi(s) == doctest::Approx(kummer_m(0.5, 2.5, x)).epsilon(1e-12));
-    CHECK(p.mean_laplacian_psi(s) ==
-          doctest::Approx(-0.5 * kummer_m(1.5, 2.5, x)).epsilon(1e-12));
+    CHECK(p.mean_laplacian_psi(s) == doctest::Approx(-0.5 * kummer_m(1.5, 2.5, x)).epsilon(1e-12));
   }
 }
 
@@ -74,9 +73,12 @@ TEST_CASE("Fig 6 values: F/sigma and Fbar/sigma of a 2 sigma peak, n = -2") {
     double s, f, fbar;
   };
   const Row rows[] = {
-      {0.5, 1.9124552755862792, 1.9470415922205964}, {1.0, 1.6780487590159117, 1.8005325395534851},
-      {2.0, 1.0532493798877746, 1.3610457820056938}, {3.0, 0.60071779725491994, 0.94794336700809877},
-      {4.0, 0.39080219366838389, 0.67209706043705558}, {6.0, 0.24763988585278725, 0.40782277364029679},
+      {0.5, 1.9124552755862792, 1.9470415922205964},
+      {1.0, 1.6780487590159117, 1.8005325395534851},
+      {2.0, 1.0532493798877746, 1.3610457820056938},
+      {3.0, 0.60071779725491994, 0.94794336700809877},
+      {4.0, 0.39080219366838389, 0.67209706043705558},
+      {6.0, 0.24763988585278725, 0.40782277364029679},
       {10.0, 0.14850115794544167, 0.23065607889052925},
   };
   for (const auto& r : rows) {
@@ -165,8 +167,8 @@ TEST_CASE("eqs (39)-(41): z_i = 36 for z_c = 2 and 24 for z_c = 1") {
 
   for (const PeakCollapse& c : {c1, c2}) {
     // Eq (41) round trip.
-    CHECK(c.delta_p == doctest::Approx(1.69 * (1.0 + c.z_c) / (1.0 + c.z_i) / c.filter_ratio)
-                           .epsilon(1e-14));
+    CHECK(c.delta_p ==
+          doctest::Approx(1.69 * (1.0 + c.z_c) / (1.0 + c.z_i) / c.filter_ratio).epsilon(1e-14));
     CHECK(c.t_i == doctest::Approx(eds.age() * std::pow(1.0 + c.z_i, -1.5)).epsilon(1e-14));
     CHECK(c.t_c == doctest::Approx(eds.age() * std::pow(1.0 + c.z_c, -1.5)).epsilon(1e-14));
     // Eq (40) round trip: M_f = 2/(9 t_i^2) (2 R_f)^3 (1 + 0.6805 delta_p).

@@ -42,7 +42,9 @@ Options peak_options(double filter_mass, double z_c) {
   return o;
 }
 
-double sum(const std::vector<double>& x) { return std::accumulate(x.begin(), x.end(), 0.0); }
+double sum(const std::vector<double>& x) {
+  return std::accumulate(x.begin(), x.end(), 0.0);
+}
 
 }  // namespace
 
@@ -64,9 +66,9 @@ TEST_CASE("radius_enclosing inverts enclosed_mass for every profile") {
   const Tophat hat(0.3, 1.0, bg);
   const GaussianPerturbation g(0.5, 1.0, bg);
   const PeakPerturbation peak(PeakProfile(-2.0, 2.0), 0.2, 0.8, bg);
-  for (const RadialProfile* p : {static_cast<const RadialProfile*>(&hat),
-                                 static_cast<const RadialProfile*>(&g),
-                                 static_cast<const RadialProfile*>(&peak)}) {
+  for (const RadialProfile* p :
+       {static_cast<const RadialProfile*>(&hat), static_cast<const RadialProfile*>(&g),
+        static_cast<const RadialProfile*>(&peak)}) {
     for (double r : {1e-4, 0.3, 1.0, 2.5, 40.0}) {
       CAPTURE(r);
       CHECK(p->radius_enclosing(p->enclosed_mass(r)) == doctest::Approx(r).epsilon(1e-14));
@@ -85,8 +87,8 @@ TEST_CASE("a peak run in cosmic units: t/t0, M_f, the wall of §4.2 and the grow
   // Code mass M_f and code time t0.
   CHECK(units.mass_g == doctest::Approx(1e12 * cgs::M_sun).epsilon(1e-14));
   CHECK(cosmology->age() == doctest::Approx(1.0).epsilon(1e-14));
-  CHECK(units.time_s() / cgs::yr == doctest::Approx(2.0 / 3.0 / (50.0 * cgs::km / cgs::Mpc) / cgs::yr)
-                                        .epsilon(1e-14));
+  CHECK(units.time_s() / cgs::yr ==
+        doctest::Approx(2.0 / 3.0 / (50.0 * cgs::km / cgs::Mpc) / cgs::yr).epsilon(1e-14));
   const PeakCollapse pc = peak_parameters(o);
   CHECK(pc.filter_mass == doctest::Approx(1.0).epsilon(1e-14));
   CHECK(pc.z_i == doctest::Approx(36.25076751).epsilon(1e-9));
@@ -97,9 +99,9 @@ TEST_CASE("a peak run in cosmic units: t/t0, M_f, the wall of §4.2 and the grow
   // Total mass 8 M_f in equal gas zones plus the core inside the wall.
   CHECK(sum(s.gas.dm) + s.core_mass == doctest::Approx(8.0).epsilon(1e-13));
   // The mass inside 2 R_f is M_f (eq 39).
-  const PeakPerturbation peak(PeakProfile(), 0.2, pc.filter_radius,
-                              Background{pc.t_i, cosmology->background_density(pc.t_i),
-                                         cosmology->hubble(pc.t_i)});
+  const PeakPerturbation peak(
+      PeakProfile(), 0.2, pc.filter_radius,
+      Background{pc.t_i, cosmology->background_density(pc.t_i), cosmology->hubble(pc.t_i)});
   CHECK(peak.enclosed_mass(2.0 * pc.filter_radius) == doctest::Approx(1.0).epsilon(1e-13));
   // §4.2: "r_c = 0.4 R_f" at N_g = 1000 (0.99 of the innermost shell's radius), to the paper's
   // one digit.
@@ -122,7 +124,8 @@ TEST_CASE("no preferred scale: peak runs of any M_f and z_c are one run in scale
   const State sa = initial_state(a), sb = initial_state(b);
   for (std::size_t i : {std::size_t{0}, std::size_t{1}, std::size_t{500}, std::size_t{1000}}) {
     CAPTURE(i);
-    CHECK(sa.gas.r[i] / pa.filter_radius == doctest::Approx(sb.gas.r[i] / pb.filter_radius).epsilon(1e-12));
+    CHECK(sa.gas.r[i] / pa.filter_radius ==
+          doctest::Approx(sb.gas.r[i] / pb.filter_radius).epsilon(1e-12));
     CHECK(sa.gas.v[i] * pa.t_c / pa.filter_radius ==
           doctest::Approx(sb.gas.v[i] * pb.t_c / pb.filter_radius).epsilon(1e-12));
   }
@@ -140,7 +143,10 @@ TEST_CASE("inconsistent peak keys are refused with one line") {
     }
     return std::string();
   };
-  CHECK(message([](Options& o) { o.boundary.r_min = 0.1; }).find("[peak] wall") != std::string::npos);
-  CHECK(message([](Options& o) { o.initial.profile = "tophat"; })
-            .find("[units] system = \"cosmic\" needs [initial] profile = \"peak\"") != std::string::npos);
+  CHECK(message([](Options& o) { o.boundary.r_min = 0.1; }).find("[peak] wall") !=
+        std::string::npos);
+  CHECK(message([](Options& o) {
+          o.initial.profile = "tophat";
+        }).find("[units] system = \"cosmic\" needs [initial] profile = \"peak\"") !=
+        std::string::npos);
 }

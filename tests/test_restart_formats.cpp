@@ -38,11 +38,12 @@ Checkpoint as_older_version(Checkpoint cp, std::size_t zones_at_start) {
   for (const char* name : {"heat_q", "kin_max", "radiated"}) {
     std::vector<double> by_id(zones_at_start, 0.0);
     const std::vector<double>& by_zone = cp.arrays.at(std::string("zones.") + name);
-    for (std::size_t i = 0; i < ids.size(); ++i) by_id[static_cast<std::size_t>(ids[i])] = by_zone[i];
+    for (std::size_t i = 0; i < ids.size(); ++i)
+      by_id[static_cast<std::size_t>(ids[i])] = by_zone[i];
     cp.arrays[std::string("shells.") + name] = by_id;
   }
-  for (const char* name : {"zones.heat_q", "zones.kin_max", "zones.radiated", "zones.stage", "zone_id",
-                           "integrator.rate_memo"})
+  for (const char* name : {"zones.heat_q", "zones.kin_max", "zones.radiated", "zones.stage",
+                           "zone_id", "integrator.rate_memo"})
     cp.arrays.erase(name);
   cp.scalars["zone_offset"] = ids.front();
   cp.scalars.erase("sunk_zones");

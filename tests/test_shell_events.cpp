@@ -31,7 +31,8 @@ struct OneZone {
     const std::vector<double> temperature{T}, lost{radiated};
     const std::vector<double> viscous_work{-q * (1.0 / rho - 1.0 / rho_old[0])};
     const std::vector<std::size_t> ids{0};
-    e.update(gas, viscous_work, [&](std::size_t i) { return temperature[i]; }, lost, t, ids);
+    e.update(
+        gas, viscous_work, [&](std::size_t i) { return temperature[i]; }, lost, t, ids);
   }
 };
 
@@ -40,7 +41,7 @@ struct OneZone {
 TEST_CASE("a shock is viscous heating reaching a quarter of the infall's kinetic energy") {
   analysis::ShellEvents e(1);
   OneZone z;
-  z.step(e, 1.0, 3.0, 1.0, 0.0, 0.0);  // expansion: no kinetic energy of infall
+  z.step(e, 1.0, 3.0, 1.0, 0.0, 0.0);   // expansion: no kinetic energy of infall
   z.step(e, 2.0, -2.0, 1.0, 0.0, 0.0);  // infall: k_max = 2
   CHECK(std::isnan(e.t_shock()[0]));
   // Heating -q (1/rho - 1/rho_old) = q (1 - 1/2) = 0.5 q: 0.4 (q = 0.8) is below 0.25 k_max = 0.5.
@@ -64,7 +65,7 @@ TEST_CASE("cooled: below 1.2e4 K after the shock, having radiated half the shock
   z.step(e, 2.0, -1.0, 2.0, 4.0, 9e3);  // shocked (heat 2 >= 0.25 k_max), but below 1e4 K
   REQUIRE(e.t_shock()[0] == 2.0);
   z.step(e, 3.0, -1.0, 2.0, 0.0, 9e3, 1e-3);
-  CHECK(e.cooled_mass(dm) == 0.0);  // cold, but radiated next to nothing: never cooled
+  CHECK(e.cooled_mass(dm) == 0.0);           // cold, but radiated next to nothing: never cooled
   z.step(e, 4.0, -1.0, 2.0, 0.0, 3e4, 0.2);  // compression heats it (shell A of §4.2)
   z.step(e, 5.0, -1.0, 2.0, 0.0, 1.1e4, 0.7);
   CHECK(std::isnan(e.t_cool()[0]));  // radiated 0.901 < half of the heat 2

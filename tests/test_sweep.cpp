@@ -10,8 +10,8 @@
 
 #include <doctest/doctest.h>
 
-#include "scratch_dir.hpp"
 #include <unistd.h>
+#include "scratch_dir.hpp"
 
 #include "onion/core/error.hpp"
 #include "onion/io/json.hpp"

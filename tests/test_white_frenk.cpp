@@ -34,7 +34,8 @@ TEST_CASE("white_frenk: the virial radius and velocity of an 18 pi^2 halo in Ein
   const double rho = 3.0 * h0 * h0 / (8.0 * pi * 6.67430e-8);
   const double r = std::cbrt(3.0 * 1e12 * 1.98847e33 / (4.0 * pi * 178.0 * rho));
   CHECK(e.r_vir_cm == doctest::Approx(r).epsilon(1e-12));
-  CHECK(e.v_c_cm_s == doctest::Approx(std::sqrt(6.67430e-8 * 1e12 * 1.98847e33 / r)).epsilon(1e-12));
+  CHECK(e.v_c_cm_s ==
+        doctest::Approx(std::sqrt(6.67430e-8 * 1e12 * 1.98847e33 / r)).epsilon(1e-12));
   CHECK(e.t_available_s == doctest::Approx(2.0 / (3.0 * h0)).epsilon(1e-12));
 }
 
@@ -44,13 +45,16 @@ TEST_CASE("white_frenk: T_vir = mu m_p V_c^2 / (2 k) with mu of the gas at T_vir
     WhiteFrenkHalo halo;
     halo.total_mass_msun = m;
     const WhiteFrenkEstimate e = white_frenk(halo, *cooling);
-    CHECK(e.temperature == doctest::Approx(e.mu * cgs::m_p * e.v_c_cm_s * e.v_c_cm_s / (2.0 * cgs::k_B)).epsilon(1e-12));
+    CHECK(e.temperature ==
+          doctest::Approx(e.mu * cgs::m_p * e.v_c_cm_s * e.v_c_cm_s / (2.0 * cgs::k_B))
+              .epsilon(1e-12));
     const double u = 1.5 * cgs::k_B * e.temperature / (e.mu * cgs::m_p);
     CHECK(cooling->temperature(1e-27, u) == doctest::Approx(e.temperature).epsilon(1e-9));
   }
   WhiteFrenkHalo hot;
   hot.total_mass_msun = 1e15;  // fully ionized: mu = 1 / (2 X + 3 (1 - X) / 4)
-  CHECK(white_frenk(hot, *cooling).mu == doctest::Approx(1.0 / (2 * 0.76 + 0.75 * 0.24)).epsilon(1e-6));
+  CHECK(white_frenk(hot, *cooling).mu ==
+        doctest::Approx(1.0 / (2 * 0.76 + 0.75 * 0.24)).epsilon(1e-6));
 }
 
 TEST_CASE("white_frenk: the gas at r_cool cools in exactly the time available") {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "onion/analysis/similarity.hpp"
 #include "onion/analysis/white_frenk.hpp"
@@ -20,8 +20,8 @@
 #include "onion/io/checkpoint.hpp"
 #include "onion/io/json.hpp"
 #include "onion/io/text_file.hpp"
-#include "onion/setup/initial_conditions.hpp"
 #include "onion/setup/config.hpp"
+#include "onion/setup/initial_conditions.hpp"
 #include "onion/sim/simulation.hpp"
 #include "onion/sweep/sweep.hpp"
 
@@ -33,12 +33,13 @@ constexpr int exit_input = 2;
 
 void report(const onion::RunSummary& s, const std::filesystem::path& dir, bool quiet) {
   if (!quiet)
-    fmt::print(stderr, "onion: {} steps to t = {:.6g} in {:.2f} s; energy error {:.3g}; outputs in {}\n",
+    fmt::print(stderr,
+               "onion: {} steps to t = {:.6g} in {:.2f} s; energy error {:.3g}; outputs in {}\n",
                s.steps, s.t, s.wall_seconds, s.energy_error, dir.string());
 }
 
-int run_command(const std::string& input, const std::string& out, const std::vector<std::string>& sets,
-                bool quiet) {
+int run_command(const std::string& input, const std::string& out,
+                const std::vector<std::string>& sets, bool quiet) {
   onion::Options opts = onion::load_options(input, sets);
   if (quiet) opts.output.progress = false;
   const std::filesystem::path dir = out.empty() ? opts.output.dir : out;
@@ -57,7 +58,8 @@ int restart_command(const std::filesystem::path& dir, const std::string& input,
   const std::filesystem::path saved_file = dir / "checkpoint.toml";
   onion::write_text_atomic(saved_file, cp.config_toml);
   const onion::Options saved = onion::load_options(saved_file);
-  onion::Options opts = onion::load_options(input.empty() ? saved_file : std::filesystem::path(input), sets);
+  onion::Options opts =
+      onion::load_options(input.empty() ? saved_file : std::filesystem::path(input), sets);
   const std::vector<std::string> differences = onion::physics_differences(saved, opts);
   if (!differences.empty())
     throw onion::InputError(fmt::format(
@@ -126,7 +128,8 @@ int cooling_curve_command(const std::string& input, const std::vector<std::strin
 // [units] keys of an input file (or the defaults), as CSV.
 int parcel_command(const std::string& input, const std::vector<std::string>& sets,
                    const std::string& out, onion::energy::ParcelRequest request) {
-  const onion::Options opts = input.empty() ? onion::default_options(sets) : onion::load_options(input, sets);
+  const onion::Options opts =
+      input.empty() ? onion::default_options(sets) : onion::load_options(input, sets);
   request.cooling = opts.cooling;
   request.gamma = opts.gas.gamma;
   request.c_cool = opts.scheme.c_cool;
@@ -145,7 +148,8 @@ int similarity_command(double gamma, const std::string& out, const std::string& 
   const onion::analysis::SimilaritySolution solution(options);
   std::ostringstream profile;
   onion::analysis::write_similarity_profile(profile, solution);
-  fmt::print(stderr, "onion: similarity: gamma = {}, lambda_s = {:.15g}\n", gamma, solution.shock_radius());
+  fmt::print(stderr, "onion: similarity: gamma = {}, lambda_s = {:.15g}\n", gamma,
+             solution.shock_radius());
   if (!trajectory.empty()) {
     std::ostringstream shell;
     onion::analysis::write_shell_trajectory(shell, solution);
@@ -157,14 +161,19 @@ int similarity_command(double gamma, const std::string& out, const std::string& 
 
 // White & Frenk's cooled gas over a range of halo masses (TW95 Fig 12), with the [cooling]
 // and [gas] keys of an input file (or the defaults) but without a UV background.
-int white_frenk_command(const std::string& input, const std::vector<std::string>& sets, const std::string& out,
-                        onion::analysis::WhiteFrenkHalo halo, double from, double to, double step) {
-  const onion::Options opts = input.empty() ? onion::default_options(sets) : onion::load_options(input, sets);
+int white_frenk_command(const std::string& input, const std::vector<std::string>& sets,
+                        const std::string& out, onion::analysis::WhiteFrenkHalo halo, double from,
+                        double to, double step) {
+  const onion::Options opts =
+      input.empty() ? onion::default_options(sets) : onion::load_options(input, sets);
   if (opts.cooling.uvb != "none")
-    throw onion::InputError("white-frenk: [cooling] uvb must be \"none\" (t_cool ~ r^2 holds only without it)");
-  if (!(step > 0.0) || !(to >= from)) throw onion::InputError("white-frenk: need --step > 0 and --to >= --from");
+    throw onion::InputError(
+        "white-frenk: [cooling] uvb must be \"none\" (t_cool ~ r^2 holds only without it)");
+  if (!(step > 0.0) || !(to >= from))
+    throw onion::InputError("white-frenk: need --step > 0 and --to >= --from");
   if (!(halo.gas_fraction > 0.0 && halo.gas_fraction <= 1.0))
-    throw onion::InputError(fmt::format("white-frenk: --omega-b {}: must be in (0, 1]", halo.gas_fraction));
+    throw onion::InputError(
+        fmt::format("white-frenk: --omega-b {}: must be in (0, 1]", halo.gas_fraction));
   halo.hubble0_km_s_Mpc = opts.cosmology.h0;
   const auto cooling = onion::cooling::make_cooling_model(opts.cooling, opts.gas.gamma);
   std::ostringstream csv;
@@ -176,8 +185,9 @@ int white_frenk_command(const std::string& input, const std::vector<std::string>
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"onion: spherical collapse of gas and dark matter, shell by shell "
-               "(Thoul & Weinberg 1995 and beyond)"};
+  CLI::App app{
+      "onion: spherical collapse of gas and dark matter, shell by shell "
+      "(Thoul & Weinberg 1995 and beyond)"};
   app.set_version_flag("--version", std::string("onion ") + ONION_VERSION);
   app.require_subcommand(1);
 
@@ -194,7 +204,8 @@ int main(int argc, char** argv) {
   run->add_flag("--quiet", quiet, "no progress line");
 
   long count = 2;
-  CLI::App* modes = app.add_subcommand("modes", "radial modes of the relaxed polytrope of an input file (JSON)");
+  CLI::App* modes =
+      app.add_subcommand("modes", "radial modes of the relaxed polytrope of an input file (JSON)");
   modes->add_option("input", input, "input file (TOML)")->required();
   modes->add_option("--set", sets, "override a key: --set section.key=value (repeatable)");
   modes->add_option("--count", count, "number of modes")->check(CLI::Range(1, 50));
@@ -207,10 +218,12 @@ int main(int argc, char** argv) {
       "cooling-curve", "cooling and heating rates, abundances and mu against T (CSV; Fig 1)");
   cooling_curve->add_option("--nH", curve.n_H, "hydrogen density, cm^-3 (default 1)");
   cooling_curve->add_option("--z", curve.z, "redshift (default 0)");
-  cooling_curve->add_option("--uvb", uvb_file, "UV background table (TREECOOL layout); sets [cooling] uvb = \"table\"");
+  cooling_curve->add_option(
+      "--uvb", uvb_file, "UV background table (TREECOOL layout); sets [cooling] uvb = \"table\"");
   cooling_curve->add_option("--t-min", curve.t_min, "lowest temperature, K (default 1e3)");
   cooling_curve->add_option("--t-max", curve.t_max, "highest temperature, K (default 1e9)");
-  cooling_curve->add_option("--points-per-dex", curve.points_per_dex, "temperatures per decade (default 100)");
+  cooling_curve->add_option("--points-per-dex", curve.points_per_dex,
+                            "temperatures per decade (default 100)");
   cooling_curve->add_option("--config", config, "input file whose [cooling] and [gas] keys to use");
   cooling_curve->add_option("--set", sets, "override a key: --set cooling.key=value (repeatable)");
   cooling_curve->add_option("--out", out, "CSV file (default: stdout)");
@@ -221,7 +234,8 @@ int main(int argc, char** argv) {
   parcel->add_option("--nH", parcel_request.n_H, "initial hydrogen density, cm^-3 (default 1)");
   parcel->add_option("--T0", parcel_request.T0, "initial temperature, K (default 1e6)");
   parcel->add_option("--T-end", parcel_request.T_end, "stop once T <= this, K (default 1.1e4)");
-  parcel->add_option("--t-stop", parcel_request.t_stop, "also stop at this time, s (default: none)");
+  parcel->add_option("--t-stop", parcel_request.t_stop,
+                     "also stop at this time, s (default: none)");
   parcel->add_option("--integrator", parcel_request.integrator.name,
                      "explicit, cvode or arkode-imex (default explicit)");
   parcel->add_option("--dt", parcel_request.dt,
@@ -233,28 +247,33 @@ int main(int argc, char** argv) {
   parcel->add_option("--mode", parcel_request.mode,
                      "isochoric, or isobaric (compressed to keep p, with its P dV work)");
   parcel->add_option("--z", parcel_request.z, "redshift (default 0)");
-  parcel->add_option("--config", config, "input file whose [cooling], [gas], [scheme] and [units] keys to use");
+  parcel->add_option("--config", config,
+                     "input file whose [cooling], [gas], [scheme] and [units] keys to use");
   parcel->add_option("--set", sets, "override a key: --set section.key=value (repeatable)");
   parcel->add_option("--out", out, "CSV file (default: stdout)");
 
   double similarity_gamma = 5.0 / 3.0;
   std::string trajectory_out;
   CLI::App* similarity = app.add_subcommand(
-      "similarity", "Bertschinger's self-similar shocked infall: V, D, P, M against lambda (CSV; TW95 Figs 3-4)");
+      "similarity",
+      "Bertschinger's self-similar shocked infall: V, D, P, M against lambda (CSV; TW95 Figs 3-4)");
   similarity->add_option("--gamma", similarity_gamma, "adiabatic index, > 4/3 (default 5/3)");
   similarity->add_option("--out", out, "profile CSV (default: stdout)");
-  similarity->add_option("--trajectory", trajectory_out, "CSV of one shell's r/r'_ta against t/t_ta (Fig 3)");
+  similarity->add_option("--trajectory", trajectory_out,
+                         "CSV of one shell's r/r'_ta against t/t_ta (Fig 3)");
 
   onion::analysis::WhiteFrenkHalo halo;
   double wf_from = 7.0, wf_to = 17.0, wf_step = 0.25;
   CLI::App* white_frenk = app.add_subcommand(
-      "white-frenk", "White & Frenk (1991) cooled gas mass of isothermal halos against mass (CSV; TW95 Fig 12)");
+      "white-frenk",
+      "White & Frenk (1991) cooled gas mass of isothermal halos against mass (CSV; TW95 Fig 12)");
   white_frenk->add_option("--from", wf_from, "log10 of the smallest total mass, M_sun (default 7)");
   white_frenk->add_option("--to", wf_to, "log10 of the largest total mass, M_sun (default 17)");
   white_frenk->add_option("--step", wf_step, "step in log10 mass (default 0.25)");
   white_frenk->add_option("--z", halo.z, "redshift (default 0)");
   white_frenk->add_option("--omega-b", halo.gas_fraction, "gas fraction f_g = Omega_b (default 1)");
-  white_frenk->add_option("--config", config, "input file whose [cooling], [gas] and [cosmology] h0 keys to use");
+  white_frenk->add_option("--config", config,
+                          "input file whose [cooling], [gas] and [cosmology] h0 keys to use");
   white_frenk->add_option("--set", sets, "override a key: --set section.key=value (repeatable)");
   white_frenk->add_option("--out", out, "CSV file (default: stdout)");
 
@@ -262,12 +281,20 @@ int main(int argc, char** argv) {
   std::string sweep_file;
   unsigned sweep_jobs = 0;
   CLI::App* sweep = app.add_subcommand(
-      "sweep", "a grid of runs of one input file, in parallel, resumable; results in OUT/results.csv");
-  sweep->add_option("file", sweep_file, "sweep file (TOML: [sweep] input, [sweep.vary], [sweep.set])")->required();
-  sweep->add_option("--out", out, "output folder (default: [sweep] out, or the sweep file's stem beside it)");
-  sweep->add_option("--jobs", sweep_jobs, "runs at once (default: [sweep] jobs, or the number of cores)")
+      "sweep",
+      "a grid of runs of one input file, in parallel, resumable; results in OUT/results.csv");
+  sweep
+      ->add_option("file", sweep_file,
+                   "sweep file (TOML: [sweep] input, [sweep.vary], [sweep.set])")
+      ->required();
+  sweep->add_option("--out", out,
+                    "output folder (default: [sweep] out, or the sweep file's stem beside it)");
+  sweep
+      ->add_option("--jobs", sweep_jobs,
+                   "runs at once (default: [sweep] jobs, or the number of cores)")
       ->check(CLI::Range(1, 4096));
-  sweep->add_flag("--retry-failed", sweep_command.retry_failed, "run failed runs again instead of keeping them");
+  sweep->add_flag("--retry-failed", sweep_command.retry_failed,
+                  "run failed runs again instead of keeping them");
   sweep->add_flag("--quiet", sweep_command.quiet, "no progress lines");
 
   try {
@@ -278,10 +305,12 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run && !restart.empty()) {
-      if (!out.empty()) throw onion::InputError("--restart continues in its own folder: drop --out");
+      if (!out.empty())
+        throw onion::InputError("--restart continues in its own folder: drop --out");
       return restart_command(restart, input, sets, quiet);
     }
-    if (*run && input.empty()) throw onion::InputError("run: an input file (or --restart DIR) is required");
+    if (*run && input.empty())
+      throw onion::InputError("run: an input file (or --restart DIR) is required");
     if (*run) return run_command(input, out, sets, quiet);
     if (*modes) return modes_command(input, sets, count);
     if (*cooling_curve) return cooling_curve_command(config, sets, uvb_file, out, curve);

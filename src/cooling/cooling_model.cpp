@@ -54,9 +54,8 @@ PrimordialGas make_gas(const CoolingOptions& o, double gamma) {
       throw InputError(fmt::format("[cooling] uvb_file: {}", e.what()));
     }
   } else if (o.uvb != "none") {
-    throw InputError(
-        fmt::format("[cooling] uvb = \"{}\": must be one of none, powerlaw, table, spectrum",
-                    o.uvb));
+    throw InputError(fmt::format(
+        "[cooling] uvb = \"{}\": must be one of none, powerlaw, table, spectrum", o.uvb));
   }
   return PrimordialGas(physics, std::move(uvb));
 }

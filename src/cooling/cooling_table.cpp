@@ -737,7 +737,9 @@ template <bool pair, std::size_t W>
 NetRate one_slice_base(const Lookup& L, double rho, double u) {
   return lookup_rate<false, 2>(L, rho, u);
 }
-NetRate pair_base(const Lookup& L, double rho, double u) { return lookup_rate<true, 2>(L, rho, u); }
+NetRate pair_base(const Lookup& L, double rho, double u) {
+  return lookup_rate<true, 2>(L, rho, u);
+}
 std::size_t staged_one_slice_base(const Lookup& L, const double* __restrict rho,
                                   const double* __restrict u, NetRate* __restrict out,
                                   std::size_t n) {

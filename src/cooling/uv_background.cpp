@@ -167,7 +167,8 @@ std::vector<TreecoolRow> read_spectrum(const fs::path& file, CrossSections set) 
   if (rows.empty() || rows.front().fields.front() != "z")
     throw InputError(fmt::format(
         "{}:{}: a spectrum table starts with a row of the word z and the redshifts, e.g. "
-        "'z 0 1 2'", name, rows.empty() ? 1 : rows.front().line));
+        "'z 0 1 2'",
+        name, rows.empty() ? 1 : rows.front().line));
   const Fields& head = rows.front();
   std::vector<double> z;
   for (std::size_t c = 1; c < head.fields.size(); ++c) {
@@ -177,9 +178,10 @@ std::vector<TreecoolRow> read_spectrum(const fs::path& file, CrossSections set) 
                                    c + 1, head.fields[c]));
     // In log10(1 + z), as the rates are interpolated: redshifts closer than rounding are equal.
     if (!z.empty() && !(std::log10(1.0 + value) > std::log10(1.0 + z.back())))
-      throw InputError(fmt::format("{}:{}: column {} (z) = {}: must increase from column to "
-                                   "column (previous {})", name, head.line, c + 1, head.fields[c],
-                                   z.back()));
+      throw InputError(
+          fmt::format("{}:{}: column {} (z) = {}: must increase from column to "
+                      "column (previous {})",
+                      name, head.line, c + 1, head.fields[c], z.back()));
     z.push_back(value);
   }
   if (z.size() < 2)
@@ -190,39 +192,47 @@ std::vector<TreecoolRow> read_spectrum(const fs::path& file, CrossSections set) 
   for (std::size_t r = 1; r < rows.size(); ++r) {
     const auto& [line, fields] = rows[r];
     if (fields.size() != z.size() + 1)
-      throw InputError(fmt::format("{}:{}: {} columns; each row has nu/nu_L and J_nu at each of "
-                                   "the {} redshifts", name, line, fields.size(), z.size()));
+      throw InputError(
+          fmt::format("{}:{}: {} columns; each row has nu/nu_L and J_nu at each of "
+                      "the {} redshifts",
+                      name, line, fields.size(), z.size()));
     const double x = finite_field(name, line, 1, "nu/nu_L", fields[0]);
     if (!(x > 0.0))
       throw InputError(
           fmt::format("{}:{}: column 1 (nu/nu_L) = {}: must be > 0", name, line, fields[0]));
     if (!nu.empty() && !(x > nu.back()))
-      throw InputError(fmt::format("{}:{}: column 1 (nu/nu_L) = {}: must increase from row to "
-                                   "row (previous {})", name, line, fields[0], nu.back()));
+      throw InputError(
+          fmt::format("{}:{}: column 1 (nu/nu_L) = {}: must increase from row to "
+                      "row (previous {})",
+                      name, line, fields[0], nu.back()));
     if (nu.empty() && x > 1.0)
-      throw InputError(fmt::format("{}:{}: column 1 (nu/nu_L) = {}: the first frequency must be "
-                                   "<= 1, the H ionization threshold (J_nu is not extrapolated)",
-                                   name, line, fields[0]));
+      throw InputError(
+          fmt::format("{}:{}: column 1 (nu/nu_L) = {}: the first frequency must be "
+                      "<= 1, the H ionization threshold (J_nu is not extrapolated)",
+                      name, line, fields[0]));
     nu.push_back(x);
     for (std::size_t c = 0; c < z.size(); ++c) {
       const std::string what = fmt::format("J_nu at z = {}", z[c]);
       const double value = finite_field(name, line, c + 2, what, fields[c + 1]);
       if (value < 0.0)
-        throw InputError(fmt::format("{}:{}: column {} ({}) = {}: must be >= 0", name, line,
-                                     c + 2, what, fields[c + 1]));
+        throw InputError(fmt::format("{}:{}: column {} ({}) = {}: must be >= 0", name, line, c + 2,
+                                     what, fields[c + 1]));
       j[c].push_back(value);
     }
   }
   if (nu.size() < 2)
-    throw InputError(fmt::format("{}: {} frequency rows; a spectrum table needs at least 2", name,
-                                 nu.size()));
+    throw InputError(
+        fmt::format("{}: {} frequency rows; a spectrum table needs at least 2", name, nu.size()));
   std::vector<TreecoolRow> out;
   for (std::size_t c = 0; c < z.size(); ++c) {
     const PhotoRates r = spectrum_photo_rates(nu, j[c], set);
-    for (const double v : {r.gamma_HI, r.gamma_HeI, r.gamma_HeII, r.heat_HI, r.heat_HeI, r.heat_HeII})
+    for (const double v :
+         {r.gamma_HI, r.gamma_HeI, r.gamma_HeII, r.heat_HI, r.heat_HeI, r.heat_HeII})
       if (!std::isfinite(v))
-        throw InputError(fmt::format("{}:{}: column {} (J_nu at z = {}): the photo rates overflow; "
-                                     "J_nu must be far below 1e300", name, head.line, c + 2, z[c]));
+        throw InputError(
+            fmt::format("{}:{}: column {} (J_nu at z = {}): the photo rates overflow; "
+                        "J_nu must be far below 1e300",
+                        name, head.line, c + 2, z[c]));
     out.push_back({std::log10(1.0 + z[c]), r});
   }
   return out;
@@ -241,10 +251,13 @@ std::vector<TreecoolRow> read_j21_history(const fs::path& file, double alpha, Cr
     const double z = finite_field(name, line, 1, "z", fields[0]);
     const double j21 = finite_field(name, line, 2, "J_21", fields[1]);
     if (z < 0.0)
-      throw InputError(fmt::format("{}:{}: column 1 (z) = {}: must be >= 0", name, line, fields[0]));
+      throw InputError(
+          fmt::format("{}:{}: column 1 (z) = {}: must be >= 0", name, line, fields[0]));
     if (!out.empty() && !(std::log10(1.0 + z) > std::log10(1.0 + z_previous)))
-      throw InputError(fmt::format("{}:{}: column 1 (z) = {}: must increase from row to row "
-                                   "(previous {})", name, line, fields[0], z_previous));
+      throw InputError(
+          fmt::format("{}:{}: column 1 (z) = {}: must increase from row to row "
+                      "(previous {})",
+                      name, line, fields[0], z_previous));
     if (j21 < 0.0)
       throw InputError(
           fmt::format("{}:{}: column 2 (J_21) = {}: must be >= 0", name, line, fields[1]));
@@ -255,8 +268,7 @@ std::vector<TreecoolRow> read_j21_history(const fs::path& file, double alpha, Cr
     z_previous = z;
   }
   if (out.size() < 2)
-    throw InputError(
-        fmt::format("{}: {} rows; a J_21 history needs at least 2", name, out.size()));
+    throw InputError(fmt::format("{}: {} rows; a J_21 history needs at least 2", name, out.size()));
   return out;
 }
 

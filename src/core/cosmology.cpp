@@ -12,8 +12,8 @@ namespace onion {
 namespace {
 void require_positive(double v, const char* what) {
   if (!(v > 0.0) || !std::isfinite(v))
-    throw std::invalid_argument(fmt::format("cosmology: {} must be positive and finite, got {}",
-                                            what, v));
+    throw std::invalid_argument(
+        fmt::format("cosmology: {} must be positive and finite, got {}", what, v));
 }
 }  // namespace
 

@@ -9,11 +9,21 @@
 
 namespace onion {
 
-double Units::time_s() const { return std::sqrt(length_cm * length_cm * length_cm / (cgs::G * mass_g)); }
-double Units::density_g_cm3() const { return mass_g / (length_cm * length_cm * length_cm); }
-double Units::specific_energy_cgs() const { return velocity_cm_s() * velocity_cm_s(); }
-double Units::pressure_cgs() const { return density_g_cm3() * specific_energy_cgs(); }
-double Units::energy_erg() const { return mass_g * specific_energy_cgs(); }
+double Units::time_s() const {
+  return std::sqrt(length_cm * length_cm * length_cm / (cgs::G * mass_g));
+}
+double Units::density_g_cm3() const {
+  return mass_g / (length_cm * length_cm * length_cm);
+}
+double Units::specific_energy_cgs() const {
+  return velocity_cm_s() * velocity_cm_s();
+}
+double Units::pressure_cgs() const {
+  return density_g_cm3() * specific_energy_cgs();
+}
+double Units::energy_erg() const {
+  return mass_g * specific_energy_cgs();
+}
 
 Units Units::from_cgs(double length, double mass) {
   if (!(length > 0.0) || !(mass > 0.0) || !std::isfinite(length) || !std::isfinite(mass))

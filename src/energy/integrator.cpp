@@ -71,7 +71,8 @@ double EnergyIntegrator::advance(const EnergyStep& step) {
       radiating_zones_.push_back(i);
       continue;
     }
-    if (!(u[i] == 0.0)) throw NumericalError(fmt::format("{}: u^n < 0", describe_zone(step, i, u[i])));
+    if (!(u[i] == 0.0))
+      throw NumericalError(fmt::format("{}: u^n < 0", describe_zone(step, i, u[i])));
     if (!heats_cold) {
       ++stats_.rate_evals;
       heats_cold = model_.net_rate(step.rho_new[i] * scales_.density, kColdSeed).rate > 0.0;
@@ -104,7 +105,7 @@ hydro::Timestep EnergyIntegrator::cooling_timestep(const GasState& gas, double r
                                                    double c_cool,
                                                    std::span<const std::uint8_t> active) {
   if (model_.redshift() != redshift) model_.set_redshift(redshift);
-  warm_.clear();  // the zones of one batch for the model, through the memo
+  warm_.clear();                   // the zones of one batch for the model, through the memo
   std::optional<bool> heats_cold;  // as in advance(): cold gas is seeded where it is heated
   double seeded_dt = std::numeric_limits<double>::infinity();
   std::size_t seeded_zone = 0;
@@ -113,7 +114,8 @@ hydro::Timestep EnergyIntegrator::cooling_timestep(const GasState& gas, double r
     if (gas.u[i] == 0.0) {  // cold: no cooling, but the step that seeds it is bounded by eq (21)
       if (heats_cold && !*heats_cold) continue;
       ++stats_.rate_evals;
-      const double rate = model_.net_rate(gas.rho[i] * scales_.density, kColdSeed).rate / scales_.rate;
+      const double rate =
+          model_.net_rate(gas.rho[i] * scales_.density, kColdSeed).rate / scales_.rate;
       if (!heats_cold) heats_cold = rate > 0.0;
       if (!*heats_cold) continue;
       const double t = c_cool * kColdSeed / scales_.specific_energy * gas.rho[i] / rate;
@@ -122,7 +124,8 @@ hydro::Timestep EnergyIntegrator::cooling_timestep(const GasState& gas, double r
     }
     warm_.push_back(i);
   }
-  hydro::Timestep dt = hydro::cooling_timestep(gas, net_rates(gas.rho, gas.u, warm_), warm_, c_cool);
+  hydro::Timestep dt =
+      hydro::cooling_timestep(gas, net_rates(gas.rho, gas.u, warm_), warm_, c_cool);
   if (seeded_dt < dt.dt) dt = {seeded_dt, hydro::Limiter::cooling, seeded_zone};
   return dt;
 }

@@ -51,7 +51,8 @@ std::span<const double> RateMemo::rates(const cooling::CoolingModel& model,
 
 std::vector<double> RateMemo::saved() const {
   std::vector<double> out{redshift_};
-  for (const std::vector<double>* a : {&rho_, &u_, &rate_}) out.insert(out.end(), a->begin(), a->end());
+  for (const std::vector<double>* a : {&rho_, &u_, &rate_})
+    out.insert(out.end(), a->begin(), a->end());
   return out;
 }
 
@@ -60,7 +61,8 @@ void RateMemo::restore(std::span<const double> values) {
   u_.clear();
   rate_.clear();
   if (values.empty()) return;
-  if (values.size() % 3 != 1) throw std::invalid_argument("RateMemo::restore: not what saved() gave");
+  if (values.size() % 3 != 1)
+    throw std::invalid_argument("RateMemo::restore: not what saved() gave");
   const std::size_t n = values.size() / 3;
   redshift_ = values[0];
   rho_.assign(values.begin() + 1, values.begin() + 1 + n);

@@ -144,7 +144,7 @@ void dark_kick_drift(DarkShells& dark, double dt_n, double dt_next, double r_c) 
   double* v = dark.v.data();
   const double* a = dark.accel.data();
   for (std::size_t j = 0; j < dark.size(); ++j) {
-    v[j] += a[j] * dt_n;  // eq (16), with its dt
+    v[j] += a[j] * dt_n;                // eq (16), with its dt
     double rj = r[j] + v[j] * dt_next;  // eq (17)
     if (rj < r_c) {
       // Elastic reflection off the hard sphere: the path folded back at r_c, speed kept.

@@ -115,9 +115,8 @@ void update_zones_loop(const double* __restrict r, const double* __restrict v,
 // fused loop's u - (p + q) dV to the bit.
 ONION_MULTIVERSION
 void zone_work_loop(const double* __restrict r, const double* __restrict v,
-                    const double* __restrict dm, double* __restrict rho,
-                    const double* __restrict p, double* __restrict q,
-                    double* __restrict rho_old, double* __restrict work,
+                    const double* __restrict dm, double* __restrict rho, const double* __restrict p,
+                    double* __restrict q, double* __restrict rho_old, double* __restrict work,
                     double* __restrict viscous_work, std::size_t n, double c_q) {
   for (std::size_t i = 0; i < n; ++i) {
     const ZoneChange z = zone_change(r, v, dm, rho, i, c_q);

@@ -58,9 +58,9 @@ void keep(Squared& best, double t2, std::size_t i) {
 }
 
 struct SquaredCriteria {
-  Squared dynamical;  // over edges 1..zones: the wall at edge 0 is no shell that moves
-  Squared courant;    // over zones
-  Squared velocity;   // over zones
+  Squared dynamical;     // over edges 1..zones: the wall at edge 0 is no shell that moves
+  Squared courant;       // over zones
+  Squared velocity;      // over zones
   Squared acceleration;  // over zones
 };
 
@@ -106,12 +106,9 @@ template <std::size_t W>
 
 // All four criteria in one pass over r, v, m, u and a.
 template <std::size_t W>
-[[gnu::always_inline]] inline SquaredCriteria scan(const double* __restrict r,
-                                                   const double* __restrict v,
-                                                   const double* __restrict m,
-                                                   const double* __restrict u,
-                                                   const double* __restrict a, std::size_t zones,
-                                                   double g) {
+[[gnu::always_inline]] inline SquaredCriteria scan(
+    const double* __restrict r, const double* __restrict v, const double* __restrict m,
+    const double* __restrict u, const double* __restrict a, std::size_t zones, double g) {
   using vec = typename Lanes<W>::vec;
   const vec none = vec{} + inf;
   Lanes<W> dyn{none, vec{}}, cou{none, vec{}}, vel{none, vec{}}, acc{none, vec{}};

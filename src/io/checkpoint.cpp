@@ -35,7 +35,8 @@ std::string read_string(hid_t dataset) {
 
 std::vector<std::string> member_names(hid_t group) {
   std::vector<std::string> names;
-  const H5L_iterate_t collect = [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
+  const H5L_iterate_t collect = [](hid_t, const char* name, const H5L_info_t*,
+                                   void* out) -> herr_t {
     static_cast<std::vector<std::string>*>(out)->emplace_back(name);
     return 0;
   };
@@ -49,14 +50,16 @@ std::vector<std::string> member_names(hid_t group) {
 double Checkpoint::scalar(const std::string& name) const {
   const auto it = scalars.find(name);
   if (it == scalars.end())
-    throw InputError(fmt::format("{}: not a complete checkpoint (no scalar {})", source.string(), name));
+    throw InputError(
+        fmt::format("{}: not a complete checkpoint (no scalar {})", source.string(), name));
   return it->second;
 }
 
 const std::vector<double>& Checkpoint::array(const std::string& name) const {
   const auto it = arrays.find(name);
   if (it == arrays.end())
-    throw InputError(fmt::format("{}: not a complete checkpoint (no array {})", source.string(), name));
+    throw InputError(
+        fmt::format("{}: not a complete checkpoint (no array {})", source.string(), name));
   return it->second;
 }
 

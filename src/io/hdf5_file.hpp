@@ -72,7 +72,8 @@ void write_file_atomically(const fs::path& path, Fill&& fill) {
     if (fd < 0 || ::fsync(fd) != 0) {
       const int err = errno;
       if (fd >= 0) ::close(fd);
-      throw std::runtime_error(fmt::format("cannot sync '{}': {}", what.string(), std::strerror(err)));
+      throw std::runtime_error(
+          fmt::format("cannot sync '{}': {}", what.string(), std::strerror(err)));
     }
     ::close(fd);
   };
@@ -83,7 +84,6 @@ void write_file_atomically(const fs::path& path, Fill&& fill) {
     throw std::runtime_error(fmt::format("cannot rename '{}': {}", tmp.string(), ec.message()));
   sync(path.parent_path().empty() ? fs::path(".") : path.parent_path(), O_RDONLY | O_DIRECTORY);
 }
-
 
 [[noreturn]] inline void fail(const fs::path& path, std::string_view what) {
   const std::string reason = hdf5_reason();
@@ -101,8 +101,8 @@ struct H5Writer {
     if (status < 0) fail(path, what);
   }
   Handle create_group(hid_t parent, const std::string& name) const {
-    return check(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                 H5Gclose, fmt::format("cannot create group {}", name));
+    return check(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+                 fmt::format("cannot create group {}", name));
   }
   Handle string_type() const {
     Handle type = check(H5Tcopy(H5T_C_S1), H5Tclose, "cannot create the string type");
@@ -117,17 +117,18 @@ struct H5Writer {
     const std::string what = fmt::format("cannot write attribute {}", name);
     const Handle type = string_type();
     const Handle space = scalar_space();
-    const Handle attr = check(
-        H5Acreate2(object, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose, what);
+    const Handle attr =
+        check(H5Acreate2(object, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+              what);
     const char* text = value.c_str();
     check(H5Awrite(attr.get(), type.get(), &text), what);
   }
   void double_attribute(hid_t object, const char* name, double value) const {
     const std::string what = fmt::format("cannot write attribute {}", name);
     const Handle space = scalar_space();
-    const Handle attr = check(
-        H5Acreate2(object, name, H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
-        what);
+    const Handle attr =
+        check(H5Acreate2(object, name, H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+              H5Aclose, what);
     check(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value), what);
   }
   void string_dataset(hid_t parent, const char* name, const std::string& value) const {
@@ -161,6 +162,5 @@ struct H5Writer {
     string_attribute(set.get(), "units", units);
   }
 };
-
 
 }  // namespace onion::io_detail

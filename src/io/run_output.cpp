@@ -60,7 +60,9 @@ struct StoredField {
 // everything written up to its last snapshot or history flush.
 struct RunOutput::Impl {
   Impl(fs::path folder, std::string config_toml, std::string version_text)
-      : dir(std::move(folder)), config(std::move(config_toml)), version(std::move(version_text)),
+      : dir(std::move(folder)),
+        config(std::move(config_toml)),
+        version(std::move(version_text)),
         created(utc_now()) {}
 
   fs::path dir;
@@ -88,11 +90,12 @@ struct RunOutput::Impl {
 
   void write_segment() {
     if (columns.empty() || pending_rows.front().empty()) return;
-    write_file_atomically(dir / segment_file(segment_rows.size()), [&](hid_t file, const fs::path& p) {
-      const H5Writer w{p};
-      for (std::size_t c = 0; c < columns.size(); ++c)
-        w.vector_dataset(file, columns[c].name, pending_rows[c], column_type(columns[c]));
-    });
+    write_file_atomically(
+        dir / segment_file(segment_rows.size()), [&](hid_t file, const fs::path& p) {
+          const H5Writer w{p};
+          for (std::size_t c = 0; c < columns.size(); ++c)
+            w.vector_dataset(file, columns[c].name, pending_rows[c], column_type(columns[c]));
+        });
     segment_rows.push_back(pending_rows.front().size());
     for (auto& column : pending_rows) column.clear();
   }
@@ -186,7 +189,8 @@ void RunOutput::write_snapshot(double t, std::optional<double> z,
                           if (z) w.double_attribute(file, "z", *z);
                           for (const auto& [group_name, fields] : groups) {
                             const Handle group = w.create_group(file, group_name);
-                            for (const Field& f : fields) w.field(group.get(), f.name, f.data, f.units);
+                            for (const Field& f : fields)
+                              w.field(group.get(), f.name, f.data, f.units);
                           }
                         });
   ++impl_->snapshots;
@@ -216,8 +220,8 @@ void RunOutput::declare_column(const std::string& name, const std::string& units
 
 void RunOutput::append_history(std::span<const double> row) {
   if (row.size() != impl_->columns.size())
-    throw std::invalid_argument(fmt::format("history row has {} values for {} columns", row.size(),
-                                            impl_->columns.size()));
+    throw std::invalid_argument(
+        fmt::format("history row has {} values for {} columns", row.size(), impl_->columns.size()));
   impl_->history_started = true;
   for (std::size_t c = 0; c < row.size(); ++c) impl_->pending_rows[c].push_back(row[c]);
 }
@@ -246,14 +250,15 @@ RunOutput::Position RunOutput::checkpoint_position() {
   return at;
 }
 
-RunOutput RunOutput::resume(const fs::path& dir, const std::string& config_toml, std::string version,
-                            const Position& position) {
+RunOutput RunOutput::resume(const fs::path& dir, const std::string& config_toml,
+                            std::string version, const Position& position) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   RunOutput out;
   out.impl_ = std::make_unique<Impl>(dir, config_toml, std::move(version));
   Impl& impl = *out.impl_;
   impl.snapshots = position.snapshots;
-  for (const double rows : position.segment_rows) impl.segment_rows.push_back(static_cast<hsize_t>(rows));
+  for (const double rows : position.segment_rows)
+    impl.segment_rows.push_back(static_cast<hsize_t>(rows));
   auto require = [&](const std::string& part) {
     if (!fs::exists(dir / part))
       throw InputError(fmt::format("cannot restart in '{}': {} is missing", dir.string(), part));

@@ -566,14 +566,17 @@ void check_dark_consistency(const Options& options, const std::string& origin) {
   const long n_gas = options.initial.n_shells, n_dark = options.dark.n_shells;
   const double omega_b = options.cosmology.omega_b;
   const std::string ob = format_real(omega_b);
-  if (n_gas == 1)
-    fail(origin + ": [initial] n_shells = 1: must be 0 (no gas) or at least 2");
+  if (n_gas == 1) fail(origin + ": [initial] n_shells = 1: must be 0 (no gas) or at least 2");
   if (n_dark > 0 && omega_b == 1.0)
-    fail(fmt::format("{}: [dark] n_shells = {} needs [cosmology] omega_b < 1: with omega_b = 1 the "
-                     "dark shells carry no mass", origin, n_dark));
+    fail(
+        fmt::format("{}: [dark] n_shells = {} needs [cosmology] omega_b < 1: with omega_b = 1 the "
+                    "dark shells carry no mass",
+                    origin, n_dark));
   if (n_dark == 0 && omega_b < 1.0)
-    fail(fmt::format("{}: [cosmology] omega_b = {} needs [dark] n_shells > 0 to carry the dark "
-                     "share 1 - omega_b", origin, ob));
+    fail(
+        fmt::format("{}: [cosmology] omega_b = {} needs [dark] n_shells > 0 to carry the dark "
+                    "share 1 - omega_b",
+                    origin, ob));
   if (n_gas == 0 && omega_b > 0.0)
     fail(fmt::format("{}: [initial] n_shells = 0 (no gas) needs [cosmology] omega_b = 0, not {}",
                      origin, ob));
@@ -583,23 +586,24 @@ void check_dark_consistency(const Options& options, const std::string& origin) {
   const std::string& profile = options.initial.profile;
   const bool perturbation = profile == "tophat" || profile == "gaussian" || profile == "peak";
   if (!perturbation && (n_dark > 0 || n_gas == 0))
-    fail(fmt::format("{}: [initial] profile = \"{}\" is gas only; dark shells ([dark] n_shells > 0) "
-                     "and runs without gas need profile = \"tophat\", \"gaussian\" or \"peak\"",
-                     origin, profile));
+    fail(
+        fmt::format("{}: [initial] profile = \"{}\" is gas only; dark shells ([dark] n_shells > 0) "
+                    "and runs without gas need profile = \"tophat\", \"gaussian\" or \"peak\"",
+                    origin, profile));
   if (profile == "peak") return;  // its wall, and with it r_c, comes from [peak] wall
   const double r_c = options.dark.r_c < 0.0 ? options.boundary.r_min : options.dark.r_c;
   if (n_dark > 0 && !(r_c > 0.0))
-    fail(fmt::format("{}: [dark] r_c = {}{}: dark shells need a central sphere r_c > 0 (§2.4); set "
-                     "[dark] r_c or [boundary] r_min", origin, format_real(r_c),
-                     options.dark.r_c < 0.0 ? " (from [boundary] r_min)" : ""));
+    fail(fmt::format(
+        "{}: [dark] r_c = {}{}: dark shells need a central sphere r_c > 0 (§2.4); set "
+        "[dark] r_c or [boundary] r_min",
+        origin, format_real(r_c), options.dark.r_c < 0.0 ? " (from [boundary] r_min)" : ""));
   if (profile == "tophat" || profile == "gaussian") {
     const double r_in = std::max(options.boundary.r_min, n_dark > 0 ? r_c : 0.0);
     const double r_outer = profile == "tophat" ? options.tophat.r_outer : options.gaussian.r_outer;
     if (r_outer <= r_in)
-      fail(fmt::format("{}: [{}] r_outer = {} must be > {} = {}", origin, profile,
-                       format_real(r_outer),
-                       r_in == options.boundary.r_min ? "[boundary] r_min" : "[dark] r_c",
-                       format_real(r_in)));
+      fail(fmt::format(
+          "{}: [{}] r_outer = {} must be > {} = {}", origin, profile, format_real(r_outer),
+          r_in == options.boundary.r_min ? "[boundary] r_min" : "[dark] r_c", format_real(r_in)));
   }
 }
 
@@ -607,12 +611,16 @@ void check_dark_consistency(const Options& options, const std::string& origin) {
 void check_peak_consistency(const Options& options, const std::string& origin) {
   const bool peak = options.initial.profile == "peak";
   if (options.units.system == "cosmic" && !peak)
-    fail(fmt::format("{}: [units] system = \"cosmic\" needs [initial] profile = \"peak\" (its "
-                     "mass unit is [peak] filter_mass), not \"{}\"", origin, options.initial.profile));
+    fail(
+        fmt::format("{}: [units] system = \"cosmic\" needs [initial] profile = \"peak\" (its "
+                    "mass unit is [peak] filter_mass), not \"{}\"",
+                    origin, options.initial.profile));
   if (!peak) return;
   if (options.boundary.r_min != 0.0)
-    fail(fmt::format("{}: [boundary] r_min = {}: the peak profile sets its inner wall from [peak] "
-                     "wall; leave r_min at 0", origin, format_real(options.boundary.r_min)));
+    fail(
+        fmt::format("{}: [boundary] r_min = {}: the peak profile sets its inner wall from [peak] "
+                    "wall; leave r_min at 0",
+                    origin, format_real(options.boundary.r_min)));
   // eq (41) needs z_i > z_c, i.e. filter_ratio delta_p < 1.69: the range of [peak] delta_p
   // (below 1) keeps every input there.
 }
@@ -642,10 +650,12 @@ void check_consistency(const Options& options, const std::string& origin) {
   // cosmological clock defines; without one the rates would silently be those of z = 0.
   if (cooling.enabled && (cooling.uvb != "none" || cooling.compton) &&
       options.initial.profile != "peak")
-    fail(fmt::format("{}: [cooling] {} needs a run with a redshift ([initial] profile = "
-                     "\"peak\"), not profile = \"{}\"", origin,
-                     cooling.uvb != "none" ? "uvb = \"" + cooling.uvb + "\"" : std::string("compton = true"),
-                     options.initial.profile));
+    fail(fmt::format(
+        "{}: [cooling] {} needs a run with a redshift ([initial] profile = "
+        "\"peak\"), not profile = \"{}\"",
+        origin,
+        cooling.uvb != "none" ? "uvb = \"" + cooling.uvb + "\"" : std::string("compton = true"),
+        options.initial.profile));
   if (options.initial.profile == "polytrope" && boundary.r_min >= options.polytrope.radius)
     fail(fmt::format("{}: [boundary] r_min = {} must be < [polytrope] radius = {}", origin,
                      format_real(boundary.r_min), format_real(options.polytrope.radius)));
@@ -692,7 +702,6 @@ std::optional<KeyValue> from_toml(const toml::value& value, KeyKind kind) {
   }
   return std::nullopt;
 }
-
 
 // ---------------------------------------------------------------------------------------------
 // Public interface
@@ -797,7 +806,8 @@ std::string key_table_markdown() {
 
 bool changes_physics(const KeySpec& key) {
   if (key.section == "output") return false;
-  return !(key.section == "run" && (key.name == "name" || key.name == "t_end" || key.name == "max_steps"));
+  return !(key.section == "run" &&
+           (key.name == "name" || key.name == "t_end" || key.name == "max_steps"));
 }
 
 std::vector<std::string> physics_differences(const Options& checkpoint, const Options& requested) {

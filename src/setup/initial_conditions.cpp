@@ -33,7 +33,8 @@ hydro::TimestepParams timestep_params(const Options& opts) {
   p.c_acc = opts.scheme.c_acc;
   p.gamma = opts.gas.gamma;
   p.gravity = opts.run.gravity;
-  p.dt_max = opts.scheme.dt_max > 0.0 ? opts.scheme.dt_max : std::numeric_limits<double>::infinity();
+  p.dt_max =
+      opts.scheme.dt_max > 0.0 ? opts.scheme.dt_max : std::numeric_limits<double>::infinity();
   return p;
 }
 
@@ -79,9 +80,10 @@ namespace {
 void polytrope_profile(const Options& opts, State& state) {
   const PolytropeOptions& po = opts.polytrope;
   if (opts.boundary.r_min != 0.0)
-    throw InputError(fmt::format("{}: [boundary] r_min = {}: must be 0 for a polytrope, whose "
-                                 "innermost zone reaches the centre",
-                                 opts.source_file, opts.boundary.r_min));
+    throw InputError(
+        fmt::format("{}: [boundary] r_min = {}: must be 0 for a polytrope, whose "
+                    "innermost zone reaches the centre",
+                    opts.source_file, opts.boundary.r_min));
   const LaneEmden le(po.index);
   sample_polytrope(le, po.mass, po.radius, static_cast<std::size_t>(opts.initial.n_shells),
                    state.gas);
@@ -99,12 +101,12 @@ void table_profile(const Options& opts, State& state) {
   const bool temperature = opts.table.energy == "T";
   const ProfileTable table = read_profile_table(opts.table.file, temperature);
   if (table.r.front() != opts.boundary.r_min)
-    throw InputError(fmt::format(
-        "{}: [boundary] r_min = {}: must equal the innermost radius of the profile table {}, r = {}",
-        opts.source_file, opts.boundary.r_min, opts.table.file, table.r.front()));
+    throw InputError(
+        fmt::format("{}: [boundary] r_min = {}: must equal the innermost radius of the profile "
+                    "table {}, r = {}",
+                    opts.source_file, opts.boundary.r_min, opts.table.file, table.r.front()));
   shells_from_table(table, static_cast<std::size_t>(opts.initial.n_shells), temperature,
-                    opts.gas.mu, opts.gas.gamma,
-                    run_units(opts), state.gas);
+                    opts.gas.mu, opts.gas.gamma, run_units(opts), state.gas);
   state.core_mass = 0.0;
 }
 
@@ -112,11 +114,8 @@ void table_profile(const Options& opts, State& state) {
 
 const std::map<std::string, InitialProfile>& initial_profiles() {
   static const std::map<std::string, InitialProfile> registry = {
-      {"polytrope", polytrope_profile},
-      {"table", table_profile},
-      {"tophat", tophat_profile},
-      {"gaussian", gaussian_profile},
-      {"peak", peak_profile},
+      {"polytrope", polytrope_profile}, {"table", table_profile}, {"tophat", tophat_profile},
+      {"gaussian", gaussian_profile},   {"peak", peak_profile},
   };
   return registry;
 }
@@ -125,8 +124,8 @@ State initial_state(const Options& opts) {
   const auto& registry = initial_profiles();
   const auto it = registry.find(opts.initial.profile);
   if (it == registry.end())
-    throw InputError(fmt::format("{}: [initial] profile = \"{}\": no such profile", opts.source_file,
-                                 opts.initial.profile));
+    throw InputError(fmt::format("{}: [initial] profile = \"{}\": no such profile",
+                                 opts.source_file, opts.initial.profile));
   State state;
   it->second(opts, state);
   complete_state(state, scheme_params(opts));

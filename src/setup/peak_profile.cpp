@@ -24,11 +24,13 @@ double kummer_series(double a, double b, double z) {
     sum += term;
     if (term == 0.0 || std::abs(term) <= kEps * std::abs(sum)) return sum;
   }
-  throw std::runtime_error(fmt::format("kummer_m: series did not converge (a={}, b={}, z={})",
-                                       a, b, z));
+  throw std::runtime_error(
+      fmt::format("kummer_m: series did not converge (a={}, b={}, z={})", a, b, z));
 }
 
-bool is_nonpositive_integer(double v) { return v <= 0.0 && v == std::floor(v); }
+bool is_nonpositive_integer(double v) {
+  return v <= 0.0 && v == std::floor(v);
+}
 
 // Leading (algebraic) asymptotic series of M(a, b, -x), x -> +infinity (Abramowitz & Stegun
 // 13.5.1), summed up to its smallest term.
@@ -54,8 +56,7 @@ double kummer_m(double a, double b, double z) {
   // Kummer's transformation: the series of M(b-a, b, x) has terms of one sign after at most a
   // few, so no cancellation; it terminates if b-a is a non-positive integer (e.g. psi's
   // Laplacian for n = -2, where M(3/2, 3/2, -x) = e^-x).
-  if (is_nonpositive_integer(b - a) || x <= 60.0)
-    return std::exp(-x) * kummer_series(b - a, b, x);
+  if (is_nonpositive_integer(b - a) || x <= 60.0) return std::exp(-x) * kummer_series(b - a, b, x);
   return kummer_asymptotic(a, b, x);
 }
 
@@ -73,9 +74,9 @@ PeakProfile::PeakProfile(double n, double nu) : n_(n), nu_(nu) {
   // Eq (38) (BBKS 6.13-6.14); the exponent is -(beta/2)(beta nu/2)^2.
   const double b = beta_;
   const double bn2 = 0.5 * b * nu;
-  x_mean_ = b * nu + (3.0 * (1.0 - b * b) + (1.216 - 0.9 * b * b * b * b) *
-                                                std::exp(-0.5 * b * bn2 * bn2)) /
-                         (std::sqrt(3.0 * (1.0 - b * b) + 0.45 + bn2 * bn2) + bn2);
+  x_mean_ = b * nu +
+            (3.0 * (1.0 - b * b) + (1.216 - 0.9 * b * b * b * b) * std::exp(-0.5 * b * bn2 * bn2)) /
+                (std::sqrt(3.0 * (1.0 - b * b) + 0.45 + bn2 * bn2) + bn2);
   f0_ = f_over_sigma(0.0);  // = nu up to rounding; computed, not assumed
 }
 
@@ -124,7 +125,9 @@ double PeakProfile::combine(double p, double l) const {
   return (nu_ * (p + lap3) - (x_mean_ / beta_) * (b2 * p + lap3)) / (1.0 - b2);
 }
 
-double PeakProfile::f_over_sigma(double s) const { return combine(psi(s), laplacian_psi(s)); }
+double PeakProfile::f_over_sigma(double s) const {
+  return combine(psi(s), laplacian_psi(s));
+}
 
 double PeakProfile::mean_f_over_sigma(double s) const {
   return combine(mean_psi(s), mean_laplacian_psi(s));
@@ -137,8 +140,8 @@ PeakCollapse peak_collapse(const PeakProfile& profile, const Cosmology& cosmolog
   if (!(z_c > -1.0) || !std::isfinite(z_c))
     throw std::invalid_argument(fmt::format("peak collapse: z_c = {} must be > -1", z_c));
   if (!(delta_p > 0.0) || !(delta_c > 0.0))
-    throw std::invalid_argument(fmt::format(
-        "peak collapse: delta_p = {} and delta_c = {} must be > 0", delta_p, delta_c));
+    throw std::invalid_argument(
+        fmt::format("peak collapse: delta_p = {} and delta_c = {} must be > 0", delta_p, delta_c));
 
   PeakCollapse out;
   out.delta_p = delta_p;
@@ -149,8 +152,8 @@ PeakCollapse peak_collapse(const PeakProfile& profile, const Cosmology& cosmolog
   const double mean_i = out.filter_ratio * delta_p;
   if (!(mean_i < delta_c))
     throw std::invalid_argument(fmt::format(
-        "peak collapse: deltabar_i(2 R_f) = {} is not below delta_c = {}: no linear start",
-        mean_i, delta_c));
+        "peak collapse: deltabar_i(2 R_f) = {} is not below delta_c = {}: no linear start", mean_i,
+        delta_c));
   out.z_i = cosmology.redshift_of_growth(cosmology.growth_factor(z_c) * mean_i / delta_c);
   out.t_i = cosmology.time_of_redshift(out.z_i);
   out.t_c = cosmology.time_of_redshift(z_c);

@@ -41,8 +41,8 @@ std::unique_ptr<Cosmology> run_cosmology_in(const Options& opts, const Units& un
   }
 }
 
-ShellLayout layout_of(const Options& opts, double r_min, double r_outer, const std::string& velocity,
-                      double temperature) {
+ShellLayout layout_of(const Options& opts, double r_min, double r_outer,
+                      const std::string& velocity, double temperature) {
   ShellLayout l;
   l.n_gas = static_cast<std::size_t>(opts.initial.n_shells);
   l.n_dark = static_cast<std::size_t>(opts.dark.n_shells);
@@ -65,7 +65,8 @@ PeakPerturbation peak_perturbation(const Options& opts, const PeakCollapse& pc) 
 }  // namespace
 
 Units run_units(const Options& opts) {
-  if (opts.units.system != "cosmic") return Units::from_cgs(opts.units.length_cm, opts.units.mass_g);
+  if (opts.units.system != "cosmic")
+    return Units::from_cgs(opts.units.length_cm, opts.units.mass_g);
   const double mass = opts.peak.filter_mass * cgs::M_sun;
   // The age in seconds, from the model in any units (here the given ones).
   const Units given = Units::from_cgs(opts.units.length_cm, opts.units.mass_g);
@@ -77,14 +78,17 @@ std::unique_ptr<Cosmology> run_cosmology(const Options& opts) {
   return run_cosmology_in(opts, run_units(opts));
 }
 
-bool has_redshift(const Options& opts) { return opts.initial.profile == "peak"; }
+bool has_redshift(const Options& opts) {
+  return opts.initial.profile == "peak";
+}
 
 PeakCollapse peak_parameters(const Options& opts) {
   const Units units = run_units(opts);
   const PeakProfile shape(opts.peak.n, opts.peak.nu);
   const double filter_mass = opts.peak.filter_mass * cgs::M_sun / units.mass_g;
   try {
-    return peak_collapse(shape, *run_cosmology(opts), filter_mass, opts.peak.z_c, opts.peak.delta_p);
+    return peak_collapse(shape, *run_cosmology(opts), filter_mass, opts.peak.z_c,
+                         opts.peak.delta_p);
   } catch (const std::invalid_argument& e) {
     throw InputError(fmt::format("{}: [peak] z_c = {}, delta_p = {}: {}", opts.source_file,
                                  opts.peak.z_c, opts.peak.delta_p, e.what()));
@@ -102,13 +106,15 @@ double wall_radius(const Options& opts) {
 void tophat_profile(const Options& opts, State& state) {
   const TophatOptions& o = opts.tophat;
   const Tophat hat(o.delta_i, o.radius, Background::einstein_de_sitter(o.t_i));
-  build_shells(hat, layout_of(opts, opts.boundary.r_min, o.r_outer, o.velocity, o.temperature), state);
+  build_shells(hat, layout_of(opts, opts.boundary.r_min, o.r_outer, o.velocity, o.temperature),
+               state);
 }
 
 void gaussian_profile(const Options& opts, State& state) {
   const GaussianOptions& o = opts.gaussian;
   const GaussianPerturbation g(o.delta_0, o.radius, Background::einstein_de_sitter(o.t_i));
-  build_shells(g, layout_of(opts, opts.boundary.r_min, o.r_outer, o.velocity, o.temperature), state);
+  build_shells(g, layout_of(opts, opts.boundary.r_min, o.r_outer, o.velocity, o.temperature),
+               state);
 }
 
 void peak_profile(const Options& opts, State& state) {

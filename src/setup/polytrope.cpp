@@ -165,7 +165,8 @@ std::vector<RadialMode> radial_modes(const GasState& equilibrium, const hydro::S
     // H = -M J, symmetric: average the two finite-difference estimates of each off-diagonal.
     diag(k) = -mass(k) * (a_plus[j] - a_minus[j]) / (2.0 * h);
     if (j > 1) {
-      const double below = -equilibrium.dm_edge[j - 1] * (a_plus[j - 1] - a_minus[j - 1]) / (2.0 * h);
+      const double below =
+          -equilibrium.dm_edge[j - 1] * (a_plus[j - 1] - a_minus[j - 1]) / (2.0 * h);
       off(k - 1) = 0.5 * (off(k - 1) + below);
     }
     if (j < n) off(k) = -equilibrium.dm_edge[j + 1] * (a_plus[j + 1] - a_minus[j + 1]) / (2.0 * h);

@@ -12,7 +12,9 @@ namespace {
 
 constexpr double four_thirds_pi = 4.0 * pi / 3.0;
 
-double shell_volume(double r0, double r1) { return four_thirds_pi * (r1 * r1 * r1 - r0 * r0 * r0); }
+double shell_volume(double r0, double r1) {
+  return four_thirds_pi * (r1 * r1 * r1 - r0 * r0 * r0);
+}
 
 }  // namespace
 
@@ -47,14 +49,16 @@ double RadialProfile::radius_enclosing(double m) const {
 }
 
 double RadialProfile::velocity(double r, bool growing_mode) const {
-  const double v = bg_.hubble * r;                                   // eq (24)
+  const double v = bg_.hubble * r;                                  // eq (24)
   return growing_mode ? v * (1.0 - mean_overdensity(r) / 3.0) : v;  // §4.1
 }
 
 Tophat::Tophat(double delta_i, double radius, Background background)
     : RadialProfile(background), delta_i_(delta_i), radius_(radius) {}
 
-double Tophat::overdensity(double r) const { return r < radius_ ? delta_i_ : 0.0; }  // eq (35)
+double Tophat::overdensity(double r) const {
+  return r < radius_ ? delta_i_ : 0.0;
+}  // eq (35)
 
 double Tophat::mean_overdensity(double r) const {
   if (r <= radius_) return delta_i_;

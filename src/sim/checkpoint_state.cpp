@@ -28,7 +28,8 @@ void pack_state(const State& state, Checkpoint& cp) {
   cp.scalars["step"] = static_cast<double>(state.step);
   cp.scalars["dt_prev"] = state.dt_prev;
   cp.scalars["core_mass"] = state.core_mass;
-  for_each_array(state, [&](const std::string& name, const std::vector<double>& a) { cp.arrays[name] = a; });
+  for_each_array(
+      state, [&](const std::string& name, const std::vector<double>& a) { cp.arrays[name] = a; });
   cp.arrays["dark.id"].assign(state.dark.id.begin(), state.dark.id.end());
 }
 
@@ -38,7 +39,8 @@ State unpack_state(const Checkpoint& cp) {
   state.step = static_cast<long>(cp.scalar("step"));
   state.dt_prev = cp.scalar("dt_prev");
   state.core_mass = cp.scalar("core_mass");
-  for_each_array(state, [&](const std::string& name, std::vector<double>& a) { a = cp.array(name); });
+  for_each_array(state,
+                 [&](const std::string& name, std::vector<double>& a) { a = cp.array(name); });
   const std::vector<double>& id = cp.array("dark.id");
   state.dark.id.assign(id.size(), 0);
   for (std::size_t k = 0; k < id.size(); ++k) state.dark.id[k] = static_cast<std::uint32_t>(id[k]);

@@ -71,9 +71,10 @@ void check_dark_invariants(const State& state) {
   if (failed == 0.0) return;
   for (std::size_t j = 0; j < dark.size(); ++j)
     if (!(dark.r[j] >= 0.0 && dark.r[j] < inf && std::abs(dark.v[j]) < inf))
-      throw NumericalError(fmt::format("step {}, t = {:.10g}: dark shell {}: r = {}, v = {} (must be "
-                                       "finite, r >= 0)",
-                                       state.step, state.t, dark.id[j], dark.r[j], dark.v[j]));
+      throw NumericalError(
+          fmt::format("step {}, t = {:.10g}: dark shell {}: r = {}, v = {} (must be "
+                      "finite, r >= 0)",
+                      state.step, state.t, dark.id[j], dark.r[j], dark.v[j]));
 }
 
 }  // namespace onion

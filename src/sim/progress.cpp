@@ -39,8 +39,8 @@ void Progress::update(double t, long step, double dt, const std::string& limiter
   const std::string eta = done > 0.0 ? human_seconds(wall * (1.0 - done) / done) : "?";
   const std::string line =
       fmt::format("t = {:.6g} / {:.6g} ({:.1f}%){}  step {}  dt = {:.3g} [{}]  wall {}  ETA {}", t,
-                  t_end_, 100.0 * done, z ? fmt::format("  z = {:.4f}", *z) : "", step, dt,
-                  limiter, human_seconds(wall), eta);
+                  t_end_, 100.0 * done, z ? fmt::format("  z = {:.4f}", *z) : "", step, dt, limiter,
+                  human_seconds(wall), eta);
   std::fprintf(stderr, tty_ ? "\r%-100s" : "%s\n", line.c_str());
   std::fflush(stderr);
   printed_ = true;

@@ -11,13 +11,13 @@
 #include "onion/core/error.hpp"
 #include "onion/gravity/interior_mass.hpp"
 #include "onion/io/json.hpp"
-#include "onion/io/text_file.hpp"
-#include "onion/sim/checkpoint_fields.hpp"
-#include "onion/sim/checkpoint_state.hpp"
 #include "onion/io/run_output.hpp"
+#include "onion/io/text_file.hpp"
 #include "onion/setup/config.hpp"
 #include "onion/setup/initial_conditions.hpp"
 #include "onion/setup/perturbations.hpp"
+#include "onion/sim/checkpoint_fields.hpp"
+#include "onion/sim/checkpoint_state.hpp"
 #include "onion/sim/invariants.hpp"
 #include "onion/sim/phase_clock.hpp"
 #include "onion/sim/progress.hpp"
@@ -30,7 +30,9 @@ std::string limiter_name(hydro::Limiter l) {
   return std::string(hydro::limiter_names[static_cast<std::size_t>(l)]);
 }
 
-double total_mass(const GasState& gas) { return std::accumulate(gas.dm.begin(), gas.dm.end(), 0.0); }
+double total_mass(const GasState& gas) {
+  return std::accumulate(gas.dm.begin(), gas.dm.end(), 0.0);
+}
 
 // The outer radius in the history: the outermost gas edge, or in a run without gas the
 // outermost dark shell.
@@ -76,7 +78,9 @@ Simulation::Simulation(Options opts)
 
 namespace {
 // The loop's own scalars in a checkpoint, beside those of State (sim/checkpoint_state.cpp).
-std::string limiter_key(std::size_t k) { return "limiter_steps." + std::string(hydro::limiter_names[k]); }
+std::string limiter_key(std::size_t k) {
+  return "limiter_steps." + std::string(hydro::limiter_names[k]);
+}
 }  // namespace
 
 Simulation::Simulation(Options opts, const Checkpoint& cp)
@@ -184,12 +188,13 @@ hydro::Timestep Simulation::choose_timestep() {
   if (std::isinf(dt.dt))
     throw NumericalError(fmt::format(
         "step {}, t = {:.10g}: no finite timestep: no criterion of eqs (19)-(22) binds; set "
-        "[scheme] dt_max", state_.step, state_.t));
+        "[scheme] dt_max",
+        state_.step, state_.t));
   if (!(dt.dt > 0.0))
     throw NumericalError(fmt::format(
         "step {}, t = {:.10g}: timestep dt = {} from criterion {} at shell {}: the state there is "
-        "broken (or its values overflow)", state_.step, state_.t, dt.dt, limiter_name(dt.limiter),
-        dt.index));
+        "broken (or its values overflow)",
+        state_.step, state_.t, dt.dt, limiter_name(dt.limiter), dt.index));
   // The last step lands on t_end: once the gas has frozen or accreted, eq (19) at the outer
   // edge alone allows steps of 0.4% of t0 (1e10 M_sun without freezing ended at z = -0.004).
   if (state_.t + dt.dt > opts_.run.t_end) dt.dt = opts_.run.t_end - state_.t;
@@ -204,7 +209,7 @@ hydro::Timestep Simulation::step() {
   clock.enter(parts.dynamics);
   GasState& gas = state_.gas;
   hydro::kick(gas, 0.5 * (state_.dt_prev + dt.dt), scheme_.t_relax);  // eqs (9), (12)
-  hydro::drift(gas, dt.dt);                                            // eq (10)
+  hydro::drift(gas, dt.dt);                                           // eq (10)
   hydro::update_zones_work(gas, scheme_, work_);  // eqs (11), (15) and the work of eq (14)
   clock.enter(parts.energy);
   advance_energy(gas, work_, dt.dt);  // eq (14), or an integrator with cooling
@@ -260,8 +265,9 @@ void Simulation::advance_energy(GasState& gas, const hydro::ZoneWork& work, doub
     return;
   }
   // The rates at the redshift of mid-step.
-  const energy::EnergyStep step{state_.t, dt, cooling_redshift(state_.t + 0.5 * dt), gas.u,
-                                work.rho_old, gas.rho, work.work, gas.dm, {}};
+  const energy::EnergyStep step{state_.t,  dt,           cooling_redshift(state_.t + 0.5 * dt),
+                                gas.u,     work.rho_old, gas.rho,
+                                work.work, gas.dm,       {}};
   u_before_.assign(gas.u.begin(), gas.u.end());
   try {
     radiated_ += integrator_->advance(step);
@@ -282,8 +288,9 @@ void Simulation::advance_energy(GasState& gas, const hydro::ZoneWork& work, doub
 void Simulation::hold_preheated(GasState& gas) {
   const double temperature = opts_.gas.preheat_temperature;
   if (temperature <= 0.0) return;
-  const double u_hold = cgs::k_B * temperature /
-                        ((scheme_.gamma - 1.0) * opts_.gas.mu * cgs::m_p * units_.specific_energy_cgs());
+  const double u_hold =
+      cgs::k_B * temperature /
+      ((scheme_.gamma - 1.0) * opts_.gas.mu * cgs::m_p * units_.specific_energy_cgs());
   const std::vector<double>& t_shock = events_.t_shock();
   double added = 0.0;
   for (std::size_t i = 0; i < gas.zones(); ++i) {
@@ -322,8 +329,9 @@ double Simulation::temperature_of(std::size_t i) const {
 void Simulation::track_shells() {
   if (state_.gas.zones() == 0) return;
   temperatures_.forget(state_.gas.zones());
-  events_.update(state_.gas, work_.viscous_work, [this](std::size_t i) { return temperatures_(i); },
-                 zone_radiated_, state_.t, wall_->ids());
+  events_.update(
+      state_.gas, work_.viscous_work, [this](std::size_t i) { return temperatures_(i); },
+      zone_radiated_, state_.t, wall_->ids());
 }
 
 void Simulation::write_shells() {
@@ -362,10 +370,8 @@ void Simulation::write_snapshot() {
   std::vector<double> zone_id(gas.zones());
   for (std::size_t i = 0; i < zone_id.size(); ++i) zone_id[i] = static_cast<double>(wall_->id(i));
   std::vector<Field> fields = {
-      {"r", gas.r, L},         {"v", v, V},           {"m", gas.m, M},
-      {"dm", gas.dm, M},       {"rho", gas.rho, D},   {"u", gas.u, E},
-      {"p", gas.p, P},         {"q", gas.q, P},       {"T", T, "K"},
-      {"id", zone_id, "-"},
+      {"r", gas.r, L}, {"v", v, V},     {"m", gas.m, M}, {"dm", gas.dm, M}, {"rho", gas.rho, D},
+      {"u", gas.u, E}, {"p", gas.p, P}, {"q", gas.q, P}, {"T", T, "K"},     {"id", zone_id, "-"},
   };
   std::vector<FieldGroup> groups;
   if (gas.edges() > 0) groups.push_back({"gas", fields});
@@ -398,8 +404,8 @@ void Simulation::record_history(const hydro::Timestep& dt) {
   std::vector<double> row = {state_.t};
   if (cosmology_) row.push_back(*redshift());
   row.insert(row.end(), {static_cast<double>(state_.step), dt.dt, static_cast<double>(dt.limiter),
-                         e.kinetic, e.thermal, e.potential, radiated_, wall_->frozen_energy(), total, s,
-                         static_cast<double>(dt.index), outer_radius(state_),
+                         e.kinetic, e.thermal, e.potential, radiated_, wall_->frozen_energy(),
+                         total, s, static_cast<double>(dt.index), outer_radius(state_),
                          events_.shocked_mass(dm0_), events_.cooled_mass(dm0_)});
   out_->append_history(row);
 }
@@ -512,7 +518,8 @@ void Simulation::write_summary(const std::filesystem::path& out_dir) const {
   s["frozen_energy"] = wall_->frozen_energy();
   // The zones removed at the wall were frozen (§2.4) or, with [boundary] accrete, absorbed.
   const auto t_frozen = events_.t_frozen();
-  const auto frozen = std::count_if(t_frozen.begin(), t_frozen.end(), [](double t) { return !std::isnan(t); });
+  const auto frozen =
+      std::count_if(t_frozen.begin(), t_frozen.end(), [](double t) { return !std::isnan(t); });
   const auto removed = static_cast<long>(dm0_.size() - wall_->ids().size());
   s["frozen_zones"] = static_cast<long>(frozen);
   s["accreted_zones"] = removed - static_cast<long>(frozen);

@@ -13,9 +13,9 @@
 #include <fmt/format.h>
 #include <toml.hpp>
 
-#include "onion/sweep/sweep.hpp"
 #include "../setup/input_text.hpp"
 #include "../setup/key_values.hpp"
+#include "onion/sweep/sweep.hpp"
 
 namespace onion::sweep {
 namespace fs = std::filesystem;

@@ -4,10 +4,11 @@
 namespace onion::analysis {
 
 struct Energies {
-  double kinetic = 0.0;    // gas edges and dark shells
+  double kinetic = 0.0;  // gas edges and dark shells
   double thermal = 0.0;
   double potential = 0.0;  // the whole shell system, gas and dark (gravity/shells.hpp)
-  double external = 0.0;   // p_ext V: the work the outer pressure has done on the gas, less a constant
+  double external =
+      0.0;  // p_ext V: the work the outer pressure has done on the gas, less a constant
   [[nodiscard]] double total() const { return kinetic + thermal + potential + external; }
 };
 

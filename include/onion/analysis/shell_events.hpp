@@ -105,14 +105,19 @@ class ShellEvents {
   // t = 0, which places the sums of a checkpoint written before they moved with their zones.
   template <class Fields>
   void checkpoint(Fields& f, std::span<const std::size_t> ids) {
-    for_each_event_array([&](const char* name, std::vector<double>& a) { f.values(std::string("shells.") + name, a); });
+    for_each_event_array([&](const char* name, std::vector<double>& a) {
+      f.values(std::string("shells.") + name, a);
+    });
     if constexpr (Fields::reading) {
       if (!f.has_array("zones.stage")) {
-        sums_from_ids(ids, f.array("shells.heat_q"), f.array("shells.kin_max"), f.array("shells.radiated"));
+        sums_from_ids(ids, f.array("shells.heat_q"), f.array("shells.kin_max"),
+                      f.array("shells.radiated"));
         return;
       }
     }
-    for_each_sum_array([&](const char* name, std::vector<double>& a) { f.values(std::string("zones.") + name, a); });
+    for_each_sum_array([&](const char* name, std::vector<double>& a) {
+      f.values(std::string("zones.") + name, a);
+    });
   }
 
  private:

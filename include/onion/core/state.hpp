@@ -50,9 +50,9 @@ struct GasState {
 
 // The complete evolving state of a run.
 struct State {
-  double t = 0.0;        // code time at t^n
-  long step = 0;         // steps taken
-  double dt_prev = 0.0;  // dt^{n-1/2}; zero before the first step, which makes it a half kick
+  double t = 0.0;          // code time at t^n
+  long step = 0;           // steps taken
+  double dt_prev = 0.0;    // dt^{n-1/2}; zero before the first step, which makes it a half kick
   double core_mass = 0.0;  // mass inside the inner wall that still gravitates
   GasState gas;
   DarkShells dark;

@@ -13,8 +13,8 @@ struct Units {
   [[nodiscard]] double time_s() const;
   [[nodiscard]] double velocity_cm_s() const { return length_cm / time_s(); }
   [[nodiscard]] double density_g_cm3() const;
-  [[nodiscard]] double pressure_cgs() const;          // erg cm^-3
-  [[nodiscard]] double specific_energy_cgs() const;   // erg g^-1
+  [[nodiscard]] double pressure_cgs() const;         // erg cm^-3
+  [[nodiscard]] double specific_energy_cgs() const;  // erg g^-1
   [[nodiscard]] double energy_erg() const;
 
   // Units whose length and mass are given in cgs; throws std::invalid_argument if not positive.

@@ -283,7 +283,7 @@ class EnergyIntegrator {
   std::vector<double> end_rates_;  // see end_rates(); plan_zone fills it
 
  private:
-  std::vector<double> u_start_;  // u^n of the step being advanced (for the radiated energy)
+  std::vector<double> u_start_;    // u^n of the step being advanced (for the radiated energy)
   std::vector<std::size_t> warm_;  // cooling_timestep's zones for the memo: active, u^n != 0
   RateMemo rate_memo_;
   std::vector<std::size_t> radiating_zones_;  // active zones with u^n > 0: the ones integrated

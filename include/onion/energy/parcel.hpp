@@ -2,10 +2,10 @@
 #include <ostream>
 #include <string>
 
-#include "onion/energy/integrator.hpp"
 #include "onion/cooling/cooling_options.hpp"
 #include "onion/core/constants.hpp"
 #include "onion/core/units.hpp"
+#include "onion/energy/integrator.hpp"
 
 // `onion parcel`: one gas parcel cooled by the cooling model of the [cooling] keys through one
 // of the energy integrators, stepped as the step loop would step a zone, so that the
@@ -27,8 +27,8 @@ struct ParcelRequest {
   std::string mode = "isochoric";  // or "isobaric"
   double z = 0.0;                  // redshift of the rates
   IntegratorOptions integrator;
-  CoolingOptions cooling;    // the physics and the method ([cooling] keys)
-  double gamma = 5.0 / 3.0;  // [gas] gamma
+  CoolingOptions cooling;               // the physics and the method ([cooling] keys)
+  double gamma = 5.0 / 3.0;             // [gas] gamma
   Units units{cgs::R_sun, cgs::M_sun};  // the code units the integrator works in ([units] keys)
 };
 

@@ -22,9 +22,9 @@ class RateMemo {
   // (CoolingModel::net_rates, which throws NumericalError on a bad state); `evaluations`
   // counts the zones evaluated. The span is valid until the next call.
   std::span<const double> rates(const cooling::CoolingModel& model,
-                                const cooling::CodeUnitScales& scales,
-                                std::span<const double> rho, std::span<const double> u,
-                                std::span<const std::size_t> zones, long& evaluations);
+                                const cooling::CodeUnitScales& scales, std::span<const double> rho,
+                                std::span<const double> u, std::span<const std::size_t> zones,
+                                long& evaluations);
 
   // What it keeps, for checkpoints (the kept rates decide how many evaluations the next steps
   // count): the redshift, then rho, u and the rate per zone. restore() takes what saved()

@@ -10,10 +10,10 @@ namespace onion::hydro {
 
 struct SchemeParams {
   double gamma = 5.0 / 3.0;
-  double c_q = 4.0;       // eq (15)
-  double p_ext = 0.0;     // pressure outside the outermost edge; 0 is a free surface
+  double c_q = 4.0;    // eq (15)
+  double p_ext = 0.0;  // pressure outside the outermost edge; 0 is a free surface
   bool gravity = true;
-  double t_relax = 0.0;   // > 0 adds the damping -v/t_relax to eq (9) (polytrope relaxation)
+  double t_relax = 0.0;  // > 0 adds the damping -v/t_relax to eq (9) (polytrope relaxation)
 };
 
 // eq (13): each edge carries half of each neighbouring zone's mass.
@@ -50,12 +50,13 @@ void update_zones_work(GasState& gas, const SchemeParams& params, ZoneWork& work
 // (supplied by the caller through `interior_mass`, so that dark matter can add its own) and the
 // acceleration at t^{n+1} for the next kick.
 template <class InteriorMass>
-void advance(State& state, const SchemeParams& params, double dt_next, InteriorMass&& interior_mass);
+void advance(State& state, const SchemeParams& params, double dt_next,
+             InteriorMass&& interior_mass);
 
 // The pieces of advance(); the step loop (sim/simulation.cpp) takes them one by one, with the
 // energy between update_zones_work and eq (4).
-void kick(GasState& gas, double dt_n, double t_relax);    // eq (9)
-void drift(GasState& gas, double dt_next);                 // eq (10)
+void kick(GasState& gas, double dt_n, double t_relax);  // eq (9)
+void drift(GasState& gas, double dt_next);              // eq (10)
 
 }  // namespace onion::hydro
 

@@ -4,7 +4,8 @@
 namespace onion::hydro {
 
 template <class InteriorMass>
-void advance(State& state, const SchemeParams& params, double dt_next, InteriorMass&& interior_mass) {
+void advance(State& state, const SchemeParams& params, double dt_next,
+             InteriorMass&& interior_mass) {
   GasState& gas = state.gas;
   const double dt_n = 0.5 * (state.dt_prev + dt_next);  // eq (12)
   kick(gas, dt_n, params.t_relax);

@@ -21,8 +21,8 @@ enum class Limiter : int {
   dark_dynamical = 5,
   acceleration = 6
 };
-inline constexpr std::array<std::string_view, 7> limiter_names = {"dyn", "courant", "cool", "vel",
-                                                                   "max", "dyn_dark", "acc"};
+inline constexpr std::array<std::string_view, 7> limiter_names = {"dyn", "courant",  "cool", "vel",
+                                                                  "max", "dyn_dark", "acc"};
 
 struct TimestepParams {
   double c_dyn = 0.01;     // c_d, eq (19)
@@ -38,14 +38,15 @@ struct TimestepParams {
 struct Timestep {
   double dt = std::numeric_limits<double>::infinity();
   Limiter limiter = Limiter::maximum;
-  std::size_t index = 0;  // the edge (dyn), zone (courant, cool, vel) or dark shell (dyn_dark: its id)
+  std::size_t index =
+      0;  // the edge (dyn), zone (courant, cool, vel) or dark shell (dyn_dark: its id)
 };
 
 // Each criterion alone, over all gas edges or zones; infinity where it does not bind.
 // eq (19) over the gas edges that move: edges 1..N, not the rigid wall at edge 0.
 Timestep dynamical_timestep(const GasState& gas, double c_dyn);
 Timestep courant_timestep(const GasState& gas, double c_courant, double gamma);  // eq (20)
-Timestep velocity_timestep(const GasState& gas, double c_vel);                 // eq (22)
+Timestep velocity_timestep(const GasState& gas, double c_vel);                   // eq (22)
 // Onion's addition to eqs (19)-(22): c_acc (dr / -(a_{k+1} - a_k))^(1/2) over the zones whose
 // edges' accelerations close them (gas.accel, the a^n of the next kick). Eq (22) sees only the
 // edges' velocities, so that a zone at rest between very different pressures (a hot zone under
@@ -65,6 +66,8 @@ Timestep dark_timestep(const DarkShells& dark, double c_dyn);
 Timestep gas_timestep(const GasState& gas, const TimestepParams& params);
 
 // The smaller of two candidates, keeping the limiter of the one that binds.
-inline Timestep min(const Timestep& a, const Timestep& b) { return b.dt < a.dt ? b : a; }
+inline Timestep min(const Timestep& a, const Timestep& b) {
+  return b.dt < a.dt ? b : a;
+}
 
 }  // namespace onion::hydro

@@ -7,8 +7,8 @@
 #include "onion/gravity/shells.hpp"
 #include "onion/hydro/gas_scheme.hpp"
 #include "onion/hydro/timestep.hpp"
-#include "onion/setup/polytrope.hpp"
 #include "onion/setup/options.hpp"
+#include "onion/setup/polytrope.hpp"
 
 namespace onion::setup {
 

@@ -82,7 +82,7 @@ class PeakProfile {
 // units; convert solar masses with onion::Units before calling).
 struct PeakCollapse {
   double delta_p = 0.0;
-  double filter_ratio = 0.0;   // deltabar(2 R_f)/delta_p, onion's value (not the printed 0.6805)
+  double filter_ratio = 0.0;  // deltabar(2 R_f)/delta_p, onion's value (not the printed 0.6805)
   double z_c = 0.0;
   double z_i = 0.0;
   double t_c = 0.0;            // age at z_c

@@ -90,7 +90,7 @@ struct ShellLayout {
   double r_outer = 1.0;  // outer edge of the sphere simulated
   double omega_b = 1.0;  // gas share of every mass; the dark shells carry 1 - omega_b
   bool growing_mode = false;
-  double u_gas = 0.0;    // initial specific internal energy of the gas, code units
+  double u_gas = 0.0;  // initial specific internal energy of the gas, code units
 };
 
 // Gas: n_gas zones of equal mass from r_min to r_outer, with the omega_b share of the density,

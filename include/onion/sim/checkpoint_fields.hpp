@@ -47,7 +47,8 @@ class CheckpointReader {
   // Leaves x as it is where the checkpoint lacks the field.
   template <class T>
   void optional_value(const std::string& name, T& x) {
-    if (const auto it = cp_.scalars.find(name); it != cp_.scalars.end()) x = from_double<T>(it->second);
+    if (const auto it = cp_.scalars.find(name); it != cp_.scalars.end())
+      x = from_double<T>(it->second);
   }
   template <class T>
   void values(const std::string& name, std::vector<T>& a) {
@@ -58,7 +59,9 @@ class CheckpointReader {
   }
   [[nodiscard]] bool has_array(const std::string& name) const { return cp_.arrays.contains(name); }
   [[nodiscard]] bool has_value(const std::string& name) const { return cp_.scalars.contains(name); }
-  [[nodiscard]] const std::vector<double>& array(const std::string& name) const { return cp_.array(name); }
+  [[nodiscard]] const std::vector<double>& array(const std::string& name) const {
+    return cp_.array(name);
+  }
 
  private:
   template <class T>

@@ -13,10 +13,10 @@
 #include "onion/boundary/wall_zones.hpp"
 #include "onion/cooling/cooling_model.hpp"
 #include "onion/core/cosmology.hpp"
-#include "onion/energy/integrator.hpp"
 #include "onion/core/state.hpp"
 #include "onion/core/units.hpp"
 #include "onion/core/zone_registry.hpp"
+#include "onion/energy/integrator.hpp"
 #include "onion/gravity/shells.hpp"
 #include "onion/hydro/gas_scheme.hpp"
 #include "onion/hydro/timestep.hpp"
@@ -26,7 +26,6 @@
 
 namespace onion {
 
-
 // What a finished (or failed) run reports; also the content of summary.json.
 struct RunSummary {
   std::string status = "ok";  // "ok" or "failed"
@@ -34,8 +33,8 @@ struct RunSummary {
   long steps = 0;
   double t = 0.0;
   double wall_seconds = 0.0;
-  double energy_error = 0.0;   // max |E_tot - E_tot(0)| / (K + U + |W|)(0) over the history
-  double entropy_change = 0.0; // (S - S(0)) / M_gas at the end
+  double energy_error = 0.0;    // max |E_tot - E_tot(0)| / (K + U + |W|)(0) over the history
+  double entropy_change = 0.0;  // (S - S(0)) / M_gas at the end
   std::array<long, hydro::limiter_names.size()> limiter_steps{};
   // Wall seconds in each part of the step loop (since the last restart): eqs (18)-(22), the
   // gas and dark-matter step without the energy, the energy integrator, shell events and
@@ -103,10 +102,10 @@ class Simulation {
 
   Options opts_;
   Units units_;
-  std::unique_ptr<Cosmology> cosmology_;  // null unless the run has a cosmological clock
-  std::unique_ptr<cooling::CoolingModel> cooling_;         // null without cooling
-  cooling::CodeUnitScales scales_;                         // code units <-> cgs of its rates
-  std::unique_ptr<energy::EnergyIntegrator> integrator_;   // null without cooling
+  std::unique_ptr<Cosmology> cosmology_;            // null unless the run has a cosmological clock
+  std::unique_ptr<cooling::CoolingModel> cooling_;  // null without cooling
+  cooling::CodeUnitScales scales_;                  // code units <-> cgs of its rates
+  std::unique_ptr<energy::EnergyIntegrator> integrator_;  // null without cooling
   // Energy radiated since the start, code units (E_rad), less what the pre-heating put in.
   double radiated_ = 0.0;
   boundary::WallRules wall_rules_;
@@ -120,11 +119,11 @@ class Simulation {
   boundary::ZoneTemperatures temperatures_;  // of the step's end
   // The gas zones the wall's rules remove and reorder, with their ids at t = 0 and E_frozen.
   std::optional<boundary::WallZones> wall_;
-  hydro::ZoneWork work_;                // rho^n and the work of eq (14) of the last step
-  std::vector<double> u_before_;        // u^n of the step being taken (scratch)
-  std::vector<double> zone_radiated_;   // specific energy each zone radiated in the last step
-  analysis::ShellEvents events_;        // shock, cooling and freezing of every gas shell
-  std::vector<double> dm0_;             // gas zone masses by index at t = 0
+  hydro::ZoneWork work_;               // rho^n and the work of eq (14) of the last step
+  std::vector<double> u_before_;       // u^n of the step being taken (scratch)
+  std::vector<double> zone_radiated_;  // specific energy each zone radiated in the last step
+  analysis::ShellEvents events_;       // shock, cooling and freezing of every gas shell
+  std::vector<double> dm0_;            // gas zone masses by index at t = 0
   analysis::Energies e0_;
   double s0_ = 0.0;
   double energy_scale_ = 1.0;
