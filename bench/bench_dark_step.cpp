@@ -32,8 +32,9 @@
 #include "onion/hydro/gas_scheme.hpp"
 #include "onion/hydro/timestep.hpp"
 #include "onion/io/json.hpp"
+#include "onion/problems/problem.hpp"
+#include "onion/problems/tophat.hpp"
 #include "onion/setup/config.hpp"
-#include "onion/setup/initial_conditions.hpp"
 #include "onion/sim/invariants.hpp"
 
 namespace {
@@ -180,10 +181,10 @@ State make_tophat(std::size_t n_dark) {
   o.dark.n_shells = static_cast<long>(n_dark);
   o.dark.r_c = 0.5;
   o.cosmology.omega_b = 0.0;
-  o.tophat.r_outer = 4.0;
+  o.problem<problems::TophatOptions>().r_outer = 4.0;
   o.output.progress = false;
   validate_options(o);
-  return setup::initial_state(o);
+  return problems::initial_state(o);
 }
 
 nlohmann::ordered_json measure(const State& initial, double seconds, int repetitions) {

@@ -27,9 +27,10 @@
 #include "onion/gravity/interior_mass.hpp"
 #include "onion/hydro/gas_scheme.hpp"
 #include "onion/hydro/timestep.hpp"
+#include "onion/input/options.hpp"
 #include "onion/io/json.hpp"
-#include "onion/setup/initial_conditions.hpp"
-#include "onion/setup/options.hpp"
+#include "onion/problems/polytrope.hpp"
+#include "onion/problems/problem.hpp"
 #include "onion/sim/invariants.hpp"
 
 namespace {
@@ -44,11 +45,11 @@ double seconds_since(Clock::time_point t0) {
 // An unrelaxed n = 1.5 polytrope (G = M = R = 1) set in motion by a standing velocity wave of
 // two wavelengths across the star, at 1% of sqrt(GM/R): zones are compressed (q > 0) in some
 // places and expand in others, as in a collapse. The polytrope's own radial mode
-// ([polytrope] mode) would do, but setup::radial_modes takes O(N^2) time and memory.
+// ([polytrope] mode) would do, but problems::radial_modes takes O(N^2) time and memory.
 State make_state(long n_zones, const Options& opts_in) {
   Options opts = opts_in;
   opts.initial.n_shells = n_zones;
-  State state = setup::initial_state(opts);
+  State state = problems::initial_state(opts);
   GasState& gas = state.gas;
   const double r_out = gas.r.back();
   for (std::size_t i = 1; i < gas.edges(); ++i)
@@ -113,8 +114,8 @@ void timed_step(State& state, const hydro::SchemeParams& scheme, const hydro::Ti
 }
 
 nlohmann::ordered_json measure(long n_zones, const Options& opts, double seconds, int repetitions) {
-  const hydro::SchemeParams scheme = setup::scheme_params(opts);
-  const hydro::TimestepParams dtp = setup::timestep_params(opts);
+  const hydro::SchemeParams scheme = problems::scheme_params(opts);
+  const hydro::TimestepParams dtp = problems::timestep_params(opts);
   const State initial = make_state(n_zones, opts);
   const double zones = static_cast<double>(n_zones);
 
@@ -172,8 +173,8 @@ int main(int argc, char** argv) {
   if (!budget) return 2;
   const auto [seconds, repetitions] = *budget;
   Options opts;  // the defaults: adiabatic gamma = 5/3 gas with self-gravity, a free surface
-  opts.polytrope.relax_time = 0.0;
-  opts.polytrope.mode = 0;  // motion comes from make_state instead
+  opts.problem<problems::PolytropeOptions>().relax_time = 0.0;
+  opts.problem<problems::PolytropeOptions>().mode = 0;  // motion comes from make_state instead
 
   nlohmann::ordered_json results;
   for (const long n : {1000L, 10000L, 100000L, 1000000L})

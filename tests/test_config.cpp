@@ -12,6 +12,8 @@
 #include "scratch_dir.hpp"
 
 #include "onion/core/error.hpp"
+#include "onion/problems/polytrope.hpp"
+#include "onion/problems/table.hpp"
 #include "onion/setup/config.hpp"
 
 using namespace onion;
@@ -124,7 +126,8 @@ TEST_CASE("a relative table file resolves against the input file's folder") {
   const fs::path file = dir.write(
       "[initial]\nprofile = \"table\"\n[table]\nfile = \"profile.txt\"\n", "runs/input.toml");
   const Options options = load_options(file);
-  CHECK(fs::path(options.table.file) == fs::absolute(dir.path() / "runs" / "profile.txt"));
+  CHECK(fs::path(options.problem<problems::TableOptions>().file) ==
+        fs::absolute(dir.path() / "runs" / "profile.txt"));
 }
 
 TEST_CASE("unknown keys and sections name the nearest valid one") {
@@ -202,7 +205,7 @@ TEST_CASE("overrides apply after the file and take TOML values or bare words") {
   CHECK(options.run.name == "x");
   CHECK(options.initial.profile == "table");
   // A path typed on the command line is relative to the working directory.
-  CHECK(fs::path(options.table.file) == fs::absolute("p.txt"));
+  CHECK(fs::path(options.problem<problems::TableOptions>().file) == fs::absolute("p.txt"));
   CHECK_FALSE(options.run.gravity);
   CHECK(options.output.dir == "out dir");
   CHECK(options.gas.gamma == 1.4);
@@ -279,12 +282,12 @@ TEST_CASE("to_toml gives back the same Options") {
   options.gas.gamma = 5.0 / 3.0;
   options.scheme.c_courant = 0.1;
   options.units.length_cm = 3.0856775814913673e21;
-  options.polytrope.mass = 2.0;
+  options.problem<problems::PolytropeOptions>().mass = 2.0;
   options.boundary.outer = "pressure";
   options.boundary.p_ext = 1.0 / 3.0;
   options.initial.profile = "table";
-  options.table.file = (dir.path() / "profile.txt").string();
-  options.table.energy = "T";
+  options.problem<problems::TableOptions>().file = (dir.path() / "profile.txt").string();
+  options.problem<problems::TableOptions>().energy = "T";
 
   const std::string text = to_toml(options);
   // Reals stay reals: "2.0", not "2", which TOML reads as an integer.

@@ -12,8 +12,8 @@
 #include "onion/core/constants.hpp"
 #include "onion/core/error.hpp"
 #include "onion/core/units.hpp"
+#include "onion/input/options.hpp"
 #include "onion/setup/config.hpp"
-#include "onion/setup/options.hpp"
 
 using namespace onion;
 using namespace onion::cooling;

@@ -12,9 +12,10 @@
 #include "onion/gravity/shells.hpp"
 #include "onion/hydro/gas_scheme.hpp"
 #include "onion/hydro/timestep.hpp"
+#include "onion/problems/problem.hpp"
+#include "onion/problems/radial_profile.hpp"
+#include "onion/problems/tophat.hpp"
 #include "onion/setup/config.hpp"
-#include "onion/setup/initial_conditions.hpp"
-#include "onion/setup/radial_profile.hpp"
 #include "onion/sim/invariants.hpp"
 #include "onion/sim/simulation.hpp"
 
@@ -31,7 +32,7 @@ Options tophat_options(long n_gas, long n_dark, double omega_b) {
   o.dark.n_shells = n_dark;
   o.cosmology.omega_b = omega_b;
   o.boundary.r_min = 0.05;
-  o.tophat.r_outer = 2.0;
+  o.problem<problems::TophatOptions>().r_outer = 2.0;
   o.output.progress = false;
   validate_options(o);
   return o;
@@ -69,8 +70,8 @@ TEST_CASE("no gas: empty arrays, and every gas routine is a no-op") {
 
 TEST_CASE("the top hat of eq (35): masses, Omega_b split, positions and velocities") {
   const Options o = tophat_options(100, 400, 0.2);
-  const State s = setup::initial_state(o);
-  const setup::Tophat hat(0.3, 1.0, setup::Background::einstein_de_sitter(1.0));
+  const State s = problems::initial_state(o);
+  const problems::Tophat hat(0.3, 1.0, problems::Background::einstein_de_sitter(1.0));
   CHECK(hat.background().rho_H == doctest::Approx(1.0 / (6.0 * pi)));
   // (4 pi / 3) rho_H = H^2 / 2: an unperturbed shell has zero energy.
   CHECK(4.0 * pi / 3.0 * hat.background().rho_H ==
@@ -109,8 +110,8 @@ TEST_CASE("the top hat of eq (35): masses, Omega_b split, positions and velociti
 
   // The growing mode: v = H r (1 - deltabar / 3), deltabar = delta_i (R_i / r)^3 outside.
   Options g = o;
-  g.tophat.velocity = "growing";
-  const State sg = setup::initial_state(g);
+  g.problem<problems::TophatOptions>().velocity = "growing";
+  const State sg = problems::initial_state(g);
   const double r_in = sg.dark.r[10], r_out = sg.dark.r.back();
   CHECK(sg.dark.v[10] == doctest::Approx(hat.background().hubble * r_in * (1.0 - 0.1)));
   CHECK(sg.dark.v.back() ==
@@ -119,10 +120,10 @@ TEST_CASE("the top hat of eq (35): masses, Omega_b split, positions and velociti
 
 TEST_CASE("a warm top hat: u from [tophat] temperature through [gas] mu") {
   Options o = tophat_options(50, 0, 1.0);
-  o.tophat.temperature = 1e4;
+  o.problem<problems::TophatOptions>().temperature = 1e4;
   o.units.length_cm = 3.0856775814913673e21;  // 1 kpc
   o.units.mass_g = 1.98847e41;                // 1e8 solar masses
-  const State s = setup::initial_state(o);
+  const State s = problems::initial_state(o);
   const Units units = Units::from_cgs(o.units.length_cm, o.units.mass_g);
   const double u_cgs = s.gas.u[7] * units.specific_energy_cgs();
   CHECK(u_cgs == doctest::Approx(1.380649e-16 * 1e4 / ((2.0 / 3.0) * 0.59 * 1.67262192369e-24)));
@@ -195,7 +196,7 @@ TEST_CASE("an absorbing run keeps the mass and the interior mass of every surviv
 TEST_CASE("a mixed top hat: dark shells cross the gas, energy is conserved") {
   Options o = tophat_options(100, 1000, 0.1);
   o.run.t_end = 50.0;
-  o.tophat.temperature = 0.0;
+  o.problem<problems::TophatOptions>().temperature = 0.0;
   Simulation sim(o);
   const State& s = sim.state();
   const analysis::Energies e0 = analysis::energies(s, true);

@@ -21,7 +21,7 @@
 #include "onion/energy/integrator.hpp"
 #include "onion/energy/parcel.hpp"
 #include "onion/energy/zone_equation.hpp"
-#include "onion/setup/options.hpp"
+#include "onion/input/options.hpp"
 
 using namespace onion;
 using namespace onion::energy;

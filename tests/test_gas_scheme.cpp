@@ -7,7 +7,8 @@
 #include "onion/gravity/interior_mass.hpp"
 #include "onion/hydro/gas_scheme.hpp"
 #include "onion/hydro/timestep.hpp"
-#include "onion/setup/initial_conditions.hpp"
+#include "onion/problems/polytrope.hpp"
+#include "onion/problems/problem.hpp"
 
 using namespace onion;
 
@@ -134,15 +135,15 @@ TEST_CASE(
   // and shrinking zones all occur.
   Options o;
   o.initial.n_shells = 100;
-  o.polytrope.mode = 2;
-  o.polytrope.amplitude = 0.15;
-  o.polytrope.relax_time = 0.0;
-  State fused = setup::initial_state(o), split = fused;
-  const hydro::SchemeParams params = setup::scheme_params(o);
+  o.problem<problems::PolytropeOptions>().mode = 2;
+  o.problem<problems::PolytropeOptions>().amplitude = 0.15;
+  o.problem<problems::PolytropeOptions>().relax_time = 0.0;
+  State fused = problems::initial_state(o), split = fused;
+  const hydro::SchemeParams params = problems::scheme_params(o);
   hydro::ZoneWork work;
   double rho_checked = 0.0;
   for (int n = 0; n < 2000; ++n) {
-    const double dt = hydro::gas_timestep(fused.gas, setup::timestep_params(o)).dt;
+    const double dt = hydro::gas_timestep(fused.gas, problems::timestep_params(o)).dt;
     hydro::advance(fused, params, dt, gravity::interior_mass_gas_only);
     // The step loop's order (Simulation::step) with eq (14) as the energy.
     GasState& gas = split.gas;

@@ -10,6 +10,7 @@
 #include <doctest/doctest.h>
 
 #include "onion/io/json.hpp"
+#include "onion/problems/polytrope.hpp"
 #include "onion/setup/config.hpp"
 #include "onion/sim/simulation.hpp"
 #include "onion/sweep/sweep.hpp"
@@ -71,7 +72,7 @@ TEST_CASE("summary.json of a run holds its summary, in order, and the sweep read
   Options opts;
   opts.initial.n_shells = 20;
   opts.run.t_end = 0.2;
-  opts.polytrope.relax_time = 0.0;
+  opts.problem<problems::PolytropeOptions>().relax_time = 0.0;
   opts.output.progress = false;
   validate_options(opts);
   Simulation sim(opts);

@@ -6,10 +6,10 @@
 #include "onion/core/constants.hpp"
 #include "onion/core/cosmology.hpp"
 #include "onion/core/units.hpp"
-#include "onion/setup/peak_profile.hpp"
+#include "onion/problems/peak_profile.hpp"
 
 using namespace onion;
-using namespace onion::setup;
+using namespace onion::problems;
 
 // Reference values below were computed independently with mpmath (30 digits) from eqs
 // (36)-(38) and mpmath.hyp1f1, with beta = sqrt((n+3)/(n+5)) and nabla^2 in units of R_*.

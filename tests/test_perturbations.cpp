@@ -7,13 +7,13 @@
 
 #include "onion/core/constants.hpp"
 #include "onion/core/error.hpp"
+#include "onion/problems/peak.hpp"
+#include "onion/problems/problem.hpp"
+#include "onion/problems/radial_profile.hpp"
 #include "onion/setup/config.hpp"
-#include "onion/setup/initial_conditions.hpp"
-#include "onion/setup/perturbations.hpp"
-#include "onion/setup/radial_profile.hpp"
 
 using namespace onion;
-using namespace onion::setup;
+using namespace onion::problems;
 
 namespace {
 
@@ -35,9 +35,9 @@ Options peak_options(double filter_mass, double z_c) {
   o.initial.profile = "peak";
   o.initial.n_shells = 1000;
   o.units.system = "cosmic";
-  o.peak.filter_mass = filter_mass;
-  o.peak.z_c = z_c;
-  o.peak.mass = 8.0;
+  o.problem<problems::PeakOptions>().filter_mass = filter_mass;
+  o.problem<problems::PeakOptions>().z_c = z_c;
+  o.problem<problems::PeakOptions>().mass = 8.0;
   validate_options(o);
   return o;
 }

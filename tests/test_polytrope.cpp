@@ -6,18 +6,18 @@
 #include "onion/gravity/interior_mass.hpp"
 #include "onion/hydro/gas_scheme.hpp"
 #include "onion/hydro/timestep.hpp"
-#include "onion/setup/initial_conditions.hpp"
-#include "onion/setup/polytrope.hpp"
+#include "onion/problems/polytrope.hpp"
+#include "onion/problems/problem.hpp"
 
 using namespace onion;
 
 TEST_CASE("Lane-Emden constants") {
   // Chandrasekhar (1939), Table 4: n = 1.5: xi_1 = 3.65375, -xi^2 theta' = 2.71406;
   // n = 1 has the closed form theta = sin(xi)/xi, xi_1 = pi, mass coefficient pi.
-  const setup::LaneEmden n15(1.5);
+  const problems::LaneEmden n15(1.5);
   CHECK(n15.xi1() == doctest::Approx(3.65375374).epsilon(1e-8));
   CHECK(n15.mass_coefficient() == doctest::Approx(2.71405512).epsilon(1e-8));
-  const setup::LaneEmden n1(1.0);
+  const problems::LaneEmden n1(1.0);
   CHECK(n1.xi1() == doctest::Approx(pi).epsilon(1e-10));
   CHECK(n1.mass_coefficient() == doctest::Approx(pi).epsilon(1e-10));
   std::vector<double> theta, mass;
@@ -29,8 +29,8 @@ TEST_CASE("Lane-Emden constants") {
 TEST_CASE("the relaxed polytrope is in the scheme's own equilibrium") {
   Options opts;
   opts.initial.n_shells = 200;
-  opts.polytrope.relax_time = 40.0;
-  const State s = setup::initial_state(opts);
+  opts.problem<problems::PolytropeOptions>().relax_time = 40.0;
+  const State s = problems::initial_state(opts);
   CHECK(s.gas.m.back() == doctest::Approx(1.0).epsilon(1e-12));
   double worst = 0.0;
   for (std::size_t i = 1; i < s.gas.edges(); ++i)
@@ -47,7 +47,7 @@ TEST_CASE("the relaxed polytrope is in the scheme's own equilibrium") {
 TEST_CASE("radial modes of the n = 1.5 polytrope") {
   Options opts;
   opts.initial.n_shells = 500;
-  const auto modes = setup::polytrope_modes(opts, 3);
+  const auto modes = problems::polytrope_modes(opts, 3);
   MESSAGE("omega_1 = " << modes[0].omega << ", omega_2 = " << modes[1].omega);
   // The paper's omega_1 = 1.645 to its four digits. For omega_2 the paper prints 3.547; the
   // scheme's eigenvalues converge at second order in 1/N to 3.54056 (N = 125 ... 2000, see

@@ -10,7 +10,7 @@
 #include "onion/cooling/cooling_model.hpp"
 #include "onion/core/error.hpp"
 #include "onion/energy/rate_memo.hpp"
-#include "onion/setup/options.hpp"
+#include "onion/input/options.hpp"
 
 using namespace onion;
 

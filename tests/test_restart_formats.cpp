@@ -5,8 +5,9 @@
 
 #include <doctest/doctest.h>
 
+#include "onion/input/options.hpp"
 #include "onion/io/checkpoint.hpp"
-#include "onion/setup/options.hpp"
+#include "onion/problems/peak.hpp"
 #include "onion/sim/simulation.hpp"
 #include "scratch_dir.hpp"
 
@@ -20,7 +21,7 @@ Options freezing_collapse() {
   o.units.system = "cosmic";
   o.initial.profile = "peak";
   o.initial.n_shells = 100;
-  o.peak.filter_mass = 1e9;
+  o.problem<problems::PeakOptions>().filter_mass = 1e9;
   o.cooling.enabled = true;
   o.energy.integrator = "explicit";
   o.run.t_end = 1.0;

@@ -10,9 +10,10 @@
 #include "onion/core/error.hpp"
 #include "onion/core/state.hpp"
 #include "onion/core/units.hpp"
-#include "onion/setup/table_profile.hpp"
+#include "onion/problems/table_profile.hpp"
 
 using namespace onion;
+using namespace onion::problems;
 namespace fs = std::filesystem;
 
 namespace {

@@ -9,7 +9,7 @@
 
 #include "onion/analysis/white_frenk.hpp"
 #include "onion/core/constants.hpp"
-#include "onion/setup/options.hpp"
+#include "onion/input/options.hpp"
 
 using namespace onion;
 using namespace onion::analysis;

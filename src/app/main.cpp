@@ -20,8 +20,8 @@
 #include "onion/io/checkpoint.hpp"
 #include "onion/io/json.hpp"
 #include "onion/io/text_file.hpp"
+#include "onion/problems/polytrope.hpp"
 #include "onion/setup/config.hpp"
-#include "onion/setup/initial_conditions.hpp"
 #include "onion/sim/simulation.hpp"
 #include "onion/sweep/sweep.hpp"
 
@@ -76,7 +76,7 @@ int restart_command(const std::filesystem::path& dir, const std::string& input,
 // The radial modes of the relaxed polytrope of an input file, as JSON on stdout.
 int modes_command(const std::string& input, const std::vector<std::string>& sets, long count) {
   const onion::Options opts = onion::load_options(input, sets);
-  const auto modes = onion::setup::polytrope_modes(opts, static_cast<std::size_t>(count));
+  const auto modes = onion::problems::polytrope_modes(opts, static_cast<std::size_t>(count));
   std::vector<double> omega, period;
   for (const auto& m : modes) {
     omega.push_back(m.omega);

@@ -15,111 +15,40 @@
 #include <fmt/format.h>
 #include <toml.hpp>
 
-#include "input_text.hpp"
+#include "../input/input_text.hpp"
 #include "key_values.hpp"
+#include "onion/energy/integrator.hpp"
+#include "onion/problems/problem.hpp"
 
 namespace onion {
 namespace fs = std::filesystem;
 
 namespace {
 
+using keys::format_real;
+
 // ---------------------------------------------------------------------------------------------
-// Building the registry
-
-constexpr Bound incl(double x) {
-  return {x, true};
-}
-constexpr Bound excl(double x) {
-  return {x, false};
-}
-
-Allowed anything() {
-  return {};
-}
-Allowed above(double x) {
-  return {excl(x), std::nullopt, {}};
-}
-Allowed at_least(double x) {
-  return {incl(x), std::nullopt, {}};
-}
-Allowed between(Bound lower, Bound upper) {
-  return {lower, upper, {}};
-}
-Allowed one_of(std::initializer_list<std::string_view> choices) {
-  return {std::nullopt, std::nullopt, choices};
-}
-
-template <class T>
-KeyKind kind_of(const Allowed& allowed) {
-  if constexpr (std::is_same_v<T, double>) {
-    return KeyKind::real;
-  } else if constexpr (std::is_same_v<T, long>) {
-    return KeyKind::integer;
-  } else if constexpr (std::is_same_v<T, bool>) {
-    return KeyKind::boolean;
-  } else {
-    static_assert(std::is_same_v<T, std::string>, "a key is a double, long, bool or string");
-    return allowed.choices.empty() ? KeyKind::string : KeyKind::choice;
-  }
-}
-
-// The keys of one TOML section, bound to one group of Options.
-template <class Group>
-struct Section {
-  std::string_view name;
-  Group Options::*group;
-
-  template <class T>
-  KeySpec key(T Group::*field, std::string_view key_name, Allowed allowed, std::string_view unit,
-              std::string_view symbol, std::string_view meaning) const {
-    const KeyKind kind = kind_of<T>(allowed);
-    return {name,
-            key_name,
-            kind,
-            std::move(allowed),
-            unit,
-            symbol,
-            meaning,
-            [g = group, field](const Options& o) { return KeyValue{o.*g.*field}; },
-            [g = group, field](Options& o, const KeyValue& v) { o.*g.*field = std::get<T>(v); }};
-  }
-
-  KeySpec path(std::string Group::*field, std::string_view key_name,
-               std::string_view meaning) const {
-    KeySpec spec = key(field, key_name, anything(), "-", "", meaning);
-    spec.kind = KeyKind::path;
-    return spec;
-  }
-};
-// clang 14 (the fuzz build) lacks deduction for aggregates.
-template <class Group>
-Section(std::string_view, Group Options::*) -> Section<Group>;
+// The registry
 
 // clang-format off
 std::vector<KeySpec> make_registry() {
-  const Section run{"run", &Options::run};
-  const Section units{"units", &Options::units};
-  const Section gas{"gas", &Options::gas};
-  const Section scheme{"scheme", &Options::scheme};
-  const Section boundary{"boundary", &Options::boundary};
-  const Section initial{"initial", &Options::initial};
-  const Section polytrope{"polytrope", &Options::polytrope};
-  const Section table{"table", &Options::table};
-  const Section tophat{"tophat", &Options::tophat};
-  const Section gaussian{"gaussian", &Options::gaussian};
-  const Section peak{"peak", &Options::peak};
-  const Section dark{"dark", &Options::dark};
-  const Section cosmology{"cosmology", &Options::cosmology};
-  const Section output{"output", &Options::output};
-  const Section cooling{"cooling", &Options::cooling};
-  const Section energy{"energy", &Options::energy};
+  using namespace keys;
+  const auto run = options_section<&Options::run>("run");
+  const auto units = options_section<&Options::units>("units");
+  const auto gas = options_section<&Options::gas>("gas");
+  const auto scheme = options_section<&Options::scheme>("scheme");
+  const auto boundary = options_section<&Options::boundary>("boundary");
+  const auto initial = options_section<&Options::initial>("initial");
+  const auto dark = options_section<&Options::dark>("dark");
+  const auto cosmology = options_section<&Options::cosmology>("cosmology");
+  const auto output = options_section<&Options::output>("output");
+  const auto cooling = options_section<&Options::cooling>("cooling");
+  const auto energy = options_section<&Options::energy>("energy");
   using C = CoolingOptions;
   using R = RunOptions; using U = UnitOptions; using G = GasOptions; using S = SchemeOptions;
-  using B = BoundaryOptions; using I = InitialOptions; using P = PolytropeOptions;
-  using T = TableOptions; using O = OutputOptions;
-  using TH = TophatOptions; using D = DarkOptions; using CO = CosmologyOptions;
-  using GA = GaussianOptions; using PK = PeakOptions; using E = EnergyOptions;
-  return {
+  using B = BoundaryOptions; using I = InitialOptions; using O = OutputOptions;
+  using D = DarkOptions; using CO = CosmologyOptions; using E = EnergyOptions;
+  std::vector<KeySpec> general = {
     run.key(&R::name, "name", anything(), "-", "", "name of the run, recorded in its outputs"),
     run.key(&R::t_end, "t_end", above(0), "code time", "", "time at which the run stops"),
     run.key(&R::max_steps, "max_steps", at_least(0), "steps", "", "largest number of steps; 0: no limit"),
@@ -148,43 +77,8 @@ std::vector<KeySpec> make_registry() {
     boundary.key(&B::accrete_width, "accrete_width", between(excl(0), excl(1)), "-", "", "thickness below which a cold zone on the wall is absorbed, in units of r_min"),
     boundary.key(&B::cushion, "cushion", at_least(0), "zones", "", "gas below 1.2e4 K that rests (edges under 5% of free fall) as a sheet thinner than accrete_width r_min on at most this many innermost zones of lighter gas sinks through them to the wall (they move out by its volume), where it freezes or accretes; 0: off, as in the paper"),
 
-    initial.key(&I::profile, "profile", one_of({"polytrope", "table", "tophat", "gaussian", "peak"}), "-", "", "initial profile: a relaxed polytrope, a table file, or a perturbation of an Einstein-de Sitter background (gas, dark matter or both): the top hat of eq 35, the Gaussian of eq 23 or the mean peak of eqs 36-41"),
+    initial.key(&I::profile, "profile", one_of(problems::names()), "-", "", "initial profile: a relaxed polytrope, a table file, or a perturbation of an Einstein-de Sitter background (gas, dark matter or both): the top hat of eq 35, the Gaussian of eq 23 or the mean peak of eqs 36-41"),
     initial.key(&I::n_shells, "n_shells", between(incl(0), incl(1e8)), "-", "N_g", "number of gas shells; 0: no gas (a pure dark-matter top hat), else at least 2"),
-
-    polytrope.key(&P::index, "index", between(incl(0), excl(5)), "-", "n_p", "polytropic index"),
-    polytrope.key(&P::mass, "mass", above(0), "code mass", "", "total mass"),
-    polytrope.key(&P::radius, "radius", above(0), "code length", "", "outer radius"),
-    polytrope.key(&P::mode, "mode", between(incl(0), incl(20)), "-", "", "radial mode to excite: 0 none, 1 fundamental, 2 first overtone, ..."),
-    polytrope.key(&P::amplitude, "amplitude", between(incl(0), incl(0.5)), "-", "", "displacement of the surface by the mode, as a fraction of the radius"),
-    polytrope.key(&P::t_relax, "t_relax", above(0), "code time", "", "damping time of the -v/t_relax term that relaxes the polytrope"),
-    polytrope.key(&P::relax_time, "relax_time", at_least(0), "code time", "", "how long to relax before the run starts; 0: no relaxation"),
-
-    table.path(&T::file, "file", "profile table, one row of r, rho, v, u or T per edge; relative to the input file"),
-    table.key(&T::energy, "energy", one_of({"u", "T"}), "-", "", "fourth table column: specific energy u (code units) or temperature T (K)"),
-
-    tophat.key(&TH::delta_i, "delta_i", above(-1), "-", "delta_i, eq 35", "initial density contrast inside R_i"),
-    tophat.key(&TH::radius, "radius", above(0), "code length", "R_i, eq 35", "radius of the top hat"),
-    tophat.key(&TH::r_outer, "r_outer", above(0), "code length", "", "outer radius of the sphere simulated (unperturbed density rho_H beyond R_i)"),
-    tophat.key(&TH::t_i, "t_i", above(0), "code time", "t_i, eq 26", "initial time: rho_H = 1/(6 pi t_i^2), H_i = 2/(3 t_i) (G = 1)"),
-    tophat.key(&TH::velocity, "velocity", one_of({"hubble", "growing"}), "-", "", "initial velocities: Hubble flow v = H_i r (eq 24) or the linear growing mode v = H_i r (1 - deltabar/3) (§4.1)"),
-    tophat.key(&TH::temperature, "temperature", at_least(0), "K", "", "initial gas temperature (through [gas] mu); 0: cold gas, u = 0"),
-
-    gaussian.key(&GA::delta_0, "delta_0", above(-1), "-", "delta_i(0), eq 23", "initial density contrast at the centre"),
-    gaussian.key(&GA::radius, "radius", above(0), "code length", "R_i, eq 23", "e-folding radius of the contrast"),
-    gaussian.key(&GA::r_outer, "r_outer", above(0), "code length", "", "outer radius of the sphere simulated"),
-    gaussian.key(&GA::t_i, "t_i", above(0), "code time", "t_i, eq 26", "initial time: rho_H = 1/(6 pi t_i^2), H_i = 2/(3 t_i) (G = 1)"),
-    gaussian.key(&GA::velocity, "velocity", one_of({"hubble", "growing"}), "-", "", "initial velocities: Hubble flow (eq 24) or the linear growing mode (§4.1)"),
-    gaussian.key(&GA::temperature, "temperature", at_least(0), "K", "", "initial gas temperature (through [gas] mu); 0: cold gas, u = 0"),
-
-    peak.key(&PK::n, "n", above(-3), "-", "n, eq 37", "index of the power spectrum P(k) = A k^n exp(-k^2 R_f^2)"),
-    peak.key(&PK::nu, "nu", above(0), "-", "nu, eq 36", "peak height in units of the rms fluctuation"),
-    peak.key(&PK::filter_mass, "filter_mass", above(0), "M_sun", "M_f, eq 39", "mass inside 2 R_f"),
-    peak.key(&PK::z_c, "z_c", at_least(0), "-", "z_c", "redshift at which the 2 R_f shell would reach r = 0 without pressure"),
-    peak.key(&PK::delta_p, "delta_p", between(excl(0), excl(1)), "-", "delta_p, eq 41", "initial central contrast; fixes the initial redshift z_i"),
-    peak.key(&PK::mass, "mass", above(1), "M_f", "", "total (gas + dark) mass simulated, in shells of equal mass"),
-    peak.key(&PK::wall, "wall", between(excl(0), excl(1)), "-", "", "inner wall r_min as a fraction of the initial outer radius of the innermost shell (0.99 in §4.2)"),
-    peak.key(&PK::velocity, "velocity", one_of({"growing", "hubble"}), "-", "", "initial velocities: the linear growing mode v = H_i r (1 - deltabar/3) (§4.1) or the Hubble flow"),
-    peak.key(&PK::temperature, "temperature", at_least(0), "K", "", "initial gas temperature (through [gas] mu); 0: cold gas, u = 0"),
 
     dark.key(&D::n_shells, "n_shells", between(incl(0), incl(1e8)), "-", "N_d", "number of collisionless dark-matter shells, of equal mass"),
     dark.key(&D::r_c, "r_c", anything(), "code length", "r_c, §2.4", "radius of the central sphere of the dark shells; negative: [boundary] r_min, as the paper adopts"),
@@ -222,7 +116,7 @@ std::vector<KeySpec> make_registry() {
     cooling.key(&C::table_nh_points_per_dex, "table_nh_points_per_dex", at_least(1), "-", "", "cooling table with a UV background: nodes per decade of n_H"),
     cooling.key(&C::table_max_dln_rate, "table_max_dln_rate", above(0), "-", "", "cooling table with a table background: largest change of ln(any rate) between its redshift slices"),
 
-    energy.key(&E::integrator, "integrator", one_of({"explicit", "cvode", "arkode-imex"}), "-", "", "with cooling on: eq 14 as printed with the cooling timestep eq 21, CVODE per zone, or one ARKODE IMEX system over all zones (KLU)"),
+    energy.key(&E::integrator, "integrator", one_of(energy::energy_integrator_names()), "-", "", "with cooling on: eq 14 as printed with the cooling timestep eq 21, CVODE per zone, or one ARKODE IMEX system over all zones (KLU)"),
     energy.key(&E::rtol, "rtol", between(excl(0), excl(1)), "-", "", "relative tolerance of the stiff integrators"),
     energy.key(&E::atol, "atol", between(excl(0), excl(1)), "-", "", "absolute tolerance of each zone, as a fraction of its u at the start of the step"),
     energy.key(&E::max_internal_steps, "max_internal_steps", at_least(1), "steps", "", "internal steps a stiff integrator may take per zone (cvode) or system (arkode-imex) and hydro step before the run fails"),
@@ -230,8 +124,16 @@ std::vector<KeySpec> make_registry() {
     energy.key(&E::c_f, "c_f", between(excl(0), excl(1)), "-", "c_f, §2.4", "freezing threshold t_cool / t_dyn"),
     energy.key(&E::freeze_lapse, "freeze_lapse", anything(), "-", "", "a shell flagged to freeze that has not cooled, is above 1.2e4 K and has t_cool > t_dyn (heated by its shock after the flag) loses the flag until t_cool < c_f t_dyn again; false: the flag stays, as design.md reads §2.4"),
   };
+  // clang-format on
+  // The problems' sections go after [initial], which names the problem.
+  const auto after_initial = std::find_if(general.begin(), general.end(),
+                                          [](const KeySpec& k) { return k.section == "dark"; });
+  std::vector<KeySpec> all(general.begin(), after_initial);
+  for (const problems::Problem* problem : problems::registry())
+    for (KeySpec& key : problem->keys()) all.push_back(std::move(key));
+  all.insert(all.end(), after_initial, general.end());
+  return all;
 }
-// clang-format on
 
 // ---------------------------------------------------------------------------------------------
 // Text
@@ -276,14 +178,6 @@ std::string quote(std::string_view text) {
     }
   }
   return out + '"';
-}
-
-std::string format_real(double x) {
-  // Shortest text that reads back to the same double; TOML reads "1" as an integer, so a
-  // real without a fraction or an exponent gets ".0" ("inf" and "nan" need none).
-  std::string text = fmt::format("{}", x);
-  if (text.find_first_of(".en") == std::string::npos) text += ".0";
-  return text;
 }
 
 std::string format_bound(const KeySpec& key, double value) {
@@ -561,6 +455,18 @@ void apply_override(Options& options, const std::string& text) {
 // ---------------------------------------------------------------------------------------------
 // Consistency between keys
 
+// "\"tophat\", \"gaussian\" or \"peak\"": the problems for which `has` holds.
+template <class Predicate>
+std::string quoted_names(Predicate has) {
+  std::vector<std::string> names;
+  for (const problems::Problem* p : problems::registry())
+    if (has(*p)) names.push_back(fmt::format("\"{}\"", p->name()));
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  return out;
+}
+
 // Gas and dark shells: which of them a run has must agree with the mass share of each.
 void check_dark_consistency(const Options& options, const std::string& origin) {
   const long n_gas = options.initial.n_shells, n_dark = options.dark.n_shells;
@@ -583,46 +489,30 @@ void check_dark_consistency(const Options& options, const std::string& origin) {
   if (n_gas > 0 && omega_b == 0.0)
     fail(fmt::format("{}: [cosmology] omega_b = 0 (no gas) needs [initial] n_shells = 0, not {}",
                      origin, n_gas));
-  const std::string& profile = options.initial.profile;
-  const bool perturbation = profile == "tophat" || profile == "gaussian" || profile == "peak";
-  if (!perturbation && (n_dark > 0 || n_gas == 0))
-    fail(
-        fmt::format("{}: [initial] profile = \"{}\" is gas only; dark shells ([dark] n_shells > 0) "
-                    "and runs without gas need profile = \"tophat\", \"gaussian\" or \"peak\"",
-                    origin, profile));
-  if (profile == "peak") return;  // its wall, and with it r_c, comes from [peak] wall
+  const problems::Problem& problem = problems::of(options);
+  if (!problem.has_dark_matter() && (n_dark > 0 || n_gas == 0))
+    fail(fmt::format(
+        "{}: [initial] profile = \"{}\" is gas only; dark shells ([dark] n_shells > 0) and runs "
+        "without gas need profile = {}",
+        origin, problem.name(), quoted_names([](const auto& p) { return p.has_dark_matter(); })));
+  if (problem.has_own_wall()) return;  // its wall, and with it r_c, is its own
   const double r_c = options.dark.r_c < 0.0 ? options.boundary.r_min : options.dark.r_c;
   if (n_dark > 0 && !(r_c > 0.0))
     fail(fmt::format(
         "{}: [dark] r_c = {}{}: dark shells need a central sphere r_c > 0 (§2.4); set "
         "[dark] r_c or [boundary] r_min",
         origin, format_real(r_c), options.dark.r_c < 0.0 ? " (from [boundary] r_min)" : ""));
-  if (profile == "tophat" || profile == "gaussian") {
-    const double r_in = std::max(options.boundary.r_min, n_dark > 0 ? r_c : 0.0);
-    const double r_outer = profile == "tophat" ? options.tophat.r_outer : options.gaussian.r_outer;
-    if (r_outer <= r_in)
-      fail(fmt::format(
-          "{}: [{}] r_outer = {} must be > {} = {}", origin, profile, format_real(r_outer),
-          r_in == options.boundary.r_min ? "[boundary] r_min" : "[dark] r_c", format_real(r_in)));
-  }
 }
 
-// The peak profile derives its wall and its units from its own keys.
-void check_peak_consistency(const Options& options, const std::string& origin) {
-  const bool peak = options.initial.profile == "peak";
-  if (options.units.system == "cosmic" && !peak)
-    fail(
-        fmt::format("{}: [units] system = \"cosmic\" needs [initial] profile = \"peak\" (its "
-                    "mass unit is [peak] filter_mass), not \"{}\"",
-                    origin, options.initial.profile));
-  if (!peak) return;
-  if (options.boundary.r_min != 0.0)
-    fail(
-        fmt::format("{}: [boundary] r_min = {}: the peak profile sets its inner wall from [peak] "
-                    "wall; leave r_min at 0",
-                    origin, format_real(options.boundary.r_min)));
-  // eq (41) needs z_i > z_c, i.e. filter_ratio delta_p < 1.69: the range of [peak] delta_p
-  // (below 1) keeps every input there.
+// [units] system = "cosmic" takes its mass unit from the problem.
+void check_units(const Options& options, const std::string& origin) {
+  const problems::Problem& problem = problems::of(options);
+  if (options.units.system == "cosmic" && !problem.cosmic_mass_g(options))
+    fail(fmt::format(
+        "{}: [units] system = \"cosmic\" needs [initial] profile = {} (its mass "
+        "unit is the problem's), not \"{}\"",
+        origin, quoted_names([&](const auto& p) { return p.cosmic_mass_g(options).has_value(); }),
+        problem.name()));
 }
 
 void check_consistency(const Options& options, const std::string& origin) {
@@ -631,8 +521,6 @@ void check_consistency(const Options& options, const std::string& origin) {
     fail(
         fmt::format("{}: [boundary] p_ext = {} needs [boundary] outer = \"pressure\", not \"free\"",
                     origin, format_real(boundary.p_ext)));
-  if (options.initial.profile == "table" && options.table.file.empty())
-    fail(origin + ": [initial] profile = \"table\" needs [table] file, the table to read");
   const auto& cooling = options.cooling;
   if (cooling.uvb == "table" && cooling.uvb_file.empty())
     fail(origin + ": [cooling] uvb = \"table\" needs [cooling] uvb_file, a TREECOOL-layout table");
@@ -645,20 +533,18 @@ void check_consistency(const Options& options, const std::string& origin) {
     fail(fmt::format("{}: [cooling] table_nh_min = {} must be < table_nh_max = {}", origin,
                      format_real(cooling.table_nh_min), format_real(cooling.table_nh_max)));
   check_dark_consistency(options, origin);
-  check_peak_consistency(options, origin);
-  // A UV background and the CMB depend on the redshift, which only the peak profile's
+  check_units(options, origin);
+  const problems::Problem& problem = problems::of(options);
+  problem.check(options, origin);
+  // A UV background and the CMB depend on the redshift, which only a problem with a
   // cosmological clock defines; without one the rates would silently be those of z = 0.
-  if (cooling.enabled && (cooling.uvb != "none" || cooling.compton) &&
-      options.initial.profile != "peak")
+  if (cooling.enabled && (cooling.uvb != "none" || cooling.compton) && !problem.has_redshift())
     fail(fmt::format(
-        "{}: [cooling] {} needs a run with a redshift ([initial] profile = "
-        "\"peak\"), not profile = \"{}\"",
+        "{}: [cooling] {} needs a run with a redshift ([initial] profile = {}), not profile = "
+        "\"{}\"",
         origin,
         cooling.uvb != "none" ? "uvb = \"" + cooling.uvb + "\"" : std::string("compton = true"),
-        options.initial.profile));
-  if (options.initial.profile == "polytrope" && boundary.r_min >= options.polytrope.radius)
-    fail(fmt::format("{}: [boundary] r_min = {} must be < [polytrope] radius = {}", origin,
-                     format_real(boundary.r_min), format_real(options.polytrope.radius)));
+        quoted_names([](const auto& p) { return p.has_redshift(); }), problem.name()));
 }
 
 }  // namespace

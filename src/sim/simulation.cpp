@@ -13,9 +13,8 @@
 #include "onion/io/json.hpp"
 #include "onion/io/run_output.hpp"
 #include "onion/io/text_file.hpp"
+#include "onion/problems/problem.hpp"
 #include "onion/setup/config.hpp"
-#include "onion/setup/initial_conditions.hpp"
-#include "onion/setup/perturbations.hpp"
 #include "onion/sim/checkpoint_fields.hpp"
 #include "onion/sim/checkpoint_state.hpp"
 #include "onion/sim/invariants.hpp"
@@ -56,14 +55,14 @@ boundary::WallRules wall_rules(const Options& o) {
 
 Simulation::Simulation(Options opts)
     : opts_(std::move(opts)),
-      units_(setup::run_units(opts_)),
+      units_(problems::run_units(opts_)),
       wall_rules_(wall_rules(opts_)),
-      scheme_(setup::scheme_params(opts_)),
-      dt_params_(setup::timestep_params(opts_)),
-      centre_(setup::dark_centre(opts_)),
-      state_(setup::initial_state(opts_)),
+      scheme_(problems::scheme_params(opts_)),
+      dt_params_(problems::timestep_params(opts_)),
+      centre_(problems::dark_centre(opts_)),
+      state_(problems::initial_state(opts_)),
       temperatures_([this](std::size_t i) { return temperature_of(i); }) {
-  if (setup::has_redshift(opts_)) cosmology_ = setup::run_cosmology(opts_);
+  if (problems::has_redshift(opts_)) cosmology_ = problems::run_cosmology(opts_);
   has_dark_ = state_.dark.size() > 0;
   wall_.emplace(state_, zones_, temperatures_, scheme_, has_dark_);
   events_ = analysis::ShellEvents(state_.gas.zones());
@@ -85,14 +84,14 @@ std::string limiter_key(std::size_t k) {
 
 Simulation::Simulation(Options opts, const Checkpoint& cp)
     : opts_(std::move(opts)),
-      units_(setup::run_units(opts_)),
+      units_(problems::run_units(opts_)),
       wall_rules_(wall_rules(opts_)),
-      scheme_(setup::scheme_params(opts_)),
-      dt_params_(setup::timestep_params(opts_)),
-      centre_(setup::dark_centre(opts_)),
+      scheme_(problems::scheme_params(opts_)),
+      dt_params_(problems::timestep_params(opts_)),
+      centre_(problems::dark_centre(opts_)),
       state_(unpack_state(cp)),
       temperatures_([this](std::size_t i) { return temperature_of(i); }) {
-  if (setup::has_redshift(opts_)) cosmology_ = setup::run_cosmology(opts_);
+  if (problems::has_redshift(opts_)) cosmology_ = problems::run_cosmology(opts_);
   has_dark_ = cp.scalar("has_dark") != 0.0;  // the wall's bookkeeping needs it first
   wall_.emplace(state_, zones_, temperatures_, scheme_, has_dark_);
   events_.register_zone_arrays(zones_);
@@ -153,27 +152,6 @@ Simulation::~Simulation() = default;
 std::optional<double> Simulation::redshift() const {
   if (!cosmology_) return std::nullopt;
   return cosmology_->redshift_of_time(state_.t);
-}
-
-// The derived parameters of a peak run in physical units: what eqs (39)-(41) made of the
-// input, for the reader of summary.json.
-nlohmann::ordered_json Simulation::cosmology_summary() const {
-  const setup::PeakCollapse pc = setup::peak_parameters(opts_);
-  const double yr = units_.time_s() / cgs::yr, kpc = units_.length_cm / cgs::kpc;
-  nlohmann::ordered_json c;
-  c["model"] = cosmology_->name();
-  c["h0_km_s_Mpc"] = opts_.cosmology.h0;
-  c["t0_yr"] = cosmology_->age() * yr;
-  c["z_i"] = pc.z_i;
-  c["t_i_yr"] = pc.t_i * yr;
-  c["z_c"] = pc.z_c;
-  c["t_c_yr"] = pc.t_c * yr;
-  c["delta_p"] = pc.delta_p;
-  c["filter_ratio"] = pc.filter_ratio;
-  c["filter_mass_msun"] = pc.filter_mass * units_.mass_g / cgs::M_sun;
-  c["filter_radius_kpc"] = pc.filter_radius * kpc;
-  c["r_min_kpc"] = setup::wall_radius(opts_) * kpc;
-  return c;
 }
 
 // eqs (18)-(22): the smallest of the criteria over every gas edge and zone and dark shell,
@@ -559,10 +537,9 @@ void Simulation::write_summary(const std::filesystem::path& out_dir) const {
   masses["gas"] = std::accumulate(dm0_.begin(), dm0_.end(), 0.0);
   masses["unit_msun"] = msun;
   s["shell_masses"] = masses;
-  if (cosmology_) {
-    s["z"] = *redshift();
-    s["cosmology"] = cosmology_summary();
-  }
+  if (cosmology_) s["z"] = *redshift();
+  const nlohmann::ordered_json derived = problems::of(opts_).summary(opts_);
+  for (const auto& [key, value] : derived.items()) s[key] = value;
   write_text_atomic(out_dir / "summary.json", json_text(s));
 }
 

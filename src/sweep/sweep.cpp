@@ -22,7 +22,7 @@
 
 #include "onion/core/error.hpp"
 #include "onion/io/text_file.hpp"
-#include "onion/setup/perturbations.hpp"
+#include "onion/problems/problem.hpp"
 #include "processes.hpp"
 
 namespace onion::sweep {
@@ -196,7 +196,8 @@ class Sweep {
     for (const Axis& axis : sweep_.axes)
       for (const KeyValue& value : axis.values)
         check_value(sweep_.input, sweep_.fixed, {axis.spec, value, axis.where}, "sweep.vary");
-    for (const Run& run : runs_) with_z_ = setup::has_redshift(run_options(sweep_, run)) || with_z_;
+    for (const Run& run : runs_)
+      with_z_ = problems::has_redshift(run_options(sweep_, run)) || with_z_;
   }
 
   int execute() {

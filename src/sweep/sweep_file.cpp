@@ -13,7 +13,7 @@
 #include <fmt/format.h>
 #include <toml.hpp>
 
-#include "../setup/input_text.hpp"
+#include "../input/input_text.hpp"
 #include "../setup/key_values.hpp"
 #include "onion/sweep/sweep.hpp"
 

@@ -4,7 +4,7 @@
 namespace onion {
 
 // The [cooling] keys: radiative cooling and heating of primordial gas (§2.2). Here rather than
-// in setup/options.hpp, which gathers every section, so that the cooling layer needs nothing
+// in input/options.hpp, which gathers every section, so that the cooling layer needs nothing
 // above it.
 struct CoolingOptions {
   bool enabled = false;             // cool and heat the gas through [energy] integrator

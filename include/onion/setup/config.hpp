@@ -7,52 +7,15 @@
 #include <variant>
 #include <vector>
 
-#include "onion/setup/options.hpp"
+#include "onion/input/key_spec.hpp"
+#include "onion/input/options.hpp"
 
 // The input file: one TOML file per run, `[section] key = value`, overridden from the command
 // line by `--set section.key=value`. The key registry below is the single source of truth for
 // every key: loading, range checks, to_toml and the README's key table are all driven by it.
 namespace onion {
 
-using KeyValue = std::variant<bool, long, double, std::string>;
-
-enum class KeyKind {
-  real,     // TOML float or integer
-  integer,  // TOML integer only
-  boolean,
-  string,
-  choice,  // a string from a fixed list
-  path,    // a string naming a file; relative paths resolve against the input file's folder
-};
-
-struct Bound {
-  double value;
-  bool inclusive;
-};
-
-// What a key accepts beyond its kind: a numeric range (either end may be open) or a list of
-// choices.
-struct Allowed {
-  std::optional<Bound> lower;
-  std::optional<Bound> upper;
-  std::vector<std::string_view> choices;
-};
-
-struct KeySpec {
-  std::string_view section;
-  std::string_view name;
-  KeyKind kind;
-  Allowed allowed;
-  std::string_view unit;     // "code time", "cm", "K", "-" for dimensionless
-  std::string_view symbol;   // the paper's symbol and equation, "" where there is none
-  std::string_view meaning;  // one line
-  std::function<KeyValue(const Options&)> get;
-  std::function<void(Options&, const KeyValue&)> set;
-
-  KeyValue default_value() const { return get(Options{}); }
-};
-
-// Every key, grouped by section, in the order of the sections in Options.
+// Every key, grouped by section: the sections of Options, each problem's own after [initial].
 const std::vector<KeySpec>& key_registry();
 
 // nullptr when there is no such key.

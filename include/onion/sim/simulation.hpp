@@ -20,9 +20,9 @@
 #include "onion/gravity/shells.hpp"
 #include "onion/hydro/gas_scheme.hpp"
 #include "onion/hydro/timestep.hpp"
+#include "onion/input/options.hpp"
 #include "onion/io/checkpoint.hpp"
 #include "onion/io/run_output.hpp"
-#include "onion/setup/options.hpp"
 
 namespace onion {
 
@@ -98,7 +98,6 @@ class Simulation {
   template <class Fields>
   void checkpoint_fields(Fields& f);
   void declare_history();
-  [[nodiscard]] nlohmann::ordered_json cosmology_summary() const;
 
   Options opts_;
   Units units_;

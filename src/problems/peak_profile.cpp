@@ -1,4 +1,4 @@
-#include "onion/setup/peak_profile.hpp"
+#include "onion/problems/peak_profile.hpp"
 
 #include <cmath>
 #include <limits>
@@ -8,7 +8,7 @@
 
 #include "onion/core/constants.hpp"
 
-namespace onion::setup {
+namespace onion::problems {
 
 namespace {
 
@@ -164,4 +164,4 @@ PeakCollapse peak_collapse(const PeakProfile& profile, const Cosmology& cosmolog
   return out;
 }
 
-}  // namespace onion::setup
+}  // namespace onion::problems

@@ -1,4 +1,4 @@
-#include "onion/setup/radial_profile.hpp"
+#include "onion/problems/radial_profile.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,10 @@
 
 #include <fmt/format.h>
 
-namespace onion::setup {
+#include "onion/core/error.hpp"
+#include "onion/problems/problem.hpp"
+
+namespace onion::problems {
 
 namespace {
 
@@ -150,4 +153,29 @@ void build_shells(const RadialProfile& profile, const ShellLayout& layout, State
   }
 }
 
-}  // namespace onion::setup
+ShellLayout layout_of(const Options& opts, double r_min, double r_outer,
+                      const std::string& velocity, double temperature) {
+  ShellLayout l;
+  l.n_gas = static_cast<std::size_t>(opts.initial.n_shells);
+  l.n_dark = static_cast<std::size_t>(opts.dark.n_shells);
+  l.r_min = r_min;
+  l.r_c = opts.dark.r_c < 0.0 ? r_min : opts.dark.r_c;  // §2.4: r_min = r_c
+  l.r_outer = r_outer;
+  l.omega_b = opts.cosmology.omega_b;
+  l.growing_mode = velocity == "growing";
+  l.u_gas = specific_energy(temperature, opts);
+  return l;
+}
+
+void check_outer_radius(const Options& opts, const std::string& origin, std::string_view section,
+                        double r_outer) {
+  const double r_min = opts.boundary.r_min;
+  const double r_c = opts.dark.r_c < 0.0 ? r_min : opts.dark.r_c;
+  const double r_in = std::max(r_min, opts.dark.n_shells > 0 ? r_c : 0.0);
+  if (r_outer <= r_in)
+    throw InputError(fmt::format(
+        "{}: [{}] r_outer = {} must be > {} = {}", origin, section, keys::format_real(r_outer),
+        r_in == r_min ? "[boundary] r_min" : "[dark] r_c", keys::format_real(r_in)));
+}
+
+}  // namespace onion::problems

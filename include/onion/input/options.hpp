@@ -1,13 +1,38 @@
 #pragma once
+#include <any>
+#include <map>
 #include <string>
+#include <typeindex>
 
 #include "onion/cooling/cooling_options.hpp"
 #include "onion/core/constants.hpp"
 
 // Every input key of a run, grouped by TOML section. Defaults here are the documented
 // defaults; the key registry in setup/config.cpp names each key, its unit, its range and its
-// meaning, and is the single source of the README's key table (`onion keys`).
+// meaning, and is the single source of the README's key table (`onion keys`). The sections
+// of the problems (the initial profiles) are defined by the problems themselves (problems/).
 namespace onion {
+
+// The inputs of each problem's own section, each a struct that its problem's file defines
+// (problems/), held by type: adding a problem adds no member here.
+class ProblemInputs {
+ public:
+  template <class Inputs>
+  [[nodiscard]] const Inputs& get() const {
+    const auto it = groups_.find(typeid(Inputs));
+    if (it != groups_.end()) return std::any_cast<const Inputs&>(it->second);
+    static const Inputs defaults{};
+    return defaults;
+  }
+  template <class Inputs>
+  [[nodiscard]] Inputs& get() {
+    const auto it = groups_.try_emplace(typeid(Inputs), std::in_place_type<Inputs>).first;
+    return std::any_cast<Inputs&>(it->second);
+  }
+
+ private:
+  std::map<std::type_index, std::any> groups_;
+};
 
 struct RunOptions {
   std::string name = "onion";
@@ -52,63 +77,8 @@ struct BoundaryOptions {
 };
 
 struct InitialOptions {
-  std::string profile = "polytrope";  // "polytrope", "table", "tophat", "gaussian" or "peak"
+  std::string profile = "polytrope";  // the problem: a name in problems/registry.cpp
   long n_shells = 500;                // N_g; 0: no gas (a pure dark-matter run)
-};
-
-struct PolytropeOptions {
-  double index = 1.5;        // n_p
-  double mass = 1.0;         // code mass
-  double radius = 1.0;       // code length
-  long mode = 0;             // radial mode to excite: 0 none, 1 fundamental, 2 first overtone...
-  double amplitude = 0.01;   // displacement of the surface, as a fraction of the radius
-  double t_relax = 1.0;      // damping time of the -v/t_relax term, code time
-  double relax_time = 60.0;  // how long to relax before the run starts; 0: no relaxation
-};
-
-struct TableOptions {
-  std::string file;          // path, relative to the input file
-  std::string energy = "u";  // fourth column: "u" (code specific energy) or "T" (kelvin)
-};
-
-// The top hat of eq (35) in an Einstein-de Sitter background at t_i (G = 1): density
-// rho_H (1 + delta_i) inside R_i and rho_H outside, rho_H = 1 / (6 pi t_i^2) (eq 26), out to
-// r_outer; split between gas and dark shells by [cosmology] omega_b.
-struct TophatOptions {
-  double delta_i = 0.3;  // delta_i, eq (35)
-  double radius = 1.0;   // R_i, code length
-  double r_outer = 5.0;  // outer radius of the sphere simulated, code length
-  double t_i = 1.0;      // initial time, code time; H_i = 2 / (3 t_i) (eq 24)
-  std::string velocity =
-      "hubble";              // "hubble" (v = H_i r, eq 24) or "growing" (H_i r (1 - deltabar/3))
-  double temperature = 0.0;  // initial gas temperature, K; 0: cold
-};
-
-// The Gaussian perturbation of eq (23), delta_i(r) = delta_0 exp(-r^2/R_i^2), in the same
-// Einstein-de Sitter background as the top hat: the seed of Bertschinger's self-similar
-// collapse (§3.2).
-struct GaussianOptions {
-  double delta_0 = 0.2;             // delta_i(r = 0), eq (23)
-  double radius = 1.0;              // R_i, code length
-  double r_outer = 4.5;             // outer radius of the sphere simulated, code length
-  double t_i = 1.0;                 // initial time, code time
-  std::string velocity = "hubble";  // "hubble" (eq 24) or "growing"
-  double temperature = 0.0;         // initial gas temperature, K; 0: cold
-};
-
-// The mean profile of a peak of a Gaussian random field (eqs 36-38) with P(k) = A k^n
-// exp(-k^2 R_f^2), set by a filter mass and a collapse redshift (eqs 39-41) in the
-// [cosmology] background; physical inputs, converted to code units by the run.
-struct PeakOptions {
-  double n = -2.0;            // spectral index
-  double nu = 2.0;            // peak height in units of sigma
-  double filter_mass = 1e12;  // M_f, solar masses: the mass inside 2 R_f (eq 39)
-  double z_c = 2.0;           // collapse redshift of the 2 R_f shell without pressure
-  double delta_p = 0.2;       // initial central contrast, which fixes z_i (eq 41)
-  double mass = 32.0;         // total mass simulated, in units of M_f
-  double wall = 0.99;  // r_min = wall x the initial outer radius of the innermost shell (§4.2)
-  std::string velocity = "growing";  // "growing" (§4.1) or "hubble"
-  double temperature = 0.0;          // initial gas temperature, K; 0: cold
 };
 
 // Collisionless dark-matter shells (§2.1 eqs 7-8, §2.3 eqs 16-17, §2.4).
@@ -153,17 +123,23 @@ struct Options {
   SchemeOptions scheme;
   BoundaryOptions boundary;
   InitialOptions initial;
-  PolytropeOptions polytrope;
-  TableOptions table;
-  TophatOptions tophat;
-  GaussianOptions gaussian;
-  PeakOptions peak;
   DarkOptions dark;
   CosmologyOptions cosmology;
   OutputOptions output;
   CoolingOptions cooling;
   EnergyOptions energy;
+  ProblemInputs problems;   // [polytrope], [table], [tophat], [gaussian], [peak], ...
   std::string source_file;  // the input file these came from ("" for defaults)
+
+  // The keys of one problem's own section (problems/): its defaults until a key is set.
+  template <class Inputs>
+  [[nodiscard]] const Inputs& problem() const {
+    return problems.get<Inputs>();
+  }
+  template <class Inputs>
+  [[nodiscard]] Inputs& problem() {
+    return problems.get<Inputs>();
+  }
 };
 
 }  // namespace onion

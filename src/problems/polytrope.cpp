@@ -1,14 +1,18 @@
-#include "onion/setup/polytrope.hpp"
+#include "onion/problems/polytrope.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include <fmt/format.h>
 #include <Eigen/Eigenvalues>
 
 #include "onion/core/constants.hpp"
+#include "onion/core/error.hpp"
+#include "onion/gravity/interior_mass.hpp"
+#include "onion/problems/problem.hpp"
 
-namespace onion::setup {
+namespace onion::problems {
 
 namespace {
 
@@ -208,4 +212,86 @@ void apply_mode(const RadialMode& mode, double amplitude, double gamma, GasState
   }
 }
 
-}  // namespace onion::setup
+void relax(State& state, const Options& opts, double t_relax, double duration) {
+  hydro::SchemeParams params = scheme_params(opts);
+  params.t_relax = t_relax;
+  const hydro::TimestepParams dt_params = timestep_params(opts);
+  while (state.t < duration) {
+    const double dt = hydro::gas_timestep(state.gas, dt_params).dt;
+    hydro::advance(state, params, dt, gravity::interior_mass_gas_only);
+  }
+  std::fill(state.gas.v.begin(), state.gas.v.end(), 0.0);
+  state.t = 0.0;
+  state.step = 0;
+  state.dt_prev = 0.0;
+  complete_state(state, scheme_params(opts));
+}
+
+namespace {
+
+class Polytrope final : public Problem {
+ public:
+  [[nodiscard]] std::string_view name() const override { return "polytrope"; }
+
+  [[nodiscard]] std::vector<KeySpec> keys() const override {
+    using namespace keys;
+    using P = PolytropeOptions;
+    const auto s = problem_section<P>("polytrope");
+    // clang-format off
+    return {
+      s.key(&P::index, "index", between(incl(0), excl(5)), "-", "n_p", "polytropic index"),
+      s.key(&P::mass, "mass", above(0), "code mass", "", "total mass"),
+      s.key(&P::radius, "radius", above(0), "code length", "", "outer radius"),
+      s.key(&P::mode, "mode", between(incl(0), incl(20)), "-", "", "radial mode to excite: 0 none, 1 fundamental, 2 first overtone, ..."),
+      s.key(&P::amplitude, "amplitude", between(incl(0), incl(0.5)), "-", "", "displacement of the surface by the mode, as a fraction of the radius"),
+      s.key(&P::t_relax, "t_relax", above(0), "code time", "", "damping time of the -v/t_relax term that relaxes the polytrope"),
+      s.key(&P::relax_time, "relax_time", at_least(0), "code time", "", "how long to relax before the run starts; 0: no relaxation"),
+    };
+    // clang-format on
+  }
+
+  void check(const Options& opts, const std::string& origin) const override {
+    const double radius = opts.problem<PolytropeOptions>().radius;
+    if (opts.boundary.r_min >= radius)
+      throw InputError(fmt::format("{}: [boundary] r_min = {} must be < [polytrope] radius = {}",
+                                   origin, keys::format_real(opts.boundary.r_min),
+                                   keys::format_real(radius)));
+  }
+
+  void build(const Options& opts, State& state) const override {
+    const PolytropeOptions& po = opts.problem<PolytropeOptions>();
+    if (opts.boundary.r_min != 0.0)
+      throw InputError(
+          fmt::format("{}: [boundary] r_min = {}: must be 0 for a polytrope, whose "
+                      "innermost zone reaches the centre",
+                      opts.source_file, opts.boundary.r_min));
+    const LaneEmden le(po.index);
+    sample_polytrope(le, po.mass, po.radius, static_cast<std::size_t>(opts.initial.n_shells),
+                     state.gas);
+    state.core_mass = 0.0;
+    const hydro::SchemeParams params = scheme_params(opts);
+    complete_state(state, params);
+    if (po.relax_time > 0.0) relax(state, opts, po.t_relax, po.relax_time);
+    if (po.mode > 0) {
+      const auto modes = radial_modes(state.gas, params, static_cast<std::size_t>(po.mode));
+      apply_mode(modes.back(), po.amplitude * po.radius, opts.gas.gamma, state.gas);
+    }
+  }
+};
+
+}  // namespace
+
+const Problem& polytrope_problem() {
+  static const Polytrope problem;
+  return problem;
+}
+
+std::vector<RadialMode> polytrope_modes(const Options& opts, std::size_t count) {
+  Options equilibrium = opts;
+  equilibrium.initial.profile = "polytrope";
+  equilibrium.problem<PolytropeOptions>().mode = 0;
+  const State state = initial_state(equilibrium);
+  return radial_modes(state.gas, scheme_params(equilibrium), count);
+}
+
+}  // namespace onion::problems

@@ -1,16 +1,19 @@
 #pragma once
 #include <cstddef>
+#include <string>
+#include <string_view>
 
 #include "onion/core/constants.hpp"
 #include "onion/core/state.hpp"
-#include "onion/setup/peak_profile.hpp"
+#include "onion/input/options.hpp"
+#include "onion/problems/peak_profile.hpp"
 
 // Spherical perturbations of an Einstein-de Sitter background at the initial time t_i, in code
 // units (G = 1): the top hat of eq (35), the Gaussian of eq (23) and the mean peak profile of
 // eqs (36)-(38). Each is its mean interior overdensity deltabar_i(r) (eq 28), from which the
 // enclosed mass, the shells and the growing-mode velocities follow; build_shells turns one into
 // gas and dark shells the same way for every profile.
-namespace onion::setup {
+namespace onion::problems {
 
 // The background at t_i: rho_H = 1/(6 pi t_i^2) (eq 26) and H_i = 2/(3 t_i) (eq 24), so that
 // (4 pi/3) rho_H = H_i^2/2 and an unperturbed shell has exactly zero energy.
@@ -102,4 +105,15 @@ struct ShellLayout {
 // clock starts at t_i, the age of the background.
 void build_shells(const RadialProfile& profile, const ShellLayout& layout, State& state);
 
-}  // namespace onion::setup
+// The layout of a perturbation's shells from the keys every such problem shares ([initial]
+// n_shells, [dark], [cosmology] omega_b, [gas]): velocity "growing" or "hubble", temperature
+// in K.
+ShellLayout layout_of(const Options& opts, double r_min, double r_outer,
+                      const std::string& velocity, double temperature);
+
+// [section] r_outer must lie beyond the gas's wall and, with dark shells, their central sphere;
+// throws InputError naming `origin`.
+void check_outer_radius(const Options& opts, const std::string& origin, std::string_view section,
+                        double r_outer);
+
+}  // namespace onion::problems

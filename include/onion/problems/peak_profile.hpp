@@ -1,7 +1,7 @@
 #pragma once
 #include "onion/core/cosmology.hpp"
 
-namespace onion::setup {
+namespace onion::problems {
 
 // Kummer's confluent hypergeometric function M(a, b, z) = 1F1(a; b; z) (the "phi" of eq 37,
 // Gradshteyn & Ryzhik 9.210.1) for real a, real b > 0 and real z. Series for z >= 0; for z < 0
@@ -101,4 +101,4 @@ struct PeakCollapse {
                                          double filter_mass, double z_c, double delta_p = 0.2,
                                          double delta_c = 1.69);
 
-}  // namespace onion::setup
+}  // namespace onion::problems

@@ -1,4 +1,4 @@
-#include "onion/setup/table_profile.hpp"
+#include "onion/problems/table_profile.hpp"
 
 #include <algorithm>
 #include <array>
@@ -18,7 +18,7 @@
 #include "onion/core/constants.hpp"
 #include "onion/core/error.hpp"
 
-namespace onion {
+namespace onion::problems {
 namespace {
 
 namespace fs = std::filesystem;
@@ -224,4 +224,4 @@ void shells_from_table(const ProfileTable& table, std::size_t n_shells, bool ene
   }
 }
 
-}  // namespace onion
+}  // namespace onion::problems

@@ -6,7 +6,7 @@
 #include "onion/core/state.hpp"
 #include "onion/core/units.hpp"
 
-namespace onion {
+namespace onion::problems {
 
 // An initial profile given point by point: radius, density and velocity in code units, and
 // e, which is either the specific internal energy u in code units or the temperature in K.
@@ -31,4 +31,4 @@ ProfileTable read_profile_table(const std::filesystem::path& file, bool energy_i
 void shells_from_table(const ProfileTable& table, std::size_t n_shells, bool energy_is_temperature,
                        double mu, double gamma, const Units& units, GasState& gas);
 
-}  // namespace onion
+}  // namespace onion::problems

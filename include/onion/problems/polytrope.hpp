@@ -4,8 +4,23 @@
 
 #include "onion/core/state.hpp"
 #include "onion/hydro/gas_scheme.hpp"
+#include "onion/input/options.hpp"
 
-namespace onion::setup {
+// The problem "polytrope" (§3.1): a polytrope relaxed to the scheme's own equilibrium,
+// optionally set pulsating in one of its radial modes, whose frequencies radial_modes gives as
+// the analytic check.
+namespace onion::problems {
+
+// [polytrope]
+struct PolytropeOptions {
+  double index = 1.5;        // n_p
+  double mass = 1.0;         // code mass
+  double radius = 1.0;       // code length
+  long mode = 0;             // radial mode to excite: 0 none, 1 fundamental, 2 first overtone...
+  double amplitude = 0.01;   // displacement of the surface, as a fraction of the radius
+  double t_relax = 1.0;      // damping time of the -v/t_relax term, code time
+  double relax_time = 60.0;  // how long to relax before the run starts; 0: no relaxation
+};
 
 // The Lane-Emden equation theta'' + (2/xi) theta' + theta^n = 0, theta(0) = 1, theta'(0) = 0,
 // integrated outwards to its first zero xi_1.
@@ -52,4 +67,12 @@ std::vector<RadialMode> radial_modes(const GasState& equilibrium, const hydro::S
 // its new volume and the energy of an adiabatic change, u = u_0 (rho / rho_0)^(gamma - 1).
 void apply_mode(const RadialMode& mode, double amplitude, double gamma, GasState& gas);
 
-}  // namespace onion::setup
+// Runs the scheme with the damping -v/t_relax for `duration`, then zeroes the velocities and
+// restarts the clock: the polytrope's relaxation to the scheme's own equilibrium (§3.1).
+void relax(State& state, const Options& opts, double t_relax, double duration);
+
+// The first `count` radial modes of the relaxed polytrope that `opts` describes (its
+// [polytrope] mode ignored): the eigenvalues that a pulsating run must reproduce.
+std::vector<RadialMode> polytrope_modes(const Options& opts, std::size_t count);
+
+}  // namespace onion::problems
