@@ -21,6 +21,7 @@
 #include "onion/energy/integrator.hpp"
 #include "onion/energy/parcel.hpp"
 #include "onion/energy/zone_equation.hpp"
+#include "onion/energy/zone_system.hpp"
 #include "onion/input/options.hpp"
 
 using namespace onion;
@@ -78,7 +79,7 @@ struct Zones {
     dm.push_back(mass);
   }
   EnergyStep step(double dt, double z = 0.0) {
-    return {0.0, dt, z, u, rho_old, rho_new, work, dm, active};
+    return {0.0, dt, z, u, rho_old, rho_new, work, dm, active, {}};
   }
 };
 
@@ -133,6 +134,63 @@ TEST_CASE("stiff integrators on du/dt = -k u + w/dt hold their tolerance at any 
       }
     }
   }
+}
+
+TEST_CASE("the block-diagonal pattern: each column holds the rows of its zone's block") {
+  // 3 zones of 2 unknowns: columns 0-1 rows {0, 1}, columns 2-3 rows {2, 3}, columns 4-5
+  // rows {4, 5}; 12 nonzeros, a block's column-major values in a row.
+  std::vector<long> starts(7), rows(12);
+  block_diagonal_pattern(3, 2, starts.data(), rows.data());
+  CHECK(starts == std::vector<long>{0, 2, 4, 6, 8, 10, 12});
+  CHECK(rows == std::vector<long>{0, 1, 0, 1, 2, 3, 2, 3, 4, 5, 4, 5});
+  std::vector<long> diagonal_starts(4), diagonal_rows(3);
+  block_diagonal_pattern(3, 1, diagonal_starts.data(), diagonal_rows.data());
+  CHECK(diagonal_starts == std::vector<long>{0, 1, 2, 3});
+  CHECK(diagonal_rows == std::vector<long>{0, 1, 2});
+}
+
+TEST_CASE("zones with steps of their own: each as if advanced alone over its step") {
+  // du/dt = -k u + w/dt, three zones with three step lengths in one call against each zone in
+  // a call of its own. cvode and explicit solve zone by zone, so they give the same bits;
+  // arkode-imex solves one system per step length, which starts from the last system's step
+  // size, so it agrees to its tolerance (and with the exact solution).
+  const double k = 0.3;  // k dt <= 0.6: within what eq (14) can take in one step
+  const std::vector<double> dts = {0.5, 2.0, 0.5}, u0s = {1.0, 2.0, 3.0}, ws = {0.1, -0.2, 0.0};
+  for (const std::string& name : all) {
+    INFO(name);
+    TestCooling model = linear_cooling(k);
+    const IntegratorOptions o = options_for(name, 1e-8, 1e-10);
+    auto together = make_energy_integrator(o, model, CodeUnitScales{});
+    Zones z;
+    for (std::size_t i = 0; i < dts.size(); ++i) z.add(u0s[i], 1.0, 1.0, ws[i]);
+    EnergyStep step = z.step(0.5);
+    step.dt_zone = dts;
+    const double radiated = together->advance(step);
+    double radiated_alone = 0.0;
+    for (std::size_t i = 0; i < dts.size(); ++i) {
+      auto alone = make_energy_integrator(o, model, CodeUnitScales{});
+      Zones one;
+      one.add(u0s[i], 1.0, 1.0, ws[i]);
+      radiated_alone += alone->advance(one.step(dts[i]));
+      if (name == "arkode-imex") {
+        const double exact = linear_solution(u0s[i], ws[i], k, dts[i]);
+        CHECK(std::abs(z.u[i] - one.u[0]) <= 1e-6 * one.u[0]);
+        CHECK(std::abs(z.u[i] - exact) <= 1e-6 * exact);
+      } else {
+        CHECK(z.u[i] == one.u[0]);
+      }
+    }
+    if (name != "arkode-imex") CHECK(radiated == radiated_alone);
+  }
+  // A step length that is not positive is refused like dt.
+  TestCooling model = linear_cooling(k);
+  auto integrator = make_energy_integrator(options_for("cvode"), model, CodeUnitScales{});
+  Zones z;
+  z.add(1.0, 1.0, 1.0, 0.0);
+  EnergyStep step = z.step(0.5);
+  const std::vector<double> bad = {0.0};
+  step.dt_zone = bad;
+  CHECK_THROWS_AS(integrator->advance(step), NumericalError);
 }
 
 TEST_CASE("slow cooling takes the explicit 3(2) step, held to rtol of the cooling change") {

@@ -127,6 +127,89 @@ TEST_CASE("gas_timestep: the lane scan finds the value, limiter and shell of the
   }
 }
 
+TEST_CASE("timestep_limits: each place's own limit, the smallest of them gas_timestep's dt") {
+  std::mt19937_64 rng(2468);
+  hydro::TimestepParams params;
+  hydro::TimestepLimits limits;
+  for (const bool with_nan : {false, true}) {
+    for (std::size_t n = 1; n < 30; ++n) {
+      for (int trial = 0; trial < 10; ++trial) {
+        const GasState g = random_gas(n, rng, with_nan);
+        for (const bool gravity : {true, false}) {
+          params.gravity = gravity;
+          hydro::timestep_limits(g, params, limits);
+          REQUIRE(limits.edge.size() == g.edges());
+          REQUIRE(limits.zone.size() == g.zones());
+          double smallest = inf;
+          for (const double t : limits.edge) smallest = t < smallest ? t : smallest;
+          for (const double t : limits.zone) smallest = t < smallest ? t : smallest;
+          CAPTURE(n);
+          CAPTURE(trial);
+          CHECK(same_bits(smallest, hydro::gas_timestep(g, params).dt));
+          CHECK(limits.edge[0] == params.dt_max);  // the wall has no limit of its own
+          if (!gravity)
+            for (const double t : limits.edge) CHECK(t == params.dt_max);
+        }
+      }
+    }
+  }
+  // One zone by hand: eq (20) binds there, eq (19) at its outer edge.
+  GasState g;
+  g.resize(1);
+  g.r = {1.0, 2.0};
+  g.v = {0.0, 0.0};
+  g.accel = {0.0, 0.0};
+  g.m = {0.0, 4.0};
+  g.u = {1.0};
+  params = {};
+  hydro::timestep_limits(g, params, limits);
+  CHECK(limits.zone[0] ==
+        doctest::Approx(params.c_courant / std::sqrt(params.gamma * (params.gamma - 1.0))));
+  CHECK(limits.edge[1] == doctest::Approx(params.c_dyn * std::sqrt(pi * pi * 8.0 / 16.0)));
+}
+
+TEST_CASE("the step's kernels over ranges of edges and zones give the bits of the whole") {
+  std::mt19937_64 rng(1357);
+  hydro::SchemeParams params;
+  for (const std::size_t n : {1, 2, 7, 33}) {
+    GasState whole = random_gas(n, rng, false);
+    for (std::size_t i = 0; i < n; ++i) whole.p[i] = 0.4 * whole.rho[i] * whole.u[i];
+    hydro::edge_masses(whole.dm, whole.dm_edge);
+    whole.v[0] = 0.0;
+    for (std::size_t cut = 0; cut <= n; ++cut) {
+      CAPTURE(n);
+      CAPTURE(cut);
+      GasState a = whole, b = whole;
+      hydro::ZoneWork wa, wb;
+      hydro::kick(a, 0.3, 0.0);
+      hydro::drift(a, 0.01);
+      hydro::update_zones_work(a, params, wa);
+      hydro::edge_acceleration(a, params, a.accel);
+      // Edges [0, cut] and [cut + 1, n], zones [0, cut) and [cut, n): every step as two runs.
+      hydro::kick(b, 0.3, 0.0, {0, cut + 1});
+      hydro::kick(b, 0.3, 0.0, {cut + 1, n + 1});
+      hydro::drift(b, 0.01, {0, cut + 1});
+      hydro::drift(b, 0.01, {cut + 1, n + 1});
+      hydro::update_zones_work(b, params, wb, {0, cut});
+      hydro::update_zones_work(b, params, wb, {cut, n});
+      hydro::edge_acceleration(b, params, b.accel, {0, cut + 1});
+      hydro::edge_acceleration(b, params, b.accel, {cut + 1, n + 1});
+      for (std::size_t k = 0; k <= n; ++k) {
+        CHECK(same_bits(a.v[k], b.v[k]));
+        CHECK(same_bits(a.r[k], b.r[k]));
+        CHECK(same_bits(a.accel[k], b.accel[k]));
+      }
+      for (std::size_t i = 0; i < n; ++i) {
+        CHECK(same_bits(a.rho[i], b.rho[i]));
+        CHECK(same_bits(a.q[i], b.q[i]));
+        CHECK(same_bits(wa.work[i], wb.work[i]));
+        CHECK(same_bits(wa.viscous_work[i], wb.viscous_work[i]));
+        CHECK(same_bits(wa.rho_old[i], wb.rho_old[i]));
+      }
+    }
+  }
+}
+
 TEST_CASE("gas_timestep: of equal candidates in different lanes, the first shell is reported") {
   for (std::size_t n = 1; n < 12; ++n) {
     GasState g;

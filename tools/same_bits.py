@@ -7,7 +7,7 @@ The cases cover each rule at the inner wall (freezing, accretion, the cushion, t
 each energy integrator, dark shells, pre-heating and the table and polytrope profiles; each
 takes a few seconds. Prints one line per case and exits 1 if any differs.
 
-usage: /usr/bin/python3 tools/same_bits.py --old OLD_ONION --new NEW_ONION [--work DIR] [--case NAME ...]
+usage: /usr/bin/python3 tools/same_bits.py --old OLD_ONION --new NEW_ONION [--work DIR (default: $TMPDIR/onion-same-bits)] [--case NAME ...]
 """
 import argparse
 import json
@@ -16,6 +16,7 @@ import os
 import shutil
 import subprocess
 import sys
+import tempfile
 
 import h5py
 import numpy as np
@@ -107,7 +108,8 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--old", required=True)
     p.add_argument("--new", required=True)
-    p.add_argument("--work", default="same-bits")
+    # Outside the checkout: the runs take some 150 MB, which must not end up in a commit.
+    p.add_argument("--work", default=os.path.join(tempfile.gettempdir(), "onion-same-bits"))
     p.add_argument("--case", nargs="*", default=list(CASES))
     args = p.parse_args()
     failed = 0

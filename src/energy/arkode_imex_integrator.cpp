@@ -1,10 +1,12 @@
 // "arkode-imex": the energy equations (*) (integrator.hpp) of all active zones as one ARKStep
 // system over the hydro step: the work w/dt explicit (fe; it does not depend on u), the
 // cooling (Gamma - Lambda)/rho implicit (fi; stiff wherever t_cool << dt), Newton iterations
-// on the sparse Jacobian of fi, solved by KLU. The Jacobian is diagonal today (zones exchange
-// no energy within the energy step); the sparse form is there for what comes next, the
-// ionization species of each zone as a block on the diagonal. Its diagonal is stored even
-// where it is zero, so that ARKODE can form I - gamma J in place.
+// on the sparse Jacobian of fi, solved by KLU. The system is a ZoneSystem (zone_system.hpp):
+// one dense block per zone on the diagonal (zones exchange no energy within the energy step),
+// 1x1 today and, with the ionization species of each zone, larger tomorrow; the sparsity
+// pattern is built from the blocks. Every block is stored in full even where it is zero, so
+// that ARKODE can form I - gamma J in place. Zones with steps of their own (dt_zone) are
+// solved as one system per step length, in order of the step length.
 //
 // The system holds only the zones that the explicit 3(2) step did not advance (integrator.hpp,
 // Slow cooling): in a collapse a few of the hundreds of warm zones, which would otherwise pay
@@ -18,13 +20,15 @@
 #include <exception>
 #include <vector>
 
+#include <numeric>
+
 #include <arkode/arkode_arkstep.h>
 #include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
+#include "cooling_system.hpp"
 #include "onion/core/error.hpp"
 #include "onion/energy/integrator.hpp"
-#include "onion/energy/zone_equation.hpp"
 #include "sundials_support.hpp"
 
 namespace onion::energy {
@@ -39,7 +43,7 @@ class ArkodeImexIntegrator final : public EnergyIntegrator {
  public:
   ArkodeImexIntegrator(const IntegratorOptions& options, cooling::CoolingModel& model,
                        const cooling::CodeUnitScales& scales)
-      : EnergyIntegrator(options, model, scales) {}
+      : EnergyIntegrator(options, model, scales), system_(model, scales, true, stats_.rate_evals) {}
 
   [[nodiscard]] std::vector<double> state() const override {
     return h_next_ > 0.0 ? std::vector<double>{h_next_} : std::vector<double>{};
@@ -54,9 +58,11 @@ class ArkodeImexIntegrator final : public EnergyIntegrator {
 
  private:
   void integrate(const EnergyStep& step) override;
+  void group_by_step_length(const EnergyStep& step);
   void build(std::size_t size);
-  void solve(const EnergyStep& step);
-  [[nodiscard]] double first_step(const EnergyStep& step) const;
+  // Solves the zones zones_[begin, end), which share the step length dt.
+  void solve(const EnergyStep& step, std::size_t begin, std::size_t end, double dt);
+  [[nodiscard]] double first_step(const EnergyStep& step, double dt) const;
   [[noreturn]] void fail(const EnergyStep& step, int flag, double t_reached);
   long add_counters();  // returns the steps of the solve
 
@@ -65,25 +71,13 @@ class ArkodeImexIntegrator final : public EnergyIntegrator {
   static int jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* self, N_Vector,
                       N_Vector, N_Vector);
   static int error_weights(N_Vector y, N_Vector weights, void* self);
-  // Evaluates the cooling of every system zone at (t, y) into `out` (rate or derivative);
-  // returns the callback's return code (0, or -1 failed).
-  int cooling_of_all(sunrealtype t, N_Vector y, double* out, bool derivative);
-  // The same zone by zone, which names the zone whose evaluation throws.
-  int cooling_one_by_one(sunrealtype t, const double* u, double* out, bool derivative);
-  // Stores zone k's rate or derivative in out[k]; a non-finite one is recorded as the
-  // failure and gives -1, the callback's return code, else 0.
-  int store_cooling(std::size_t k, sunrealtype t, double u, const CoolingTerm& c, bool derivative,
-                    double* out);
-  // The batch of cooling_of_all: the model's arguments and answers (CoolingModel::net_rates).
-  std::vector<double> batch_rho_, batch_u_, batch_vol_;
-  std::vector<cooling::NetRate> batch_rates_;
 
-  // The solved zones (indices into the step's arrays), their plans and equations; what the
-  // callbacks see.
+  // The solved zones (indices into the step's arrays) and their plans; those of the system
+  // being solved, zones_[begin_, begin_ + system_.zones()), are what the callbacks see.
   std::vector<std::size_t> zones_;
   std::vector<ZonePlan> plans_;
-  std::vector<ZoneEquation> equations_;
-  sundials::CallbackFailure failure_;
+  std::size_t begin_ = 0;
+  CoolingSystem system_;
   sundials::ErrorLog log_;
   double h_next_ = 0.0;   // 0: let ARKStep estimate the first step
   std::size_t size_ = 0;  // of the system built
@@ -108,9 +102,31 @@ void ArkodeImexIntegrator::integrate(const EnergyStep& step) {
       plans_.push_back(plan);
     }
   }
-  if (zones_.empty()) return;
-  if (zones_.size() != size_) build(zones_.size());
-  solve(step);
+  if (!step.dt_zone.empty()) group_by_step_length(step);
+  for (std::size_t begin = 0; begin < zones_.size();) {
+    const double dt = step.dt_of(zones_[begin]);
+    std::size_t end = begin + 1;
+    while (end < zones_.size() && step.dt_of(zones_[end]) == dt) ++end;
+    solve(step, begin, end, dt);
+    begin = end;
+  }
+}
+
+// Zones of equal step length next to each other, shortest first, each group in zone order.
+void ArkodeImexIntegrator::group_by_step_length(const EnergyStep& step) {
+  std::vector<std::size_t> order(zones_.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return step.dt_of(zones_[a]) < step.dt_of(zones_[b]);
+  });
+  std::vector<std::size_t> zones(order.size());
+  std::vector<ZonePlan> plans(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    zones[k] = zones_[order[k]];
+    plans[k] = plans_[order[k]];
+  }
+  zones_ = std::move(zones);
+  plans_ = std::move(plans);
 }
 
 void ArkodeImexIntegrator::build(std::size_t size) {
@@ -120,11 +136,13 @@ void ArkodeImexIntegrator::build(std::size_t size) {
   solver_.reset();
   matrix_.reset();
   const auto n = static_cast<sunindextype>(size);
-  y_.reset(made(N_VNew_Serial(n, ctx_), "N_VNew_Serial"));
+  y_.reset(made(N_VNew_Serial(n * static_cast<sunindextype>(system_.block_size()), ctx_),
+                "N_VNew_Serial"));
   N_VConst(1.0, y_.get());
   errors_.reset(made(N_VClone(y_.get()), "N_VClone"));
   weights_.reset(made(N_VClone(y_.get()), "N_VClone"));
-  matrix_.reset(made(SUNSparseMatrix(n, n, n, CSC_MAT, ctx_), "SUNSparseMatrix"));
+  const auto k = static_cast<sunindextype>(system_.block_size());
+  matrix_.reset(made(SUNSparseMatrix(n * k, n * k, n * k * k, CSC_MAT, ctx_), "SUNSparseMatrix"));
   solver_.reset(made(SUNLinSol_KLU(y_.get(), matrix_.get(), ctx_), "SUNLinSol_KLU"));
   arkode_.reset(
       made(ARKStepCreate(explicit_rhs, implicit_rhs, 0.0, y_.get(), ctx_), "ARKStepCreate"));
@@ -152,29 +170,28 @@ void ArkodeImexIntegrator::build(std::size_t size) {
   size_ = size;
 }
 
-void ArkodeImexIntegrator::solve(const EnergyStep& step) {
+void ArkodeImexIntegrator::solve(const EnergyStep& step, std::size_t begin, std::size_t end,
+                                 double dt) {
   using sundials::check;
+  begin_ = begin;
+  const std::span<const std::size_t> zones(zones_.data() + begin, end - begin);
+  system_.set_zones(step, zones, dt);
+  if (zones.size() != size_) build(zones.size());
   void* mem = arkode_.get();
-  equations_.assign(zones_.size(), ZoneEquation(model_, scales_));
   double* y = N_VGetArrayPointer(y_.get());
-  for (std::size_t k = 0; k < zones_.size(); ++k) {
-    const std::size_t i = zones_[k];
-    equations_[k].set_zone(step.rho_old[i], step.rho_new[i], step.work[i], step.dt);
-    y[k] = step.u[i];
-  }
-  failure_ = {};
+  for (std::size_t k = 0; k < zones.size(); ++k) y[k] = step.u[zones[k]];
   log_.last.clear();
   check(ARKStepReInit(mem, explicit_rhs, implicit_rhs, 0.0, y_.get()), "ARKStepReInit");
-  check(ARKStepSetInitStep(mem, first_step(step)), "ARKStepSetInitStep");
-  check(ARKStepSetStopTime(mem, step.dt), "ARKStepSetStopTime");
+  check(ARKStepSetInitStep(mem, first_step(step, dt)), "ARKStepSetInitStep");
+  check(ARKStepSetStopTime(mem, dt), "ARKStepSetStopTime");
   sunrealtype t_reached = 0.0;
-  const int flag = ARKStepEvolve(mem, step.dt, y_.get(), &t_reached, ARK_NORMAL);
+  const int flag = ARKStepEvolve(mem, dt, y_.get(), &t_reached, ARK_NORMAL);
   const long steps = add_counters();
   if (flag < 0) fail(step, flag, t_reached);
   check(ARKStepGetCurrentStep(mem, &h_next_), "ARKStepGetCurrentStep");
-  for (std::size_t k = 0; k < zones_.size(); ++k) {
-    const std::size_t i = zones_[k];
-    step.u[i] = positive_result(step, i, step.u[i], y[k], steps, plans_[k].atol);
+  for (std::size_t k = 0; k < zones.size(); ++k) {
+    const std::size_t i = zones[k];
+    step.u[i] = positive_result(step, i, step.u[i], y[k], steps, plans_[begin + k].atol);
   }
 }
 
@@ -202,10 +219,10 @@ void ArkodeImexIntegrator::solve(const EnergyStep& step) {
 // step that converges; heating has no such limit (0.1 K to 1e4 K is a factor 1e5 in u).
 // With no heating anywhere (no UV background, no Compton heating below T_CMB) the bound
 // never applies, and the steps are those of before, bit for bit.
-double ArkodeImexIntegrator::first_step(const EnergyStep& step) const {
-  double h = std::min(h_next_, step.dt);
+double ArkodeImexIntegrator::first_step(const EnergyStep& step, double dt) const {
+  double h = std::min(h_next_, dt);
   if (h == 0.0) return h;  // h_next_ = 0: ARKODE estimates the first step
-  for (std::size_t k = 0; k < zones_.size(); ++k)
+  for (std::size_t k = begin_; k < begin_ + system_.zones(); ++k)
     h = std::min(h, first_step_limit(step.u[zones_[k]], plans_[k]));
   return h;
 }
@@ -214,27 +231,28 @@ double ArkodeImexIntegrator::first_step(const EnergyStep& step) const {
 // error estimate: the zone that the step size could not be made to fit.
 void ArkodeImexIntegrator::fail(const EnergyStep& step, int flag, double t_reached) {
   void* mem = arkode_.get();
+  const sundials::CallbackFailure& failure = system_.failure();
+  const std::size_t n = system_.zones();
   std::size_t k = 0;
   std::string which = "where the right-hand side failed";
-  if (failure_.failed) {
-    k = static_cast<std::size_t>(std::find(zones_.begin(), zones_.end(), failure_.zone) -
-                                 zones_.begin());
+  if (failure.failed) {
+    while (k + 1 < n && system_.zone_index(k) != failure.zone) ++k;
   } else {
     which = "with the largest weighted local error";
     if (ARKStepGetEstLocalErrors(mem, errors_.get()) == ARK_SUCCESS &&
         ARKStepGetErrWeights(mem, weights_.get()) == ARK_SUCCESS) {
       const double* err = N_VGetArrayPointer(errors_.get());
       const double* weight = N_VGetArrayPointer(weights_.get());
-      for (std::size_t j = 1; j < zones_.size(); ++j)
+      for (std::size_t j = 1; j < n; ++j)
         if (std::abs(err[j] * weight[j]) > std::abs(err[k] * weight[k])) k = j;
     }
   }
-  const std::size_t i = zones_[k];
+  const std::size_t i = system_.zone_index(k);
   throw NumericalError(
       fmt::format("{}: ARKStep stopped at t^n + {} with u = {} (the zone {} of {} solved): {}{}{}",
                   describe_zone(step, i, step.u[i]), t_reached, N_VGetArrayPointer(y_.get())[k],
-                  which, zones_.size(), sundials::flag_name(ARKStepGetReturnFlagName(flag)),
-                  log_.last.empty() ? "" : ": " + log_.last, failure_.describe()));
+                  which, n, sundials::flag_name(ARKStepGetReturnFlagName(flag)),
+                  log_.last.empty() ? "" : ": " + log_.last, failure.describe()));
 }
 
 // ARKStepReInit zeroes the stepper's counters and the linear solver's are zeroed when it is
@@ -257,17 +275,14 @@ long ArkodeImexIntegrator::add_counters() {
   return steps;
 }
 
-int ArkodeImexIntegrator::explicit_rhs(sunrealtype /*t*/, N_Vector /*y*/, N_Vector ydot,
-                                       void* self) {
-  const auto& s = *static_cast<ArkodeImexIntegrator*>(self);
-  double* out = N_VGetArrayPointer(ydot);
-  for (std::size_t k = 0; k < s.equations_.size(); ++k) out[k] = s.equations_[k].work_rate();
-  return 0;
+int ArkodeImexIntegrator::explicit_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* self) {
+  return static_cast<ArkodeImexIntegrator*>(self)->system_.explicit_rhs(t, N_VGetArrayPointer(y),
+                                                                        N_VGetArrayPointer(ydot));
 }
 
 int ArkodeImexIntegrator::implicit_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* self) {
-  return static_cast<ArkodeImexIntegrator*>(self)->cooling_of_all(t, y, N_VGetArrayPointer(ydot),
-                                                                  false);
+  return static_cast<ArkodeImexIntegrator*>(self)->system_.implicit_rhs(t, N_VGetArrayPointer(y),
+                                                                        N_VGetArrayPointer(ydot));
 }
 
 // Each zone's own tolerances (integrator.hpp, Tolerances): ARKODE's vector absolute
@@ -276,87 +291,21 @@ int ArkodeImexIntegrator::error_weights(N_Vector y, N_Vector weights, void* self
   const auto& s = *static_cast<ArkodeImexIntegrator*>(self);
   const double* u = N_VGetArrayPointer(y);
   double* w = N_VGetArrayPointer(weights);
-  for (std::size_t k = 0; k < s.plans_.size(); ++k) {
-    const double tolerance = s.plans_[k].rtol * std::abs(u[k]) + s.plans_[k].atol;
+  for (std::size_t k = 0; k < s.system_.zones(); ++k) {
+    const ZonePlan& plan = s.plans_[s.begin_ + k];
+    const double tolerance = plan.rtol * std::abs(u[k]) + plan.atol;
     if (!(tolerance > 0.0)) return -1;
     w[k] = 1.0 / tolerance;
   }
   return 0;
 }
 
-// The diagonal CSC pattern: column k holds row k alone.
 int ArkodeImexIntegrator::jacobian(sunrealtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J,
                                    void* self, N_Vector, N_Vector, N_Vector) {
-  sunindextype* starts = SUNSparseMatrix_IndexPointers(J);
-  sunindextype* rows = SUNSparseMatrix_IndexValues(J);
-  const auto n = static_cast<sunindextype>(N_VGetLength(y));
-  for (sunindextype k = 0; k < n; ++k) starts[k] = rows[k] = k;
-  starts[n] = n;
-  return static_cast<ArkodeImexIntegrator*>(self)->cooling_of_all(t, y, SUNSparseMatrix_Data(J),
-                                                                  true);
-}
-
-// A non-finite value or a throwing model fails the solve (recorded for the message). The
-// zones go to the model in one batch, which a table evaluates some 40% faster per zone than
-// one call each (bench_cooling), with the same bits as ZoneEquation::cooling: zones with
-// u <= 0 radiate nothing and stay out, a NaN goes in and the model rejects it; if the batch
-// throws, the zone-by-zone loop finds and names the zone.
-int ArkodeImexIntegrator::cooling_of_all(sunrealtype t, N_Vector y, double* out, bool derivative) {
-  const double* u = N_VGetArrayPointer(y);
-  const std::size_t n = equations_.size();
-  try {  // nothing may escape into SUNDIALS' C code
-    batch_rho_.clear();
-    batch_u_.clear();
-    batch_vol_.clear();
-    for (std::size_t k = 0; k < n; ++k) {
-      if (u[k] <= 0.0) continue;
-      const ZoneEquation::ModelInput in = equations_[k].model_input(t, u[k]);
-      batch_rho_.push_back(in.rho);
-      batch_u_.push_back(in.u);
-      batch_vol_.push_back(in.vol);
-    }
-    batch_rates_.resize(batch_u_.size());
-    model_.net_rates(batch_rho_, batch_u_, batch_rates_);
-  } catch (...) {
-    return cooling_one_by_one(t, u, out, derivative);
-  }
-  std::size_t j = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    CoolingTerm c;
-    if (!(u[k] <= 0.0)) {
-      c = equations_[k].from_net_rate(batch_rates_[j], batch_vol_[j]);
-      ++j;
-    }
-    if (store_cooling(k, t, u[k], c, derivative, out) != 0) return -1;
-  }
-  return 0;
-}
-
-int ArkodeImexIntegrator::store_cooling(std::size_t k, sunrealtype t, double u,
-                                        const CoolingTerm& c, bool derivative, double* out) {
-  ++stats_.rate_evals;
-  out[k] = derivative ? c.d_rate_du : c.rate;
-  if (std::isfinite(out[k])) return 0;
-  failure_.record(zones_[k], t, u,
-                  fmt::format("{}(Gamma - Lambda)/rho = {}", derivative ? "d/du " : "", out[k]));
-  return -1;
-}
-
-int ArkodeImexIntegrator::cooling_one_by_one(sunrealtype t, const double* u, double* out,
-                                             bool derivative) {
-  std::size_t k = 0;
-  try {
-    for (; k < equations_.size(); ++k) {
-      const CoolingTerm c = equations_[k].cooling(t, u[k]);
-      if (store_cooling(k, t, u[k], c, derivative, out) != 0) return -1;
-    }
-    return 0;
-  } catch (const std::exception& e) {
-    failure_.record(zones_[k], t, u[k], e.what());
-  } catch (...) {
-    failure_.record(zones_[k], t, u[k], "unknown exception");
-  }
-  return -1;
+  auto& s = *static_cast<ArkodeImexIntegrator*>(self);
+  block_diagonal_pattern(s.system_.zones(), s.system_.block_size(),
+                         SUNSparseMatrix_IndexPointers(J), SUNSparseMatrix_IndexValues(J));
+  return s.system_.implicit_jacobian(t, N_VGetArrayPointer(y), SUNSparseMatrix_Data(J));
 }
 
 }  // namespace

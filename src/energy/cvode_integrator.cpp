@@ -1,8 +1,8 @@
 // "cvode": each active zone's energy equation (*) (integrator.hpp) integrated over the hydro
 // step by CVODE: BDF (the cooling is stiff wherever t_cool << dt), Newton iterations with the
-// analytic 1x1 Jacobian d/du [(Gamma - Lambda)/rho] (zone_equation.hpp) solved densely. One
-// CVODE object serves every zone: CVodeReInit restarts it from the zone's u^n at t = 0, and
-// CVODE integrates to the stop time dt.
+// analytic Jacobian of the zone's block (zone_system.hpp; today 1x1, d/du [(Gamma -
+// Lambda)/rho]) solved densely. One CVODE object serves every zone: CVodeReInit restarts it
+// from the zone's u^n at t = 0, and CVODE integrates to the stop time, the zone's own dt.
 //
 // A restart is at first order, so its first step is the one to choose well. Each zone keeps
 // the first step that succeeded in its previous hydro step (CVodeGetActualInitStep) as the
@@ -21,9 +21,9 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include "cooling_system.hpp"
 #include "onion/core/error.hpp"
 #include "onion/energy/integrator.hpp"
-#include "onion/energy/zone_equation.hpp"
 #include "sundials_support.hpp"
 
 namespace onion::energy {
@@ -55,14 +55,12 @@ class CvodeIntegrator final : public EnergyIntegrator {
   long add_counters();  // returns the steps of the solve
 
   static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* self);
-  int cooling_of_zone(sunrealtype t, N_Vector y, double* out, bool derivative);
   static int jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* self, N_Vector,
                       N_Vector, N_Vector);
 
-  // What the callbacks see: the zone being solved and the first failure inside them.
-  ZoneEquation eq_;
-  std::size_t zone_ = 0;
-  sundials::CallbackFailure failure_;
+  // What the callbacks see: the zone being solved, as a system of one zone.
+  CoolingSystem system_;
+  std::vector<double> explicit_part_;  // one block
   sundials::ErrorLog log_;
   std::vector<double> h_first_;  // per zone; 0: let CVODE estimate the first step
 
@@ -76,12 +74,15 @@ class CvodeIntegrator final : public EnergyIntegrator {
 
 CvodeIntegrator::CvodeIntegrator(const IntegratorOptions& options, cooling::CoolingModel& model,
                                  const cooling::CodeUnitScales& scales)
-    : EnergyIntegrator(options, model, scales), eq_(model, scales) {
+    : EnergyIntegrator(options, model, scales),
+      system_(model, scales, false, stats_.rate_evals),
+      explicit_part_(system_.block_size()) {
   using sundials::check;
   using sundials::made;
-  y_.reset(made(N_VNew_Serial(1, ctx_), "N_VNew_Serial"));
+  const auto k = static_cast<sunindextype>(system_.block_size());
+  y_.reset(made(N_VNew_Serial(k, ctx_), "N_VNew_Serial"));
   N_VConst(1.0, y_.get());
-  matrix_.reset(made(SUNDenseMatrix(1, 1, ctx_), "SUNDenseMatrix"));
+  matrix_.reset(made(SUNDenseMatrix(k, k, ctx_), "SUNDenseMatrix"));
   solver_.reset(made(SUNLinSol_Dense(y_.get(), matrix_.get(), ctx_), "SUNLinSol_Dense"));
   cvode_.reset(made(CVodeCreate(CV_BDF, ctx_), "CVodeCreate"));
   void* mem = cvode_.get();
@@ -113,10 +114,8 @@ void CvodeIntegrator::integrate(const EnergyStep& step) {
 void CvodeIntegrator::solve_zone(const EnergyStep& step, std::size_t i, const ZonePlan& plan) {
   using sundials::check;
   void* mem = cvode_.get();
-  const double u_n = step.u[i];
-  eq_.set_zone(step.rho_old[i], step.rho_new[i], step.work[i], step.dt);
-  zone_ = i;
-  failure_ = {};
+  const double u_n = step.u[i], dt = step.dt_of(i);
+  system_.set_zones(step, std::span(&i, 1), dt);
   log_.last.clear();
 
   double* y = N_VGetArrayPointer(y_.get());
@@ -124,15 +123,15 @@ void CvodeIntegrator::solve_zone(const EnergyStep& step, std::size_t i, const Zo
   check(CVodeReInit(mem, 0.0, y_.get()), "CVodeReInit");
   check(CVodeSStolerances(mem, plan.rtol, plan.atol), "CVodeSStolerances");
   check(CVodeSetInitStep(mem, first_step(step, i, plan)), "CVodeSetInitStep");
-  check(CVodeSetStopTime(mem, step.dt), "CVodeSetStopTime");
+  check(CVodeSetStopTime(mem, dt), "CVodeSetStopTime");
   sunrealtype t_reached = 0.0;
-  const int flag = CVode(mem, step.dt, y_.get(), &t_reached, CV_NORMAL);
+  const int flag = CVode(mem, dt, y_.get(), &t_reached, CV_NORMAL);
   const long steps = add_counters();
   if (flag < 0)
     throw NumericalError(fmt::format(
         "{}: CVODE stopped at t^n + {} with u = {}: {}{}{}", describe_zone(step, i, u_n), t_reached,
         y[0], sundials::flag_name(CVodeGetReturnFlagName(flag)),
-        log_.last.empty() ? "" : ": " + log_.last, failure_.describe()));
+        log_.last.empty() ? "" : ": " + log_.last, system_.failure().describe()));
   check(CVodeGetActualInitStep(mem, &h_first_[i]), "CVodeGetActualInitStep");
   step.u[i] = positive_result(step, i, u_n, y[0], steps, plan.atol);
 }
@@ -144,7 +143,7 @@ void CvodeIntegrator::solve_zone(const EnergyStep& step, std::size_t i, const Zo
 // solved before (h_first_ = 0: CVODE estimates the first step).
 double CvodeIntegrator::first_step(const EnergyStep& step, std::size_t i,
                                    const ZonePlan& plan) const {
-  const double h = std::min(h_first_[i], step.dt);
+  const double h = std::min(h_first_[i], step.dt_of(i));
   return h == 0.0 ? h : std::min(h, first_step_limit(step.u[i], plan));
 }
 
@@ -168,39 +167,22 @@ long CvodeIntegrator::add_counters() {
   return steps;
 }
 
-// (Gamma - Lambda)/rho of the zone at (t, u), or its derivative, into *out. A non-finite
-// value or a throwing model fails the solve (recorded for the message).
-int CvodeIntegrator::cooling_of_zone(sunrealtype t, N_Vector y, double* out, bool derivative) {
-  const double u = N_VGetArrayPointer(y)[0];
-  try {
-    const CoolingTerm c = eq_.cooling(t, u);
-    ++stats_.rate_evals;
-    *out = derivative ? c.d_rate_du : c.rate;
-    if (!std::isfinite(*out)) {
-      failure_.record(zone_, t, u,
-                      fmt::format("{}(Gamma - Lambda)/rho = {}", derivative ? "d/du " : "", *out));
-      return -1;
-    }
-    return 0;
-  } catch (const std::exception& e) {
-    failure_.record(zone_, t, u, e.what());
-  } catch (...) {
-    failure_.record(zone_, t, u, "unknown exception");
-  }
-  return -1;
-}
-
+// The zone's right-hand side, implicit part plus explicit (u-independent) part.
 int CvodeIntegrator::rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* self) {
   auto& s = *static_cast<CvodeIntegrator*>(self);
+  const double* u = N_VGetArrayPointer(y);
   double* dudt = N_VGetArrayPointer(ydot);
-  const int flag = s.cooling_of_zone(t, y, dudt, false);
-  if (flag == 0) dudt[0] += s.eq_.work_rate();
-  return flag;
+  const int flag = s.system_.implicit_rhs(t, u, dudt);
+  if (flag != 0) return flag;
+  s.system_.explicit_rhs(t, u, s.explicit_part_.data());
+  for (std::size_t j = 0; j < s.explicit_part_.size(); ++j) dudt[j] += s.explicit_part_[j];
+  return 0;
 }
 
 int CvodeIntegrator::jacobian(sunrealtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void* self,
                               N_Vector, N_Vector, N_Vector) {
-  return static_cast<CvodeIntegrator*>(self)->cooling_of_zone(t, y, SUNDenseMatrix_Data(J), true);
+  return static_cast<CvodeIntegrator*>(self)->system_.implicit_jacobian(t, N_VGetArrayPointer(y),
+                                                                        SUNDenseMatrix_Data(J));
 }
 
 }  // namespace

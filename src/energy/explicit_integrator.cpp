@@ -55,12 +55,13 @@ class ExplicitIntegrator final : public EnergyIntegrator {
     ++stats_.steps;
     // (u^n + w) first: with a zero rate this is the adiabatic update of the gas scheme,
     // u^n - (p^n + q^{n+1}) (1/rho^{n+1} - 1/rho^n), bit for bit.
-    const double u = (u_n + step.work[i]) + rate / step.rho_new[i] * step.dt;  // eq (14)
+    const double dt = step.dt_of(i);
+    const double u = (u_n + step.work[i]) + rate / step.rho_new[i] * dt;  // eq (14)
     if (!(u > 0.0 && std::isfinite(u)))
       throw NumericalError(fmt::format(
           "{}: (Gamma - Lambda)/rho^{{n+1}} dt = {} gives u^{{n+1}} = {}: the step is longer than "
           "the cooling time allows (eq 21 bounds dt by c_c t_cool)",
-          describe_zone(step, i, u_n), rate / step.rho_new[i] * step.dt, u));
+          describe_zone(step, i, u_n), rate / step.rho_new[i] * dt, u));
     step.u[i] = u;
   }
 };

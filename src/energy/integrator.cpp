@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -39,11 +40,16 @@ EnergyIntegrator::~EnergyIntegrator() = default;
 double EnergyIntegrator::advance(const EnergyStep& step) {
   const std::size_t n = step.u.size();
   if (step.rho_old.size() != n || step.rho_new.size() != n || step.work.size() != n ||
-      step.dm.size() != n || (!step.active.empty() && step.active.size() != n))
+      step.dm.size() != n || (!step.active.empty() && step.active.size() != n) ||
+      (!step.dt_zone.empty() && step.dt_zone.size() != n))
     throw std::invalid_argument("energy: the arrays of an EnergyStep must have one value per zone");
-  if (!(step.dt > 0.0 && std::isfinite(step.dt)))
-    throw NumericalError(fmt::format("energy ({}) at t = {}: dt = {}: must be finite and > 0",
-                                     name(), step.t, step.dt));
+  auto check_dt = [&](double dt) {
+    if (!(dt > 0.0 && std::isfinite(dt)))
+      throw NumericalError(fmt::format("energy ({}) at t = {}: dt = {}: must be finite and > 0",
+                                       name(), step.t, dt));
+  };
+  check_dt(step.dt);
+  for (const double dt : step.dt_zone) check_dt(dt);
   if (model_.redshift() != step.redshift) model_.set_redshift(step.redshift);
 
   u_start_.assign(step.u.begin(), step.u.end());
@@ -57,33 +63,27 @@ double EnergyIntegrator::advance(const EnergyStep& step) {
   // the background until its shock. The seed's energy is part of the heating booked in E_rad
   // (u_start_ keeps 0). Whether the background heats cold gas is asked of the first cold zone:
   // below 1e4 K there is no cooling and the photoheating per mass does not depend on density.
-  // The loop keeps its arrays in locals: the model's call is opaque, and after it the
-  // compiler would reload every member's address on every zone's path.
-  radiating_zones_.clear();
-  double* u = step.u.data();
-  const double* work = step.work.data();
-  std::optional<bool> heats_cold;
-  long active = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!is_active(step, i)) continue;
-    ++active;
-    if (u[i] > 0.0) {
-      radiating_zones_.push_back(i);
-      continue;
-    }
-    if (!(u[i] == 0.0))
-      throw NumericalError(fmt::format("{}: u^n < 0", describe_zone(step, i, u[i])));
-    if (!heats_cold) {
-      ++stats_.rate_evals;
-      heats_cold = model_.net_rate(step.rho_new[i] * scales_.density, kColdSeed).rate > 0.0;
-    }
-    if (*heats_cold) {
-      u[i] = kColdSeed / scales_.specific_energy;
-      radiating_zones_.push_back(i);
-    } else {
-      u[i] += work[i];
-    }
+  const StepZones& zones = step_zones(step.u, step.active);
+  if (zones.negative)
+    throw NumericalError(
+        fmt::format("{}: u^n < 0", describe_zone(step, *zones.negative, step.u[*zones.negative])));
+  const auto active = static_cast<long>(zones.warm.size() + zones.cold.size());
+  bool heats_cold = false;
+  if (!zones.cold.empty()) {
+    ++stats_.rate_evals;
+    const std::size_t first = zones.cold.front();
+    heats_cold = model_.net_rate(step.rho_new[first] * scales_.density, kColdSeed).rate > 0.0;
   }
+  radiating_zones_.clear();
+  if (heats_cold) {
+    for (const std::size_t i : zones.cold) step.u[i] = kColdSeed / scales_.specific_energy;
+    std::merge(zones.warm.begin(), zones.warm.end(), zones.cold.begin(), zones.cold.end(),
+               std::back_inserter(radiating_zones_));
+  } else {
+    for (const std::size_t i : zones.cold) step.u[i] += step.work[i];
+    radiating_zones_.assign(zones.warm.begin(), zones.warm.end());
+  }
+  step_zones_.promised = false;
   stats_.zone_steps += active;
   integrate(step);
 
@@ -93,6 +93,34 @@ double EnergyIntegrator::advance(const EnergyStep& step) {
   for (std::size_t i = 0; i < n; ++i)
     if (is_active(step, i)) radiated += step.dm[i] * ((u_start_[i] + step.work[i]) - step.u[i]);
   return radiated;
+}
+
+void EnergyIntegrator::begin_step(std::span<const double> u, std::span<const std::uint8_t> active) {
+  find_step_zones(u, active);
+  step_zones_.promised = true;
+}
+
+const EnergyIntegrator::StepZones& EnergyIntegrator::step_zones(
+    std::span<const double> u, std::span<const std::uint8_t> active) {
+  if (!step_zones_.promised) find_step_zones(u, active);
+  return step_zones_;
+}
+
+void EnergyIntegrator::find_step_zones(std::span<const double> u,
+                                       std::span<const std::uint8_t> active) {
+  StepZones& z = step_zones_;
+  z.warm.clear();
+  z.cold.clear();
+  z.negative.reset();
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    if (!active.empty() && active[i] == 0) continue;
+    if (u[i] > 0.0)
+      z.warm.push_back(i);
+    else if (u[i] == 0.0)
+      z.cold.push_back(i);
+    else if (!z.negative)
+      z.negative = i;
+  }
 }
 
 std::span<const double> EnergyIntegrator::net_rates(std::span<const double> rho,
@@ -105,27 +133,23 @@ hydro::Timestep EnergyIntegrator::cooling_timestep(const GasState& gas, double r
                                                    double c_cool,
                                                    std::span<const std::uint8_t> active) {
   if (model_.redshift() != redshift) model_.set_redshift(redshift);
-  warm_.clear();                   // the zones of one batch for the model, through the memo
+  const StepZones& zones = step_zones(gas.u, active);
   std::optional<bool> heats_cold;  // as in advance(): cold gas is seeded where it is heated
   double seeded_dt = std::numeric_limits<double>::infinity();
   std::size_t seeded_zone = 0;
-  for (std::size_t i = 0; i < gas.zones(); ++i) {
-    if (!active.empty() && active[i] == 0) continue;  // an inactive zone has no cooling time
-    if (gas.u[i] == 0.0) {  // cold: no cooling, but the step that seeds it is bounded by eq (21)
-      if (heats_cold && !*heats_cold) continue;
-      ++stats_.rate_evals;
-      const double rate =
-          model_.net_rate(gas.rho[i] * scales_.density, kColdSeed).rate / scales_.rate;
-      if (!heats_cold) heats_cold = rate > 0.0;
-      if (!*heats_cold) continue;
-      const double t = c_cool * kColdSeed / scales_.specific_energy * gas.rho[i] / rate;
-      if (t < seeded_dt) seeded_dt = t, seeded_zone = i;
-      continue;
-    }
-    warm_.push_back(i);
+  // Cold: no cooling, but the step that seeds it is bounded by eq (21).
+  for (const std::size_t i : zones.cold) {
+    if (heats_cold && !*heats_cold) break;
+    ++stats_.rate_evals;
+    const double rate =
+        model_.net_rate(gas.rho[i] * scales_.density, kColdSeed).rate / scales_.rate;
+    if (!heats_cold) heats_cold = rate > 0.0;
+    if (!*heats_cold) break;
+    const double t = c_cool * kColdSeed / scales_.specific_energy * gas.rho[i] / rate;
+    if (t < seeded_dt) seeded_dt = t, seeded_zone = i;
   }
   hydro::Timestep dt =
-      hydro::cooling_timestep(gas, net_rates(gas.rho, gas.u, warm_), warm_, c_cool);
+      hydro::cooling_timestep(gas, net_rates(gas.rho, gas.u, zones.warm), zones.warm, c_cool);
   if (seeded_dt < dt.dt) dt = {seeded_dt, hydro::Limiter::cooling, seeded_zone};
   return dt;
 }
@@ -143,9 +167,9 @@ EnergyIntegrator::ZonePlan EnergyIntegrator::plan_zone(const EnergyStep& step, s
   const double u_adiabatic = u0 + step.work[i];
   ZonePlan plan{std::nullopt, options_.rtol, options_.atol_rel * u0, 0.0};
   if (!(std::min(u0, u_adiabatic) > 0.0)) return plan;  // expansion beyond the energy there is
+  const double dt = step.dt_of(i), w = step.work[i];
   ZoneEquation eq(model_, scales_);
-  eq.set_zone(step.rho_old[i], step.rho_new[i], step.work[i], step.dt);
-  const double dt = step.dt, w = step.work[i];
+  eq.set_zone(step.rho_old[i], step.rho_new[i], w, dt);
   auto cooling = [&](double t, double u) {
     try {
       ++stats_.rate_evals;
@@ -212,7 +236,7 @@ std::string EnergyIntegrator::describe_zone(const EnergyStep& step, std::size_t 
   return fmt::format(
       "energy ({}) at t = {}, dt = {}: zone {}: rho^n = {} ({} g cm^-3), rho^{{n+1}} = {} ({} g "
       "cm^-3), u^n = {} ({} erg g^-1), w = {}",
-      name(), step.t, step.dt, i, step.rho_old[i], step.rho_old[i] * scales_.density,
+      name(), step.t, step.dt_of(i), i, step.rho_old[i], step.rho_old[i] * scales_.density,
       step.rho_new[i], step.rho_new[i] * scales_.density, u_n, u_n * scales_.specific_energy,
       step.work[i]);
 }

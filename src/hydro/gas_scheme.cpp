@@ -1,5 +1,6 @@
 #include "onion/hydro/gas_scheme.hpp"
 
+#include <algorithm>
 #include <cstddef>
 
 #include "onion/core/constants.hpp"
@@ -26,39 +27,43 @@ void equation_of_state(double gamma, std::span<const double> rho, std::span<cons
 // compiled for SSE2 and AVX2 (core/multiversion.hpp).
 namespace {
 
+// Edges [begin, end) of the n + 1 edges of n zones.
 ONION_MULTIVERSION
 void edge_acceleration_loop(const double* __restrict r, const double* __restrict m,
                             const double* __restrict dm_edge, const double* __restrict p,
                             const double* __restrict q, double* __restrict accel, std::size_t n,
-                            double gravity, double p_ext) {
-  accel[0] = 0.0;  // the rigid inner wall
-  for (std::size_t i = 1; i < n; ++i) {
+                            double gravity, double p_ext, std::size_t begin, std::size_t end) {
+  if (begin == 0 && end > 0) accel[begin++] = 0.0;  // the rigid inner wall
+  const std::size_t interior_end = std::min(end, n);
+  for (std::size_t i = begin; i < interior_end; ++i) {
     const double r2 = r[i] * r[i];
     const double dP = (p[i] + q[i]) - (p[i - 1] + q[i - 1]);
     accel[i] = -4.0 * pi * r2 * dP / dm_edge[i] - gravity * m[i] / r2;  // eq (9)
   }
+  if (end <= n) return;
   const double r2 = r[n] * r[n];
   const double dP = p_ext - (p[n - 1] + q[n - 1]);
   accel[n] = -4.0 * pi * r2 * dP / dm_edge[n] - gravity * m[n] / r2;
 }
 
 ONION_MULTIVERSION
-void kick_loop(double* __restrict v, const double* __restrict a, std::size_t edges, double dt_n,
-               double t_relax) {
+void kick_loop(double* __restrict v, const double* __restrict a, std::size_t begin, std::size_t end,
+               double dt_n, double t_relax) {
+  begin = std::max<std::size_t>(begin, 1);  // the wall, edge 0, stays at rest
   if (t_relax > 0.0) {
     // -v/t_relax taken time-centred, (v^{n+1/2} + v^{n-1/2})/2, so the damping is stable for
     // any dt.
     const double h = 0.5 * dt_n / t_relax;
-    for (std::size_t i = 1; i < edges; ++i) v[i] = (v[i] * (1.0 - h) + a[i] * dt_n) / (1.0 + h);
+    for (std::size_t i = begin; i < end; ++i) v[i] = (v[i] * (1.0 - h) + a[i] * dt_n) / (1.0 + h);
   } else {
-    for (std::size_t i = 1; i < edges; ++i) v[i] += a[i] * dt_n;  // eq (9)
+    for (std::size_t i = begin; i < end; ++i) v[i] += a[i] * dt_n;  // eq (9)
   }
 }
 
 ONION_MULTIVERSION
-void drift_loop(double* __restrict r, const double* __restrict v, std::size_t edges,
-                double dt_next) {
-  for (std::size_t i = 0; i < edges; ++i) r[i] += v[i] * dt_next;  // eq (10)
+void drift_loop(double* __restrict r, const double* __restrict v, std::size_t begin,
+                std::size_t end, double dt_next) {
+  for (std::size_t i = begin; i < end; ++i) r[i] += v[i] * dt_next;  // eq (10)
 }
 
 // eqs (11) and (15) for zone i: its specific volume before and after the drift and its
@@ -132,18 +137,23 @@ void zone_work_loop(const double* __restrict r, const double* __restrict v,
 }  // namespace
 
 // `accel` must not overlap the arrays read (the loop's __restrict): every caller passes gas.accel.
-void edge_acceleration(const GasState& gas, const SchemeParams& params, std::span<double> accel) {
+void edge_acceleration(const GasState& gas, const SchemeParams& params, std::span<double> accel,
+                       Range edges) {
   if (gas.edges() == 0) return;  // no gas
+  const Range e = edges.clamped(gas.edges());
   edge_acceleration_loop(gas.r.data(), gas.m.data(), gas.dm_edge.data(), gas.p.data(), gas.q.data(),
-                         accel.data(), gas.zones(), params.gravity ? 1.0 : 0.0, params.p_ext);
+                         accel.data(), gas.zones(), params.gravity ? 1.0 : 0.0, params.p_ext,
+                         e.begin, e.end);
 }
 
-void kick(GasState& gas, double dt_n, double t_relax) {
-  kick_loop(gas.v.data(), gas.accel.data(), gas.edges(), dt_n, t_relax);
+void kick(GasState& gas, double dt_n, double t_relax, Range edges) {
+  const Range e = edges.clamped(gas.edges());
+  kick_loop(gas.v.data(), gas.accel.data(), e.begin, e.end, dt_n, t_relax);
 }
 
-void drift(GasState& gas, double dt_next) {
-  drift_loop(gas.r.data(), gas.v.data(), gas.edges(), dt_next);
+void drift(GasState& gas, double dt_next, Range edges) {
+  const Range e = edges.clamped(gas.edges());
+  drift_loop(gas.r.data(), gas.v.data(), e.begin, e.end, dt_next);
 }
 
 void update_zones(GasState& gas, const SchemeParams& params) {
@@ -151,13 +161,15 @@ void update_zones(GasState& gas, const SchemeParams& params) {
                     gas.p.data(), gas.q.data(), gas.zones(), params.gamma - 1.0, params.c_q);
 }
 
-void update_zones_work(GasState& gas, const SchemeParams& params, ZoneWork& work) {
+void update_zones_work(GasState& gas, const SchemeParams& params, ZoneWork& work, Range zones) {
   work.rho_old.resize(gas.zones());
   work.work.resize(gas.zones());
   work.viscous_work.resize(gas.zones());
-  zone_work_loop(gas.r.data(), gas.v.data(), gas.dm.data(), gas.rho.data(), gas.p.data(),
-                 gas.q.data(), work.rho_old.data(), work.work.data(), work.viscous_work.data(),
-                 gas.zones(), params.c_q);
+  const Range z = zones.clamped(gas.zones());
+  const std::size_t b = z.begin;
+  zone_work_loop(gas.r.data() + b, gas.v.data() + b, gas.dm.data() + b, gas.rho.data() + b,
+                 gas.p.data() + b, gas.q.data() + b, work.rho_old.data() + b, work.work.data() + b,
+                 work.viscous_work.data() + b, z.end - b, params.c_q);
 }
 
 }  // namespace onion::hydro

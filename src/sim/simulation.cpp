@@ -183,6 +183,7 @@ hydro::Timestep Simulation::choose_timestep() {
 hydro::Timestep Simulation::step() {
   RunSummary::Parts& parts = summary_.wall_parts;
   sim::PhaseClock clock(parts.timestep);
+  if (integrator_) integrator_->begin_step(state_.gas.u);  // u^n until the energy update
   const hydro::Timestep dt = choose_timestep();
   clock.enter(parts.dynamics);
   GasState& gas = state_.gas;
@@ -245,7 +246,8 @@ void Simulation::advance_energy(GasState& gas, const hydro::ZoneWork& work, doub
   // The rates at the redshift of mid-step.
   const energy::EnergyStep step{state_.t,  dt,           cooling_redshift(state_.t + 0.5 * dt),
                                 gas.u,     work.rho_old, gas.rho,
-                                work.work, gas.dm,       {}};
+                                work.work, gas.dm,       {},
+                                {}};
   u_before_.assign(gas.u.begin(), gas.u.end());
   try {
     radiated_ += integrator_->advance(step);

@@ -129,7 +129,8 @@ struct IntegratorOptions {
 };
 
 // One hydro step as the energy integrators see it: per-zone arrays of the same length (all
-// zones of the gas), code units throughout.
+// zones of the gas), code units throughout. Each zone may have a step length of its own
+// (dt_zone, for individual timesteps); otherwise all take dt.
 struct EnergyStep {
   double t = 0.0;                        // t^n (for messages)
   double dt = 0.0;                       // t^{n+1} - t^n, > 0
@@ -140,6 +141,9 @@ struct EnergyStep {
   std::span<const double> work;          // w = -(p^n + q^{n+1}) (1/rho^{n+1} - 1/rho^n)
   std::span<const double> dm;            // zone masses, for the radiated energy
   std::span<const std::uint8_t> active;  // nonzero: advance the zone; empty: every zone
+  std::span<const double> dt_zone;       // each zone's step length, > 0; empty: dt for all
+
+  [[nodiscard]] double dt_of(std::size_t i) const { return dt_zone.empty() ? dt : dt_zone[i]; }
 };
 
 // Cumulative counts over every advance() since construction (or restore()), for summary.json.
@@ -175,6 +179,12 @@ class EnergyIntegrator {
   virtual ~EnergyIntegrator();
   EnergyIntegrator(const EnergyIntegrator&) = delete;
   EnergyIntegrator& operator=(const EnergyIntegrator&) = delete;
+
+  // The step loop's promise that the next cooling_timestep() and advance() see these u^n and
+  // `active` (u^n does not change between eq (21) and the update): the zones with energy and
+  // the cold ones are then found once for both. advance() ends the promise; without one,
+  // each finds them itself.
+  void begin_step(std::span<const double> u, std::span<const std::uint8_t> active = {});
 
   // Advances u of every active zone from t^n to t^n + dt; returns the energy radiated over
   // the step, sum over active zones of dm ((u^n + w) - u^{n+1}) (code energy; > 0 when the
@@ -283,8 +293,19 @@ class EnergyIntegrator {
   std::vector<double> end_rates_;  // see end_rates(); plan_zone fills it
 
  private:
-  std::vector<double> u_start_;    // u^n of the step being advanced (for the radiated energy)
-  std::vector<std::size_t> warm_;  // cooling_timestep's zones for the memo: active, u^n != 0
+  // The active zones of a step by u^n: with energy (warm), cold (u^n = 0), and the first
+  // with u^n < 0 (a broken state), if any.
+  struct StepZones {
+    std::vector<std::size_t> warm, cold;
+    std::optional<std::size_t> negative;
+    bool promised = false;  // by begin_step(), for the step under way
+  };
+  // step_zones_ as begin_step() left them, or found now for u and active.
+  const StepZones& step_zones(std::span<const double> u, std::span<const std::uint8_t> active);
+  void find_step_zones(std::span<const double> u, std::span<const std::uint8_t> active);
+
+  std::vector<double> u_start_;  // u^n of the step being advanced (for the radiated energy)
+  StepZones step_zones_;
   RateMemo rate_memo_;
   std::vector<std::size_t> radiating_zones_;  // active zones with u^n > 0: the ones integrated
 };

@@ -1,4 +1,7 @@
 #pragma once
+#include <algorithm>
+#include <cstddef>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -16,6 +19,18 @@ struct SchemeParams {
   double t_relax = 0.0;  // > 0 adds the damping -v/t_relax to eq (9) (polytrope relaxation)
 };
 
+// The indices [begin, end) of the edges or zones a kernel works on (clamped to those there
+// are; the default is all): what a block of individual timesteps advances, one run of active
+// neighbours at a time. A kernel over a range gives there the bits it gives over all.
+struct Range {
+  std::size_t begin = 0;
+  std::size_t end = std::numeric_limits<std::size_t>::max();
+
+  [[nodiscard]] Range clamped(std::size_t count) const {
+    return {std::min(begin, count), std::min(end, count)};
+  }
+};
+
 // eq (13): each edge carries half of each neighbouring zone's mass.
 void edge_masses(std::span<const double> dm, std::span<double> dm_edge);
 
@@ -23,9 +38,10 @@ void edge_masses(std::span<const double> dm, std::span<double> dm_edge);
 void equation_of_state(double gamma, std::span<const double> rho, std::span<const double> u,
                        std::span<double> p);
 
-// The bracket of eq (9), -4 pi r^2 dP/dm - m/r^2 with P = p + q, at every edge; zero at the
-// inner wall (edge 0), and P = p_ext beyond the outermost edge.
-void edge_acceleration(const GasState& gas, const SchemeParams& params, std::span<double> accel);
+// The bracket of eq (9), -4 pi r^2 dP/dm - m/r^2 with P = p + q, at the edges of `edges`; zero
+// at the inner wall (edge 0), and P = p_ext beyond the outermost edge.
+void edge_acceleration(const GasState& gas, const SchemeParams& params, std::span<double> accel,
+                       Range edges = {});
 
 // Density, viscosity, energy and pressure of every zone after the edges have moved:
 // eqs (11), (15), (14) without its cooling term, and (4), in that order. rho, u, p enter at
@@ -42,8 +58,9 @@ struct ZoneWork {
 };
 
 // eqs (11) and (15), and the work of eq (14) into `work`, leaving u (and p) at t^n: rho and q
-// leave at t^{n+1}. u^n + w is update_zones' u^{n+1} to the bit.
-void update_zones_work(GasState& gas, const SchemeParams& params, ZoneWork& work);
+// leave at t^{n+1}. u^n + w is update_zones' u^{n+1} to the bit. Over the zones of `zones`
+// (work holds one value per zone of the gas).
+void update_zones_work(GasState& gas, const SchemeParams& params, ZoneWork& work, Range zones = {});
 
 // One step of the gas from t^n to t^{n+1} = t^n + dt_next: kick (eq 9, with the acceleration
 // left in gas.accel by the previous step), drift (eq 10), update_zones, then the interior masses
@@ -55,8 +72,9 @@ void advance(State& state, const SchemeParams& params, double dt_next,
 
 // The pieces of advance(); the step loop (sim/simulation.cpp) takes them one by one, with the
 // energy between update_zones_work and eq (4).
-void kick(GasState& gas, double dt_n, double t_relax);  // eq (9)
-void drift(GasState& gas, double dt_next);              // eq (10)
+// Over the edges of `edges`; the wall (edge 0) does not move.
+void kick(GasState& gas, double dt_n, double t_relax, Range edges = {});  // eq (9)
+void drift(GasState& gas, double dt_next, Range edges = {});              // eq (10)
 
 }  // namespace onion::hydro
 

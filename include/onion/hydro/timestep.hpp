@@ -4,6 +4,7 @@
 #include <limits>
 #include <span>
 #include <string_view>
+#include <vector>
 
 #include "onion/core/state.hpp"
 
@@ -64,6 +65,17 @@ Timestep dark_timestep(const DarkShells& dark, double c_dyn);
 
 // eq (18) without the cooling criterion, which the energy integrator adds when it needs it.
 Timestep gas_timestep(const GasState& gas, const TimestepParams& params);
+
+// Each gas edge's and zone's own limit, for individual timesteps: what gas_timestep takes the
+// smallest of, place by place. Edge k >= 1: its dynamical time, eq (19) (infinity at the wall,
+// edge 0, where m = 0, and without gravity); zone i: the smallest of eqs (20), (22) and the
+// acceleration criterion there; dt_max bounds both. The smallest of all is gas_timestep's dt,
+// to the bit (c sqrt(x) is monotone in x under rounding).
+struct TimestepLimits {
+  std::vector<double> edge;  // one per edge
+  std::vector<double> zone;  // one per zone
+};
+void timestep_limits(const GasState& gas, const TimestepParams& params, TimestepLimits& limits);
 
 // The smaller of two candidates, keeping the limiter of the one that binds.
 inline Timestep min(const Timestep& a, const Timestep& b) {

@@ -1,0 +1,47 @@
+#pragma once
+#include <cstddef>
+
+// What the stiff integrators solve over one hydro step, as blocks: each zone contributes
+// block_size() unknowns (today one, u; with a chemistry network, u and the species), with an
+// explicit right-hand side (the work), an implicit one (cooling and heating; reactions) and the
+// Jacobian of the implicit one. Zones exchange nothing within the energy step, so the
+// Jacobian is one dense block per zone on the diagonal. The solvers see only this: cvode one
+// zone at a time, arkode-imex a step's zones as one system whose sparsity pattern is
+// block_diagonal_pattern. Each zone may have its own step length (EnergyStep::dt_zone); the
+// system is built for zones that share one.
+namespace onion::energy {
+
+class ZoneSystem {
+ public:
+  virtual ~ZoneSystem() = default;
+
+  [[nodiscard]] virtual std::size_t block_size() const = 0;
+  [[nodiscard]] virtual std::size_t zones() const = 0;
+  [[nodiscard]] std::size_t unknowns() const { return zones() * block_size(); }
+
+  // y and f hold unknowns() values, zone after zone; t from 0 at the step's start. Each
+  // returns 0, or -1 when an evaluation failed (recorded for the failure message): they are
+  // called from C and cannot throw.
+  virtual int explicit_rhs(double t, const double* y, double* f) = 0;
+  virtual int implicit_rhs(double t, const double* y, double* f) = 0;
+  // zones() blocks of block_size()^2 values, each column-major: the nonzeros of the
+  // block-diagonal Jacobian in the order of block_diagonal_pattern.
+  virtual int implicit_jacobian(double t, const double* y, double* blocks) = 0;
+};
+
+// The compressed-sparse-column pattern of `zones` dense k x k blocks on the diagonal (as
+// SUNDIALS' cvRoberts_block_klu example builds it): column z k + j holds rows z k .. z k + k - 1,
+// so the nonzeros are the blocks of implicit_jacobian in their order. starts: zones k + 1
+// values, rows: zones k^2.
+template <class Index>
+void block_diagonal_pattern(std::size_t zones, std::size_t k, Index* starts, Index* rows) {
+  std::size_t nonzero = 0;
+  for (std::size_t z = 0; z < zones; ++z)
+    for (std::size_t j = 0; j < k; ++j) {
+      starts[z * k + j] = static_cast<Index>(nonzero);
+      for (std::size_t r = 0; r < k; ++r) rows[nonzero++] = static_cast<Index>(z * k + r);
+    }
+  starts[zones * k] = static_cast<Index>(nonzero);
+}
+
+}  // namespace onion::energy
