@@ -37,12 +37,13 @@ if(ONION_FUZZ)
   add_subdirectory(fuzz)
 elseif(ONION_BUILD_TESTS)
   # The fuzz test builds its own clang tree under this build and runs each target for 30000
-  # inputs (under a minute in all).
+  # inputs (under a minute in all); the build is most of its time (731 s of the 900 it was
+  # allowed in a suite run on 2 cores), hence the margin.
   find_program(ONION_CLANGXX clang++-14)
   if(ONION_CLANGXX)
     add_test(NAME fuzz.input_loaders
              COMMAND sh ${PROJECT_SOURCE_DIR}/fuzz/run.sh ${PROJECT_BINARY_DIR}/fuzz-build 30000)
-    set_tests_properties(fuzz.input_loaders PROPERTIES LABELS fuzz TIMEOUT 900)
+    set_tests_properties(fuzz.input_loaders PROPERTIES LABELS fuzz TIMEOUT 1800)
   else()
     message(STATUS "onion: clang++-14 not found; the fuzz test is not registered")
   endif()
