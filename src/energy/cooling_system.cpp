@@ -1,10 +1,5 @@
 #include "cooling_system.hpp"
 
-#include <cmath>
-#include <exception>
-
-#include <fmt/format.h>
-
 namespace onion::energy {
 
 void CoolingSystem::set_zones(const EnergyStep& step, std::span<const std::size_t> zones,
@@ -18,16 +13,10 @@ void CoolingSystem::set_zones(const EnergyStep& step, std::span<const std::size_
   failure_ = {};
 }
 
-int CoolingSystem::explicit_rhs(double /*t*/, const double* /*y*/, double* f) {
-  for (std::size_t k = 0; k < equations_.size(); ++k) f[k] = equations_[k].work_rate();
-  return 0;
-}
-
 // A non-finite value or a throwing model fails the solve (recorded for the message). In a
 // batch, zones with u <= 0 radiate nothing and stay out, a NaN goes in and the model rejects
 // it; if the batch throws, the zone-by-zone loop finds and names the zone.
-int CoolingSystem::cooling_of_all(double t, const double* u, double* out, bool derivative) {
-  if (!batch_) return cooling_one_by_one(t, u, out, derivative);
+int CoolingSystem::cooling_batch(double t, const double* u, double* out, bool derivative) {
   const std::size_t n = equations_.size();
   try {  // nothing may escape into SUNDIALS' C code
     batch_rho_.clear();
@@ -55,32 +44,6 @@ int CoolingSystem::cooling_of_all(double t, const double* u, double* out, bool d
     if (store_cooling(k, t, u[k], c, derivative, out) != 0) return -1;
   }
   return 0;
-}
-
-int CoolingSystem::store_cooling(std::size_t k, double t, double u, const CoolingTerm& c,
-                                 bool derivative, double* out) {
-  ++*rate_evals_;
-  out[k] = derivative ? c.d_rate_du : c.rate;
-  if (std::isfinite(out[k])) return 0;
-  failure_.record(zones_[k], t, u,
-                  fmt::format("{}(Gamma - Lambda)/rho = {}", derivative ? "d/du " : "", out[k]));
-  return -1;
-}
-
-int CoolingSystem::cooling_one_by_one(double t, const double* u, double* out, bool derivative) {
-  std::size_t k = 0;
-  try {
-    for (; k < equations_.size(); ++k) {
-      const CoolingTerm c = equations_[k].cooling(t, u[k]);
-      if (store_cooling(k, t, u[k], c, derivative, out) != 0) return -1;
-    }
-    return 0;
-  } catch (const std::exception& e) {
-    failure_.record(zones_[k], t, u[k], e.what());
-  } catch (...) {
-    failure_.record(zones_[k], t, u[k], "unknown exception");
-  }
-  return -1;
 }
 
 }  // namespace onion::energy

@@ -60,7 +60,6 @@ class CvodeIntegrator final : public EnergyIntegrator {
 
   // What the callbacks see: the zone being solved, as a system of one zone.
   CoolingSystem system_;
-  std::vector<double> explicit_part_;  // one block
   sundials::ErrorLog log_;
   std::vector<double> h_first_;  // per zone; 0: let CVODE estimate the first step
 
@@ -74,9 +73,7 @@ class CvodeIntegrator final : public EnergyIntegrator {
 
 CvodeIntegrator::CvodeIntegrator(const IntegratorOptions& options, cooling::CoolingModel& model,
                                  const cooling::CodeUnitScales& scales)
-    : EnergyIntegrator(options, model, scales),
-      system_(model, scales, false, stats_.rate_evals),
-      explicit_part_(system_.block_size()) {
+    : EnergyIntegrator(options, model, scales), system_(model, scales, false, stats_.rate_evals) {
   using sundials::check;
   using sundials::made;
   const auto k = static_cast<sunindextype>(system_.block_size());
@@ -167,16 +164,9 @@ long CvodeIntegrator::add_counters() {
   return steps;
 }
 
-// The zone's right-hand side, implicit part plus explicit (u-independent) part.
 int CvodeIntegrator::rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* self) {
-  auto& s = *static_cast<CvodeIntegrator*>(self);
-  const double* u = N_VGetArrayPointer(y);
-  double* dudt = N_VGetArrayPointer(ydot);
-  const int flag = s.system_.implicit_rhs(t, u, dudt);
-  if (flag != 0) return flag;
-  s.system_.explicit_rhs(t, u, s.explicit_part_.data());
-  for (std::size_t j = 0; j < s.explicit_part_.size(); ++j) dudt[j] += s.explicit_part_[j];
-  return 0;
+  return static_cast<CvodeIntegrator*>(self)->system_.rhs(t, N_VGetArrayPointer(y),
+                                                          N_VGetArrayPointer(ydot));
 }
 
 int CvodeIntegrator::jacobian(sunrealtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void* self,

@@ -106,21 +106,25 @@ const EnergyIntegrator::StepZones& EnergyIntegrator::step_zones(
   return step_zones_;
 }
 
+// Every zone is written to both lists and kept in the one its u selects: no branch on u, which
+// in a collapse is warm or cold at random along the zones.
 void EnergyIntegrator::find_step_zones(std::span<const double> u,
                                        std::span<const std::uint8_t> active) {
   StepZones& z = step_zones_;
-  z.warm.clear();
-  z.cold.clear();
+  z.warm.resize(u.size());
+  z.cold.resize(u.size());
   z.negative.reset();
+  std::size_t warm = 0, cold = 0;
   for (std::size_t i = 0; i < u.size(); ++i) {
     if (!active.empty() && active[i] == 0) continue;
-    if (u[i] > 0.0)
-      z.warm.push_back(i);
-    else if (u[i] == 0.0)
-      z.cold.push_back(i);
-    else if (!z.negative)
-      z.negative = i;
+    z.warm[warm] = i;
+    z.cold[cold] = i;
+    warm += u[i] > 0.0 ? 1 : 0;
+    cold += u[i] == 0.0 ? 1 : 0;
+    if (!(u[i] >= 0.0) && !z.negative) z.negative = i;
   }
+  z.warm.resize(warm);
+  z.cold.resize(cold);
 }
 
 std::span<const double> EnergyIntegrator::net_rates(std::span<const double> rho,

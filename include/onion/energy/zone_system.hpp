@@ -24,6 +24,9 @@ class ZoneSystem {
   // called from C and cannot throw.
   virtual int explicit_rhs(double t, const double* y, double* f) = 0;
   virtual int implicit_rhs(double t, const double* y, double* f) = 0;
+  // The whole right-hand side, implicit and explicit parts, for a solver that does not split
+  // them (cvode).
+  virtual int rhs(double t, const double* y, double* f) = 0;
   // zones() blocks of block_size()^2 values, each column-major: the nonzeros of the
   // block-diagonal Jacobian in the order of block_diagonal_pattern.
   virtual int implicit_jacobian(double t, const double* y, double* blocks) = 0;
