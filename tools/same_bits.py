@@ -2,7 +2,8 @@
 """Runs the same inputs with two onion binaries and says whether their outputs are the same bits.
 
 For a change that must not move a number (a refactoring): every dataset and attribute of run.h5
-and every value of summary.json except the wall-clock ones must be identical, NaN matching NaN.
+and of each snapshot file, and every value of summary.json except the wall-clock ones must be
+identical, NaN matching NaN.
 The cases cover each rule at the inner wall (freezing, accretion, the cushion, the lapse),
 each energy integrator, dark shells, pre-heating and the table and polytrope profiles; each
 takes a few seconds. Prints one line per case and exits 1 if any differs.
@@ -83,6 +84,22 @@ def h5_differences(path_a, path_b):
     return out
 
 
+def snapshot_differences(dir_a, dir_b):
+    """/snapshots/* in run.h5 are external links, which h5py's visititems does not follow: each
+    snapshot file is compared on its own, its root attributes (t, z) included."""
+    names = [sorted(os.listdir(os.path.join(d, "snapshots"))) for d in (dir_a, dir_b)]
+    if names[0] != names[1]:
+        return [f"snapshots {len(names[0])} != {len(names[1])}"]
+    out = []
+    for name in names[0]:
+        a, b = (os.path.join(d, "snapshots", name) for d in (dir_a, dir_b))
+        with h5py.File(a, "r") as fa, h5py.File(b, "r") as fb:
+            if set(fa.attrs) != set(fb.attrs) or any(not same(v, fb.attrs[k]) for k, v in fa.attrs.items()):
+                out.append(f"snapshots/{name}@")
+        out += [f"snapshots/{name}/{d}" for d in h5_differences(a, b)]
+    return out
+
+
 def json_differences(a, b, path=""):
     if isinstance(a, dict) and isinstance(b, dict):
         out = []
@@ -119,6 +136,7 @@ def main():
         codes = [run(binary, toml, sets, d) for binary, d in zip((args.old, args.new), dirs)]
         diffs = [] if codes[0] == codes[1] else [f"exit codes {codes[0]} != {codes[1]}"]
         diffs += h5_differences(*(os.path.join(d, "run.h5") for d in dirs))
+        diffs += snapshot_differences(*dirs)
         summaries = []
         for d in dirs:
             with open(os.path.join(d, "summary.json")) as f:
