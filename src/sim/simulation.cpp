@@ -33,14 +33,6 @@ double total_mass(const GasState& gas) {
   return std::accumulate(gas.dm.begin(), gas.dm.end(), 0.0);
 }
 
-// The outer radius in the history: the outermost gas edge, or in a run without gas the
-// outermost dark shell.
-double outer_radius(const State& state) {
-  if (state.gas.edges() > 0) return state.gas.r.back();
-  if (state.dark.size() > 0) return state.dark.r.back();  // sorted by radius
-  return 0.0;
-}
-
 // The wall's rules of the input; freezing is resolved with the integrator (make_energy_solver).
 boundary::WallRules wall_rules(const Options& o) {
   return {.freeze = false,
@@ -314,112 +306,43 @@ void Simulation::track_shells() {
       zone_radiated_, state_.t, wall_->ids());
 }
 
-void Simulation::write_shells() {
-  if (dm0_.empty()) return;
-  std::vector<double> m(dm0_.size());
-  double inside = state_.core_mass;  // the mass inside the wall at t = 0 is in the core
-  for (std::size_t z = 0; z < dm0_.size(); ++z) m[z] = (inside += dm0_[z]);
-  const std::string M = unit_label("mass", units_.mass_g, "g");
-  const std::string T = unit_label("time", units_.time_s(), "s");
-  out_->write_shells({{"m", m, M},
-                      {"dm", dm0_, M},
-                      {"t_shock", events_.t_shock(), T},
-                      {"t_cool", events_.t_cool(), T},
-                      {"t_frozen", events_.t_frozen(), T},
-                      {"rho_mean_shock", events_.rho_mean_shock(),
-                       unit_label("density", units_.density_g_cm3(), "g/cm^3")}});
-}
-
 void Simulation::check_invariants() const {
   check_gas_invariants(state_);
   if (has_dark_) check_dark_invariants(state_);
 }
 
 void Simulation::write_snapshot() {
-  const GasState& gas = state_.gas;
-  // Velocities brought to t^n, as the energies are (analysis/energies.hpp).
-  std::vector<double> v(gas.edges());
-  for (std::size_t i = 0; i < v.size(); ++i) v[i] = gas.v[i] + 0.5 * state_.dt_prev * gas.accel[i];
-  const std::vector<double>& T = temperatures_.compute_all(gas.zones());
-  const std::string L = unit_label("length", units_.length_cm, "cm");
-  const std::string V = unit_label("velocity", units_.velocity_cm_s(), "cm/s");
-  const std::string M = unit_label("mass", units_.mass_g, "g");
-  const std::string D = unit_label("density", units_.density_g_cm3(), "g/cm^3");
-  const std::string E = unit_label("specific energy", units_.specific_energy_cgs(), "erg/g");
-  const std::string P = unit_label("pressure", units_.pressure_cgs(), "erg/cm^3");
-  std::vector<double> zone_id(gas.zones());
-  for (std::size_t i = 0; i < zone_id.size(); ++i) zone_id[i] = static_cast<double>(wall_->id(i));
-  std::vector<Field> fields = {
-      {"r", gas.r, L}, {"v", v, V},     {"m", gas.m, M}, {"dm", gas.dm, M}, {"rho", gas.rho, D},
-      {"u", gas.u, E}, {"p", gas.p, P}, {"q", gas.q, P}, {"T", T, "K"},     {"id", zone_id, "-"},
-  };
-  std::vector<FieldGroup> groups;
-  if (gas.edges() > 0) groups.push_back({"gas", fields});
-  const DarkShells& dark = state_.dark;
-  std::vector<double> v_dark(dark.size()), id(dark.size());
-  for (std::size_t j = 0; j < dark.size(); ++j) {
-    v_dark[j] = dark.v[j] + 0.5 * state_.dt_prev * dark.accel[j];
-    id[j] = static_cast<double>(dark.id[j]);
-  }
-  if (has_dark_) {
-    // In order of radius, as the arrays are kept; `id` is each shell's index at t = 0.
-    groups.push_back({"dark",
-                      {{"r", dark.r, L},
-                       {"v", v_dark, V},
-                       {"m", dark.m, M},
-                       {"m_int", dark.m_int, M},
-                       {"id", id, "-"}}});
-  }
-  write_shells();
-  out_->write_snapshot(state_.t, redshift(), groups);
+  io::ComputedArrays computed;
+  const std::vector<double>& T = temperatures_.compute_all(state_.gas.zones());
+  if (!dm0_.empty())
+    out_->write_shells(io::shell_fields(dm0_, state_.core_mass, events_, units_, computed));
+  out_->write_snapshot(state_.t, redshift(),
+                       io::snapshot_groups(state_, T, wall_->ids(), has_dark_, units_, computed));
 }
 
 void Simulation::record_history(const hydro::Timestep& dt) {
-  const analysis::Energies e = analysis::energies(state_, scheme_.gravity, scheme_.p_ext);
-  const double s = analysis::entropy(state_.gas, scheme_.gamma);
-  // Radiated energy has left the gas: it belongs to the total that is conserved.
-  const double total = e.total() + radiated_ + wall_->frozen_energy();
-  const double error = std::abs(total - e0_.total()) / energy_scale_;
+  const io::HistoryPoint point{
+      .state = state_,
+      .z = redshift(),
+      .dt = dt,
+      .energies = analysis::energies(state_, scheme_.gravity, scheme_.p_ext),
+      .radiated = radiated_,
+      .frozen = wall_->frozen_energy(),
+      .entropy = analysis::entropy(state_.gas, scheme_.gamma),
+      .shocked_mass = events_.shocked_mass(dm0_),
+      .cooled_mass = events_.cooled_mass(dm0_)};
+  const double error = std::abs(point.total() - e0_.total()) / energy_scale_;
   summary_.energy_error = std::max(summary_.energy_error, error);
-  std::vector<double> row = {state_.t};
-  if (cosmology_) row.push_back(*redshift());
-  row.insert(row.end(), {static_cast<double>(state_.step), dt.dt, static_cast<double>(dt.limiter),
-                         e.kinetic, e.thermal, e.potential, radiated_, wall_->frozen_energy(),
-                         total, s, static_cast<double>(dt.index), outer_radius(state_),
-                         events_.shocked_mass(dm0_), events_.cooled_mass(dm0_)});
-  out_->append_history(row);
-}
-
-void Simulation::declare_history() {
-  const std::string T = unit_label("time", units_.time_s(), "s");
-  const std::string E = unit_label("energy", units_.energy_erg(), "erg");
-  out_->declare_history({{"t", T}});
-  if (cosmology_) out_->declare_history({{"z", "-"}});
-  out_->declare_history({{"step", "-"}, {"dt", T}});
-  std::vector<std::string> names(hydro::limiter_names.begin(), hydro::limiter_names.end());
-  out_->declare_history_code("limiter", names);
-  out_->declare_history({{"E_kin", E},
-                         {"E_th", E},
-                         {"E_pot", E},
-                         {"E_rad", E},
-                         {"E_frozen", E},
-                         {"E_tot", E},
-                         {"S", unit_label("mass", units_.mass_g, "g") + " times k_B/(mu m_H)"},
-                         {"limiter_shell", "-"},
-                         {"r_out", unit_label("length", units_.length_cm, "cm")},
-                         {"M_s", unit_label("mass", units_.mass_g, "g")},
-                         {"M_c", unit_label("mass", units_.mass_g, "g")}});
+  out_->append_history(io::history_row(point));
 }
 
 RunSummary Simulation::run(const std::filesystem::path& out_dir) {
   const double every = opts_.output.snapshot_every;
-  if (resumed_) {
-    out_ = std::make_unique<RunOutput>(
-        RunOutput::resume(out_dir, to_toml(opts_), ONION_VERSION, output_position_));
-    declare_history();
-  } else {
-    out_ = std::make_unique<RunOutput>(out_dir, to_toml(opts_), ONION_VERSION);
-    declare_history();
+  out_ = std::make_unique<RunOutput>(
+      resumed_ ? RunOutput::resume(out_dir, to_toml(opts_), ONION_VERSION, output_position_)
+               : RunOutput(out_dir, to_toml(opts_), ONION_VERSION));
+  io::declare_history(*out_, io::history_columns(units_, cosmology_ != nullptr));
+  if (!resumed_) {
     next_snapshot_ = every > 0.0 ? every : std::numeric_limits<double>::infinity();
     write_snapshot();
     record_history(last_);
@@ -474,75 +397,23 @@ RunSummary Simulation::run(const std::filesystem::path& out_dir) {
 }
 
 void Simulation::write_summary(const std::filesystem::path& out_dir) const {
-  auto limiters = nlohmann::ordered_json::object();
-  for (std::size_t k = 0; k < hydro::limiter_names.size(); ++k)
-    limiters[std::string(hydro::limiter_names[k])] = summary_.limiter_steps[k];
-  nlohmann::ordered_json inputs;
-  inputs["profile"] = opts_.initial.profile;
-  inputs["n_shells"] = opts_.initial.n_shells;
-  inputs["n_dark_shells"] = opts_.dark.n_shells;
-  inputs["omega_b"] = opts_.cosmology.omega_b;
-  inputs["gamma"] = opts_.gas.gamma;
-  inputs["t_end"] = opts_.run.t_end;
-  inputs["input_file"] = source_file_.empty() ? opts_.source_file : source_file_;
-  nlohmann::ordered_json s;
-  s["name"] = opts_.run.name;
-  s["onion_version"] = std::string(ONION_VERSION);
-  s["status"] = summary_.status;
-  if (!summary_.failure.empty()) s["failure"] = summary_.failure;
-  s["inputs"] = inputs;
-  s["cooling"] = integrator_ != nullptr;
-  s["integrator"] = integrator_ ? std::string(integrator_->name()) : std::string("adiabatic");
-  s["radiated_energy"] = radiated_;
-  s["freezing"] = wall_rules_.freeze;
-  s["frozen_energy"] = wall_->frozen_energy();
-  // The zones removed at the wall were frozen (§2.4) or, with [boundary] accrete, absorbed.
-  const auto t_frozen = events_.t_frozen();
-  const auto frozen =
-      std::count_if(t_frozen.begin(), t_frozen.end(), [](double t) { return !std::isnan(t); });
-  const auto removed = static_cast<long>(dm0_.size() - wall_->ids().size());
-  s["frozen_zones"] = static_cast<long>(frozen);
-  s["accreted_zones"] = removed - static_cast<long>(frozen);
-  s["sunk_zones"] = wall_->sunk_zones();
-  if (integrator_) {
-    auto stats = nlohmann::ordered_json::object();
-    for (const auto& [name, value] : integrator_->stats().named()) stats[std::string(name)] = value;
-    s["solver_stats"] = stats;
-  }
-  s["steps"] = summary_.steps;
-  s["t"] = summary_.t;
-  s["wall_seconds"] = summary_.wall_seconds;
-  nlohmann::ordered_json parts;
-  parts["timestep"] = summary_.wall_parts.timestep;
-  parts["dynamics"] = summary_.wall_parts.dynamics;
-  parts["energy"] = summary_.wall_parts.energy;
-  parts["shells"] = summary_.wall_parts.shells;
-  parts["output"] = summary_.wall_parts.output;
-  s["wall_seconds_parts"] = parts;
-  s["energy_error"] = summary_.energy_error;
-  s["entropy_change_per_mass"] = summary_.entropy_change;
-  s["limiter_steps"] = limiters;
-  s["core_mass"] = state_.core_mass;
-  s["dark_shells"] = static_cast<long>(state_.dark.size());
-  nlohmann::ordered_json masses;
-  const double msun = units_.mass_g / cgs::M_sun;
-  masses["shocked"] = events_.shocked_mass(dm0_);
-  masses["cooled"] = events_.cooled_mass(dm0_);
-  masses["cooled_within_dynamical_time"] = events_.cooled_mass_within_dynamical_time(dm0_);
-  masses["frozen"] = events_.frozen_mass(dm0_);
-  std::vector<bool> left(dm0_.size(), true);
-  for (const std::size_t id : wall_->ids()) left[id] = false;
-  double removed_mass = 0.0;
-  for (std::size_t z = 0; z < dm0_.size(); ++z)
-    if (left[z]) removed_mass += dm0_[z];
-  masses["accreted"] = removed_mass - events_.frozen_mass(dm0_);
-  masses["gas"] = std::accumulate(dm0_.begin(), dm0_.end(), 0.0);
-  masses["unit_msun"] = msun;
-  s["shell_masses"] = masses;
-  if (cosmology_) s["z"] = *redshift();
-  const nlohmann::ordered_json derived = problems::of(opts_).summary(opts_);
-  for (const auto& [key, value] : derived.items()) s[key] = value;
-  write_text_atomic(out_dir / "summary.json", json_text(s));
+  const nlohmann::ordered_json summary =
+      io::summary_json({.options = opts_,
+                        .input_file = source_file_.empty() ? opts_.source_file : source_file_,
+                        .summary = summary_,
+                        .state = state_,
+                        .units = units_,
+                        .dm0 = dm0_,
+                        .events = events_,
+                        .zone_ids = wall_->ids(),
+                        .frozen_energy = wall_->frozen_energy(),
+                        .sunk_zones = wall_->sunk_zones(),
+                        .radiated = radiated_,
+                        .freezing = wall_rules_.freeze,
+                        .integrator = integrator_ ? integrator_->name() : std::string_view(),
+                        .solver_stats = integrator_ ? integrator_->stats() : energy::SolverStats{},
+                        .z = redshift()});
+  write_text_atomic(out_dir / "summary.json", json_text(summary));
 }
 
 }  // namespace onion

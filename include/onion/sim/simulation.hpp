@@ -23,26 +23,9 @@
 #include "onion/input/options.hpp"
 #include "onion/io/checkpoint.hpp"
 #include "onion/io/run_output.hpp"
+#include "onion/io/run_report.hpp"
 
 namespace onion {
-
-// What a finished (or failed) run reports; also the content of summary.json.
-struct RunSummary {
-  std::string status = "ok";  // "ok" or "failed"
-  std::string failure;        // the message of a numerical failure
-  long steps = 0;
-  double t = 0.0;
-  double wall_seconds = 0.0;
-  double energy_error = 0.0;    // max |E_tot - E_tot(0)| / (K + U + |W|)(0) over the history
-  double entropy_change = 0.0;  // (S - S(0)) / M_gas at the end
-  std::array<long, hydro::limiter_names.size()> limiter_steps{};
-  // Wall seconds in each part of the step loop (since the last restart): eqs (18)-(22), the
-  // gas and dark-matter step without the energy, the energy integrator, shell events and
-  // freezing, outputs and checkpoints.
-  struct Parts {
-    double timestep = 0.0, dynamics = 0.0, energy = 0.0, shells = 0.0, output = 0.0;
-  } wall_parts;
-};
 
 // Owns the options, the state and the outputs of one run, and runs the step loop of
 // design.md §2: timestep -> gas step (with the dark shells and the interior masses of both
@@ -78,7 +61,6 @@ class Simulation {
   void record_history(const hydro::Timestep& dt);
   void check_invariants() const;
   void write_summary(const std::filesystem::path& out_dir) const;
-  void write_shells();
   // The gas's energy over a step: the work of eq (14) (the integrators add cooling here).
   void advance_energy(GasState& gas, const hydro::ZoneWork& work, double dt);
   // §5's pre-heating test: holds every zone that has not shocked at [gas] preheat_temperature.
@@ -97,7 +79,6 @@ class Simulation {
   void save_checkpoint(const std::filesystem::path& out_dir);
   template <class Fields>
   void checkpoint_fields(Fields& f);
-  void declare_history();
 
   Options opts_;
   Units units_;

@@ -1,0 +1,226 @@
+#include "onion/io/run_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "onion/core/constants.hpp"
+#include "onion/problems/problem.hpp"
+
+namespace onion::io {
+
+namespace {
+
+// The outer radius in the history: the outermost gas edge, or in a run without gas the
+// outermost dark shell.
+double outer_radius(const State& state) {
+  if (state.gas.edges() > 0) return state.gas.r.back();
+  if (state.dark.size() > 0) return state.dark.r.back();  // sorted by radius
+  return 0.0;
+}
+
+// v^{n-1/2} + a^n dt^{n-1/2} / 2: the velocity at t^n.
+std::vector<double> velocity_at_t(std::span<const double> v, std::span<const double> accel,
+                                  double dt_prev) {
+  std::vector<double> out(v.size());
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = v[i] + 0.5 * dt_prev * accel[i];
+  return out;
+}
+
+template <class Ids>
+std::vector<double> as_doubles(const Ids& ids) {
+  return std::vector<double>(ids.begin(), ids.end());
+}
+
+nlohmann::ordered_json inputs_json(const Options& o, std::string_view input_file) {
+  nlohmann::ordered_json inputs;
+  inputs["profile"] = o.initial.profile;
+  inputs["n_shells"] = o.initial.n_shells;
+  inputs["n_dark_shells"] = o.dark.n_shells;
+  inputs["omega_b"] = o.cosmology.omega_b;
+  inputs["gamma"] = o.gas.gamma;
+  inputs["t_end"] = o.run.t_end;
+  inputs["input_file"] = std::string(input_file);
+  return inputs;
+}
+
+nlohmann::ordered_json wall_parts_json(const RunSummary::Parts& p) {
+  nlohmann::ordered_json parts;
+  parts["timestep"] = p.timestep;
+  parts["dynamics"] = p.dynamics;
+  parts["energy"] = p.energy;
+  parts["shells"] = p.shells;
+  parts["output"] = p.output;
+  return parts;
+}
+
+nlohmann::ordered_json limiter_steps_json(const RunSummary& s) {
+  auto limiters = nlohmann::ordered_json::object();
+  for (std::size_t k = 0; k < hydro::limiter_names.size(); ++k)
+    limiters[std::string(hydro::limiter_names[k])] = s.limiter_steps[k];
+  return limiters;
+}
+
+// The mass of the zones no longer in the gas: frozen or accreted at the wall.
+double removed_mass(std::span<const double> dm0, std::span<const std::size_t> zone_ids) {
+  std::vector<bool> left(dm0.size(), true);
+  for (const std::size_t id : zone_ids) left[id] = false;
+  double removed = 0.0;
+  for (std::size_t z = 0; z < dm0.size(); ++z)
+    if (left[z]) removed += dm0[z];
+  return removed;
+}
+
+nlohmann::ordered_json shell_masses_json(const SummaryInputs& in) {
+  nlohmann::ordered_json masses;
+  masses["shocked"] = in.events.shocked_mass(in.dm0);
+  masses["cooled"] = in.events.cooled_mass(in.dm0);
+  masses["cooled_within_dynamical_time"] = in.events.cooled_mass_within_dynamical_time(in.dm0);
+  masses["frozen"] = in.events.frozen_mass(in.dm0);
+  masses["accreted"] = removed_mass(in.dm0, in.zone_ids) - in.events.frozen_mass(in.dm0);
+  masses["gas"] = std::accumulate(in.dm0.begin(), in.dm0.end(), 0.0);
+  masses["unit_msun"] = in.units.mass_g / cgs::M_sun;
+  return masses;
+}
+
+}  // namespace
+
+std::vector<FieldGroup> snapshot_groups(const State& state, std::span<const double> temperatures,
+                                        std::span<const std::size_t> zone_ids, bool has_dark,
+                                        const Units& units, ComputedArrays& computed) {
+  const GasState& gas = state.gas;
+  const std::string L = unit_label("length", units.length_cm, "cm");
+  const std::string V = unit_label("velocity", units.velocity_cm_s(), "cm/s");
+  const std::string M = unit_label("mass", units.mass_g, "g");
+  const std::string D = unit_label("density", units.density_g_cm3(), "g/cm^3");
+  const std::string E = unit_label("specific energy", units.specific_energy_cgs(), "erg/g");
+  const std::string P = unit_label("pressure", units.pressure_cgs(), "erg/cm^3");
+  std::vector<FieldGroup> groups;
+  if (gas.edges() > 0) {
+    const auto v = computed.keep(velocity_at_t(gas.v, gas.accel, state.dt_prev));
+    groups.push_back({"gas",
+                      {{"r", gas.r, L},
+                       {"v", v, V},
+                       {"m", gas.m, M},
+                       {"dm", gas.dm, M},
+                       {"rho", gas.rho, D},
+                       {"u", gas.u, E},
+                       {"p", gas.p, P},
+                       {"q", gas.q, P},
+                       {"T", temperatures, "K"},
+                       {"id", computed.keep(as_doubles(zone_ids)), "-"}}});
+  }
+  if (has_dark) {
+    // In order of radius, as the arrays are kept; `id` is each shell's index at t = 0.
+    const DarkShells& dark = state.dark;
+    groups.push_back({"dark",
+                      {{"r", dark.r, L},
+                       {"v", computed.keep(velocity_at_t(dark.v, dark.accel, state.dt_prev)), V},
+                       {"m", dark.m, M},
+                       {"m_int", dark.m_int, M},
+                       {"id", computed.keep(as_doubles(dark.id)), "-"}}});
+  }
+  return groups;
+}
+
+std::vector<Field> shell_fields(std::span<const double> dm0, double core_mass,
+                                const analysis::ShellEvents& events, const Units& units,
+                                ComputedArrays& computed) {
+  std::vector<double> m(dm0.size());
+  double inside = core_mass;  // the mass inside the wall at t = 0 is in the core
+  for (std::size_t z = 0; z < dm0.size(); ++z) m[z] = (inside += dm0[z]);
+  const std::string M = unit_label("mass", units.mass_g, "g");
+  const std::string T = unit_label("time", units.time_s(), "s");
+  return {{"m", computed.keep(std::move(m)), M},
+          {"dm", dm0, M},
+          {"t_shock", events.t_shock(), T},
+          {"t_cool", events.t_cool(), T},
+          {"t_frozen", events.t_frozen(), T},
+          {"rho_mean_shock", events.rho_mean_shock(),
+           unit_label("density", units.density_g_cm3(), "g/cm^3")}};
+}
+
+std::vector<HistoryColumn> history_columns(const Units& units, bool has_redshift) {
+  const std::string T = unit_label("time", units.time_s(), "s");
+  const std::string E = unit_label("energy", units.energy_erg(), "erg");
+  const std::string M = unit_label("mass", units.mass_g, "g");
+  std::vector<HistoryColumn> columns = {{"t", T, {}}};
+  if (has_redshift) columns.push_back({"z", "-", {}});
+  columns.push_back({"step", "-", {}});
+  columns.push_back({"dt", T, {}});
+  columns.push_back({"limiter", "", {hydro::limiter_names.begin(), hydro::limiter_names.end()}});
+  for (const char* name : {"E_kin", "E_th", "E_pot", "E_rad", "E_frozen", "E_tot"})
+    columns.push_back({name, E, {}});
+  columns.push_back({"S", M + " times k_B/(mu m_H)", {}});
+  columns.push_back({"limiter_shell", "-", {}});
+  columns.push_back({"r_out", unit_label("length", units.length_cm, "cm"), {}});
+  columns.push_back({"M_s", M, {}});
+  columns.push_back({"M_c", M, {}});
+  return columns;
+}
+
+void declare_history(RunOutput& out, const std::vector<HistoryColumn>& columns) {
+  for (const HistoryColumn& c : columns) {
+    if (c.codes.empty())
+      out.declare_history({{c.name, c.units}});
+    else
+      out.declare_history_code(c.name, c.codes);
+  }
+}
+
+std::vector<double> history_row(const HistoryPoint& p) {
+  const State& state = p.state;
+  std::vector<double> row = {state.t};
+  if (p.z) row.push_back(*p.z);
+  const analysis::Energies& e = p.energies;
+  row.insert(row.end(),
+             {static_cast<double>(state.step), p.dt.dt, static_cast<double>(p.dt.limiter),
+              e.kinetic, e.thermal, e.potential, p.radiated, p.frozen, p.total(), p.entropy,
+              static_cast<double>(p.dt.index), outer_radius(state), p.shocked_mass, p.cooled_mass});
+  return row;
+}
+
+nlohmann::ordered_json summary_json(const SummaryInputs& in) {
+  const RunSummary& summary = in.summary;
+  nlohmann::ordered_json s;
+  s["name"] = in.options.run.name;
+  s["onion_version"] = std::string(ONION_VERSION);
+  s["status"] = summary.status;
+  if (!summary.failure.empty()) s["failure"] = summary.failure;
+  s["inputs"] = inputs_json(in.options, in.input_file);
+  const bool cooling = !in.integrator.empty();
+  s["cooling"] = cooling;
+  s["integrator"] = cooling ? std::string(in.integrator) : std::string("adiabatic");
+  s["radiated_energy"] = in.radiated;
+  s["freezing"] = in.freezing;
+  s["frozen_energy"] = in.frozen_energy;
+  // The zones removed at the wall were frozen (§2.4) or, with [boundary] accrete, absorbed.
+  const auto& t_frozen = in.events.t_frozen();
+  const auto frozen =
+      std::count_if(t_frozen.begin(), t_frozen.end(), [](double t) { return !std::isnan(t); });
+  const auto removed = static_cast<long>(in.dm0.size() - in.zone_ids.size());
+  s["frozen_zones"] = static_cast<long>(frozen);
+  s["accreted_zones"] = removed - static_cast<long>(frozen);
+  s["sunk_zones"] = in.sunk_zones;
+  if (cooling) {
+    auto stats = nlohmann::ordered_json::object();
+    for (const auto& [name, value] : in.solver_stats.named()) stats[std::string(name)] = value;
+    s["solver_stats"] = stats;
+  }
+  s["steps"] = summary.steps;
+  s["t"] = summary.t;
+  s["wall_seconds"] = summary.wall_seconds;
+  s["wall_seconds_parts"] = wall_parts_json(summary.wall_parts);
+  s["energy_error"] = summary.energy_error;
+  s["entropy_change_per_mass"] = summary.entropy_change;
+  s["limiter_steps"] = limiter_steps_json(summary);
+  s["core_mass"] = in.state.core_mass;
+  s["dark_shells"] = static_cast<long>(in.state.dark.size());
+  s["shell_masses"] = shell_masses_json(in);
+  if (in.z) s["z"] = *in.z;
+  const nlohmann::ordered_json derived = problems::of(in.options).summary(in.options);
+  for (const auto& [key, value] : derived.items()) s[key] = value;
+  return s;
+}
+
+}  // namespace onion::io
