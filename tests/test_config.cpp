@@ -116,7 +116,7 @@ p_ext = 1e-3
   CHECK_FALSE(options.run.gravity);
   CHECK(options.gas.gamma == 2.0);
   CHECK(options.initial.n_shells == 1000);
-  CHECK(options.boundary.outer == "pressure");
+  CHECK(options.boundary.outer == OuterBoundary::pressure);
   CHECK(options.boundary.p_ext == 1e-3);
 }
 
@@ -283,11 +283,11 @@ TEST_CASE("to_toml gives back the same Options") {
   options.scheme.c_courant = 0.1;
   options.units.length_cm = 3.0856775814913673e21;
   options.problem<problems::PolytropeOptions>().mass = 2.0;
-  options.boundary.outer = "pressure";
+  options.boundary.outer = OuterBoundary::pressure;
   options.boundary.p_ext = 1.0 / 3.0;
   options.initial.profile = "table";
   options.problem<problems::TableOptions>().file = (dir.path() / "profile.txt").string();
-  options.problem<problems::TableOptions>().energy = "T";
+  options.problem<problems::TableOptions>().energy = problems::TableEnergy::temperature;
 
   const std::string text = to_toml(options);
   // Reals stay reals: "2.0", not "2", which TOML reads as an integer.

@@ -136,7 +136,7 @@ TEST_CASE("bad input gives a clear error, not NaN") {
   CHECK_THROWS(moving.set_redshift(-1.0));
 
   CoolingOptions o;
-  o.uvb = "table";
+  o.uvb = UvbKind::table;
   o.uvb_file = "/nonexistent/TREECOOL";
   try {
     (void)make_cooling_model(o, 5.0 / 3.0);
@@ -149,7 +149,7 @@ TEST_CASE("bad input gives a clear error, not NaN") {
   }
   for (const bool spectrum : {true, false}) {  // a spectrum table, a J_21 history
     o = CoolingOptions{};
-    o.uvb = spectrum ? "spectrum" : "powerlaw";
+    o.uvb = spectrum ? UvbKind::spectrum : UvbKind::power_law;
     (spectrum ? o.uvb_file : o.j21_file) = "/nonexistent/uvb.txt";
     try {
       (void)make_cooling_model(o, 5.0 / 3.0);
@@ -161,18 +161,13 @@ TEST_CASE("bad input gives a clear error, not NaN") {
       CHECK(m.find('\n') == std::string::npos);
     }
   }
-  o = CoolingOptions{};
-  o.method = "magic";
-  CHECK_THROWS_WITH_AS((void)make_cooling_model(o, 5.0 / 3.0),
-                       "[cooling] method = \"magic\": must be one of table, direct", InputError);
 }
 
-TEST_CASE("the registry builds each model; both agree") {
-  CHECK(cooling_model_names().size() == 2);
+TEST_CASE("each method builds its model; both agree") {
   CoolingOptions o;
-  o.method = "direct";
+  o.method = CoolingMethod::direct;
   const auto direct = make_cooling_model(o, 5.0 / 3.0);
-  o.method = "table";
+  o.method = CoolingMethod::table;
   const auto table = make_cooling_model(o, 5.0 / 3.0);
   CHECK(direct->name() == "direct");
   CHECK(table->name() == "table");

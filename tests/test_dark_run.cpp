@@ -110,7 +110,7 @@ TEST_CASE("the top hat of eq (35): masses, Omega_b split, positions and velociti
 
   // The growing mode: v = H r (1 - deltabar / 3), deltabar = delta_i (R_i / r)^3 outside.
   Options g = o;
-  g.problem<problems::TophatOptions>().velocity = "growing";
+  g.problem<problems::TophatOptions>().velocity = problems::InitialVelocity::growing;
   const State sg = problems::initial_state(g);
   const double r_in = sg.dark.r[10], r_out = sg.dark.r.back();
   CHECK(sg.dark.v[10] == doctest::Approx(hat.background().hubble * r_in * (1.0 - 0.1)));
@@ -177,7 +177,7 @@ TEST_CASE("an absorbing centre adds the shells that reach r_c to the core mass")
 
 TEST_CASE("an absorbing run keeps the mass and the interior mass of every surviving shell") {
   Options o = tophat_options(0, 300, 0.0);
-  o.dark.centre = "absorb";
+  o.dark.centre = CentreRule::absorb;
   o.dark.r_c = 0.2;
   o.run.t_end = 45.0;  // past the collapse of the top hat (t = 37): a third of the shells gone
   Simulation sim(o);

@@ -416,7 +416,7 @@ TEST_CASE("cold gas under a UV background: photoheated from the seed, then a car
   const CodeUnitScales scales = CodeUnitScales::from(units);
   CoolingOptions copts;
   copts.enabled = true;
-  copts.uvb = "powerlaw";
+  copts.uvb = UvbKind::power_law;
   std::vector<std::vector<double>> results;
   for (const std::string& name : all) {
     INFO(name);

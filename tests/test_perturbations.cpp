@@ -34,7 +34,7 @@ Options peak_options(double filter_mass, double z_c) {
   Options o;
   o.initial.profile = "peak";
   o.initial.n_shells = 1000;
-  o.units.system = "cosmic";
+  o.units.system = UnitSystem::cosmic;
   o.problem<problems::PeakOptions>().filter_mass = filter_mass;
   o.problem<problems::PeakOptions>().z_c = z_c;
   o.problem<problems::PeakOptions>().mass = 8.0;

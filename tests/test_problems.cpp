@@ -69,7 +69,7 @@ TEST_CASE("clock, wall and units come from the problem") {
   CHECK(s.gas.r.front() == wall);
   CHECK(wall < s.gas.r[1]);
   // A problem without a mass unit of its own refuses [units] system = "cosmic" in one line.
-  o.units.system = "cosmic";
+  o.units.system = UnitSystem::cosmic;
   o.boundary.r_min = 0.0;
   CHECK_THROWS_AS(validate_options(o), InputError);
 }

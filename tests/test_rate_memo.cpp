@@ -115,11 +115,11 @@ TEST_CASE("the primordial tables depend on redshift only through Compton or a ba
   o.compton = true;
   CHECK(cooling::make_cooling_model(o, 5.0 / 3.0)->depends_on_redshift());
   o.compton = false;
-  o.uvb = "powerlaw";
+  o.uvb = UvbKind::power_law;
   CHECK(cooling::make_cooling_model(o, 5.0 / 3.0)->depends_on_redshift());
-  o.method = "direct";
+  o.method = CoolingMethod::direct;
   CHECK(cooling::make_cooling_model(o, 5.0 / 3.0)->depends_on_redshift());
-  o.uvb = "none";
+  o.uvb = UvbKind::none;
   CHECK_FALSE(cooling::make_cooling_model(o, 5.0 / 3.0)->depends_on_redshift());
 }
 

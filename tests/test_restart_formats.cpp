@@ -18,7 +18,7 @@ namespace {
 // A small cooling collapse that freezes zones at the wall within its first few hundred steps.
 Options freezing_collapse() {
   Options o;
-  o.units.system = "cosmic";
+  o.units.system = UnitSystem::cosmic;
   o.initial.profile = "peak";
   o.initial.n_shells = 100;
   o.problem<problems::PeakOptions>().filter_mass = 1e9;

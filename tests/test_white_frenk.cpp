@@ -3,7 +3,6 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
-#include <string>
 
 #include <doctest/doctest.h>
 
@@ -16,7 +15,7 @@ using namespace onion::analysis;
 
 namespace {
 
-std::unique_ptr<cooling::CoolingModel> cie_cooling(const std::string& method) {
+std::unique_ptr<cooling::CoolingModel> cie_cooling(CoolingMethod method) {
   CoolingOptions o;
   o.method = method;
   return cooling::make_cooling_model(o, 5.0 / 3.0);
@@ -25,7 +24,7 @@ std::unique_ptr<cooling::CoolingModel> cie_cooling(const std::string& method) {
 }  // namespace
 
 TEST_CASE("white_frenk: the virial radius and velocity of an 18 pi^2 halo in Einstein-de Sitter") {
-  auto cooling = cie_cooling("direct");
+  auto cooling = cie_cooling(CoolingMethod::direct);
   WhiteFrenkHalo halo;
   halo.total_mass_msun = 1e12;
   const WhiteFrenkEstimate e = white_frenk(halo, *cooling);
@@ -40,7 +39,7 @@ TEST_CASE("white_frenk: the virial radius and velocity of an 18 pi^2 halo in Ein
 }
 
 TEST_CASE("white_frenk: T_vir = mu m_p V_c^2 / (2 k) with mu of the gas at T_vir") {
-  auto cooling = cie_cooling("direct");
+  auto cooling = cie_cooling(CoolingMethod::direct);
   for (double m : {1e9, 1e12, 1e15}) {
     WhiteFrenkHalo halo;
     halo.total_mass_msun = m;
@@ -60,7 +59,7 @@ TEST_CASE("white_frenk: T_vir = mu m_p V_c^2 / (2 k) with mu of the gas at T_vir
 TEST_CASE("white_frenk: the gas at r_cool cools in exactly the time available") {
   // An independent route to the same number: the isothermal sphere's density at r_cool and the
   // cooling model's own t_cool there.
-  auto cooling = cie_cooling("table");
+  auto cooling = cie_cooling(CoolingMethod::table);
   for (double m : {1e13, 1e14, 1e16}) {
     WhiteFrenkHalo halo;
     halo.total_mass_msun = m;
@@ -76,7 +75,7 @@ TEST_CASE("white_frenk: the gas at r_cool cools in exactly the time available") 
 }
 
 TEST_CASE("white_frenk: no cooled gas below 1e4 K, all of it where r_cool > r_vir") {
-  auto cooling = cie_cooling("table");
+  auto cooling = cie_cooling(CoolingMethod::table);
   WhiteFrenkHalo small;
   small.total_mass_msun = 1e7;  // T_vir ~ 600 K
   CHECK(white_frenk(small, *cooling).temperature < 1e4);
@@ -89,7 +88,7 @@ TEST_CASE("white_frenk: no cooled gas below 1e4 K, all of it where r_cool > r_vi
 }
 
 TEST_CASE("white_frenk: bad halo parameters are refused") {
-  auto cooling = cie_cooling("table");
+  auto cooling = cie_cooling(CoolingMethod::table);
   WhiteFrenkHalo halo;
   halo.total_mass_msun = -1.0;
   CHECK_THROWS_AS((void)white_frenk(halo, *cooling), std::invalid_argument);

@@ -166,7 +166,7 @@ int white_frenk_command(const std::string& input, const std::vector<std::string>
                         double to, double step) {
   const onion::Options opts =
       input.empty() ? onion::default_options(sets) : onion::load_options(input, sets);
-  if (opts.cooling.uvb != "none")
+  if (opts.cooling.uvb != onion::UvbKind::none)
     throw onion::InputError(
         "white-frenk: [cooling] uvb must be \"none\" (t_cool ~ r^2 holds only without it)");
   if (!(step > 0.0) || !(to >= from))

@@ -25,6 +25,24 @@ std::string number(double x) {
   return fmt::format("{:.10g}", x);
 }
 
+// The header's note on the UV background: its file, or the parameters of the power law.
+std::string uvb_details(const CoolingOptions& c) {
+  const std::string_view set = cross_sections_names[c.cross_sections];
+  switch (c.uvb) {
+    case UvbKind::none:
+      break;
+    case UvbKind::table:
+    case UvbKind::spectrum:
+      return fmt::format(" ({})", c.uvb_file);
+    case UvbKind::power_law:
+      if (!c.j21_file.empty())
+        return fmt::format(" (j21_file = {}, alpha = {}, {})", c.j21_file, number(c.alpha), set);
+      return fmt::format(" (j21 = {}, alpha = {}, z_reion = {}, {})", number(c.j21),
+                         number(c.alpha), number(c.z_reion), set);
+  }
+  return "";
+}
+
 }  // namespace
 
 void write_cooling_curve(std::ostream& out, const CoolingCurveRequest& r) {
@@ -37,12 +55,12 @@ void write_cooling_curve(std::ostream& out, const CoolingCurveRequest& r) {
 
   // The direct evaluation is the reference; the method's model is asked alongside it.
   CoolingOptions direct_options = r.cooling;
-  direct_options.method = "direct";
+  direct_options.method = CoolingMethod::direct;
   const std::unique_ptr<CoolingModel> direct_model = make_cooling_model(direct_options, r.gamma);
   auto& gas = dynamic_cast<PrimordialGas&>(*direct_model);
   gas.set_redshift(r.z);
   std::unique_ptr<CoolingModel> model;
-  if (r.cooling.method != "direct") {
+  if (r.cooling.method != CoolingMethod::direct) {
     model = make_cooling_model(r.cooling, r.gamma);
     model->set_redshift(r.z);
   }
@@ -51,17 +69,9 @@ void write_cooling_curve(std::ostream& out, const CoolingCurveRequest& r) {
   out << fmt::format(
       "# onion cooling-curve: n_H = {} cm^-3 (rho = {} g cm^-3), z = {}, X = {}, uvb = {}{}, "
       "compton = {}, he_excitation = {}, method = {}\n",
-      number(r.n_H), number(rho), number(r.z), number(r.cooling.hydrogen_fraction), r.cooling.uvb,
-      r.cooling.uvb == "table" || r.cooling.uvb == "spectrum" ? " (" + r.cooling.uvb_file + ")"
-      : r.cooling.uvb == "powerlaw" && !r.cooling.j21_file.empty()
-          ? fmt::format(" (j21_file = {}, alpha = {}, {})", r.cooling.j21_file,
-                        number(r.cooling.alpha), r.cooling.cross_sections)
-      : r.cooling.uvb == "powerlaw"
-          ? fmt::format(" (j21 = {}, alpha = {}, z_reion = {}, {})", number(r.cooling.j21),
-                        number(r.cooling.alpha), number(r.cooling.z_reion),
-                        r.cooling.cross_sections)
-          : "",
-      r.cooling.compton, r.cooling.he_excitation, r.cooling.method);
+      number(r.n_H), number(rho), number(r.z), number(r.cooling.hydrogen_fraction),
+      uvb_kind_names[r.cooling.uvb], uvb_details(r.cooling), r.cooling.compton,
+      r.cooling.he_excitation, cooling_method_names[r.cooling.method]);
   const PhotoRates& p = gas.photo_rates();
   out << fmt::format(
       "# photo rates at z: gamma_HI = {}, gamma_HeI = {}, gamma_HeII = {} s^-1; heat_HI = {}, "
@@ -114,7 +124,10 @@ void write_cooling_curve(std::ostream& out, const CoolingCurveRequest& r) {
         row.push_back(v);
     }
     std::string line;
-    for (const double v : row) line += (line.empty() ? "" : ",") + fmt::format("{:.10e}", v);
+    for (const double v : row) {
+      if (!line.empty()) line += ',';
+      line += fmt::format("{:.10e}", v);
+    }
     out << line << '\n';
   }
 }

@@ -1,10 +1,8 @@
 #include "onion/cooling/cooling_model.hpp"
 
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <stdexcept>
-#include <string>
 
 #include <fmt/format.h>
 
@@ -25,26 +23,23 @@ PrimordialGas make_gas(const CoolingOptions& o, double gamma) {
   physics.t_cmb0 = o.t_cmb;
   physics.he_excitation = o.he_excitation;
   UVBackground uvb;
-  if (o.uvb == "powerlaw" && !o.j21_file.empty()) {
+  if (o.uvb == UvbKind::power_law && !o.j21_file.empty()) {
     try {
-      uvb = UVBackground::table(
-          read_j21_history(o.j21_file, o.alpha, cross_sections_from_name(o.cross_sections)));
+      uvb = UVBackground::table(read_j21_history(o.j21_file, o.alpha, o.cross_sections));
     } catch (const InputError& e) {
       throw InputError(fmt::format("[cooling] j21_file: {}", e.what()));
     }
-  } else if (o.uvb == "powerlaw") {
-    uvb = UVBackground::power_law(o.j21, o.alpha, o.z_reion,
-                                  cross_sections_from_name(o.cross_sections));
-  } else if (o.uvb == "spectrum") {
+  } else if (o.uvb == UvbKind::power_law) {
+    uvb = UVBackground::power_law(o.j21, o.alpha, o.z_reion, o.cross_sections);
+  } else if (o.uvb == UvbKind::spectrum) {
     if (o.uvb_file.empty())
       throw InputError("[cooling] uvb = \"spectrum\" needs [cooling] uvb_file, a spectrum table");
     try {
-      uvb = UVBackground::table(
-          read_spectrum(o.uvb_file, cross_sections_from_name(o.cross_sections)));
+      uvb = UVBackground::table(read_spectrum(o.uvb_file, o.cross_sections));
     } catch (const InputError& e) {
       throw InputError(fmt::format("[cooling] uvb_file: {}", e.what()));
     }
-  } else if (o.uvb == "table") {
+  } else if (o.uvb == UvbKind::table) {
     if (o.uvb_file.empty())
       throw InputError(
           "[cooling] uvb = \"table\" needs [cooling] uvb_file, a TREECOOL-layout table");
@@ -53,9 +48,6 @@ PrimordialGas make_gas(const CoolingOptions& o, double gamma) {
     } catch (const InputError& e) {
       throw InputError(fmt::format("[cooling] uvb_file: {}", e.what()));
     }
-  } else if (o.uvb != "none") {
-    throw InputError(fmt::format(
-        "[cooling] uvb = \"{}\": must be one of none, powerlaw, table, spectrum", o.uvb));
   }
   return PrimordialGas(physics, std::move(uvb));
 }
@@ -70,27 +62,6 @@ TableGrid table_grid(const CoolingOptions& o) {
   g.nh_points_per_dex = o.table_nh_points_per_dex;
   g.max_dln_rate = o.table_max_dln_rate;
   return g;
-}
-
-using Factory = std::function<std::unique_ptr<CoolingModel>(const CoolingOptions&, double)>;
-struct Entry {
-  std::string_view name;
-  Factory make;
-};
-
-// The registry of cooling models: one line per model.
-const std::vector<Entry>& registry() {
-  static const std::vector<Entry> entries = {
-      {"table",
-       [](const CoolingOptions& o, double gamma) -> std::unique_ptr<CoolingModel> {
-         return std::make_unique<CoolingTable>(make_gas(o, gamma), table_grid(o));
-       }},
-      {"direct",
-       [](const CoolingOptions& o, double gamma) -> std::unique_ptr<CoolingModel> {
-         return std::make_unique<PrimordialGas>(make_gas(o, gamma));
-       }},
-  };
-  return entries;
 }
 
 }  // namespace
@@ -115,18 +86,9 @@ double CoolingModel::cooling_time(double rho, double u) const {
 }
 
 std::unique_ptr<CoolingModel> make_cooling_model(const CoolingOptions& options, double gamma) {
-  for (const Entry& e : registry())
-    if (e.name == options.method) return e.make(options, gamma);
-  std::string names;
-  for (const Entry& e : registry()) names += (names.empty() ? "" : ", ") + std::string(e.name);
-  throw InputError(
-      fmt::format("[cooling] method = \"{}\": must be one of {}", options.method, names));
-}
-
-std::vector<std::string_view> cooling_model_names() {
-  std::vector<std::string_view> names;
-  for (const Entry& e : registry()) names.push_back(e.name);
-  return names;
+  if (options.method == CoolingMethod::direct)
+    return std::make_unique<PrimordialGas>(make_gas(options, gamma));
+  return std::make_unique<CoolingTable>(make_gas(options, gamma), table_grid(options));
 }
 
 CodeUnitScales CodeUnitScales::from(const Units& units) {

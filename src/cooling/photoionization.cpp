@@ -4,7 +4,6 @@
 #include <cmath>
 #include <functional>
 #include <stdexcept>
-#include <string>
 
 #include "onion/core/constants.hpp"
 
@@ -111,13 +110,6 @@ double threshold_ev(Ion ion) {
       return 54.42;
   }
   return 0.0;
-}
-
-CrossSections cross_sections_from_name(std::string_view name) {
-  if (name == "osterbrock") return CrossSections::osterbrock;
-  if (name == "verner") return CrossSections::verner;
-  throw std::invalid_argument("unknown cross-section set '" + std::string(name) +
-                              "'; allowed: osterbrock, verner");
 }
 
 double cross_section(Ion ion, double energy_ev, CrossSections set) {

@@ -42,7 +42,7 @@ void check_request(const ParcelRequest& r) {
 // u(T) at rho from the equilibrium, which only the direct model answers (a table is built in u).
 double specific_energy_at(const ParcelRequest& r, double rho, double T) {
   CoolingOptions direct = r.cooling;
-  direct.method = "direct";
+  direct.method = CoolingMethod::direct;
   const auto model = cooling::make_cooling_model(direct, r.gamma);
   model->set_redshift(r.z);
   return dynamic_cast<const cooling::PrimordialGas&>(*model).specific_energy(rho, T);
@@ -88,7 +88,7 @@ void write_parcel(std::ostream& out, const ParcelRequest& r) {
       number(r.integrator.atol_rel), number(r.dt), number(dt_fixed * units.time_s()),
       integrator->needs_cooling_timestep() ? fmt::format(" or eq (21) with c_c = {}", r.c_cool)
                                            : "",
-      r.cooling.method, r.gamma);
+      cooling_method_names[r.cooling.method], r.gamma);
   out << "# units: t s; T K; u erg g^-1; rho g cm^-3; t_cool s (rho u / |Gamma - Lambda| at the "
          "row's state); e_rad and work erg g^-1, radiated by and done on the parcel since t = 0\n";
   out << "t,T,u,rho,t_cool,e_rad,work\n";

@@ -22,7 +22,7 @@ class GaussianProblem final : public Problem {
       s.key(&GA::radius, "radius", above(0), "code length", "R_i, eq 23", "e-folding radius of the contrast"),
       s.key(&GA::r_outer, "r_outer", above(0), "code length", "", "outer radius of the sphere simulated"),
       s.key(&GA::t_i, "t_i", above(0), "code time", "t_i, eq 26", "initial time: rho_H = 1/(6 pi t_i^2), H_i = 2/(3 t_i) (G = 1)"),
-      s.key(&GA::velocity, "velocity", one_of({"hubble", "growing"}), "-", "", "initial velocities: Hubble flow (eq 24) or the linear growing mode (§4.1)"),
+      s.choice(&GA::velocity, "velocity", initial_velocity_names, "-", "", "initial velocities: Hubble flow (eq 24) or the linear growing mode (§4.1)"),
       s.key(&GA::temperature, "temperature", at_least(0), "K", "", "initial gas temperature (through [gas] mu); 0: cold gas, u = 0"),
     };
     // clang-format on

@@ -59,7 +59,7 @@ class Peak final : public Problem {
       s.key(&PK::delta_p, "delta_p", between(excl(0), excl(1)), "-", "delta_p, eq 41", "initial central contrast; fixes the initial redshift z_i"),
       s.key(&PK::mass, "mass", above(1), "M_f", "", "total (gas + dark) mass simulated, in shells of equal mass"),
       s.key(&PK::wall, "wall", between(excl(0), excl(1)), "-", "", "inner wall r_min as a fraction of the initial outer radius of the innermost shell (0.99 in §4.2)"),
-      s.key(&PK::velocity, "velocity", one_of({"growing", "hubble"}), "-", "", "initial velocities: the linear growing mode v = H_i r (1 - deltabar/3) (§4.1) or the Hubble flow"),
+      s.choice(&PK::velocity, "velocity", initial_velocity_names, {InitialVelocity::growing, InitialVelocity::hubble}, "-", "", "initial velocities: the linear growing mode v = H_i r (1 - deltabar/3) (§4.1) or the Hubble flow"),
       s.key(&PK::temperature, "temperature", at_least(0), "K", "", "initial gas temperature (through [gas] mu); 0: cold gas, u = 0"),
     };
     // clang-format on

@@ -49,7 +49,7 @@ const Problem& of(const Options& opts) {
 
 Units run_units(const Options& opts) {
   const Units given = Units::from_cgs(opts.units.length_cm, opts.units.mass_g);
-  if (opts.units.system != "cosmic") return given;
+  if (opts.units.system != UnitSystem::cosmic) return given;
   const auto mass = of(opts).cosmic_mass_g(opts);
   if (!mass)
     throw InputError(fmt::format("{}: [units] system = \"cosmic\": profile \"{}\" has no mass unit",
@@ -80,7 +80,7 @@ hydro::SchemeParams scheme_params(const Options& opts) {
   hydro::SchemeParams p;
   p.gamma = opts.gas.gamma;
   p.c_q = opts.scheme.c_q;
-  p.p_ext = opts.boundary.outer == "pressure" ? opts.boundary.p_ext : 0.0;
+  p.p_ext = opts.boundary.outer == OuterBoundary::pressure ? opts.boundary.p_ext : 0.0;
   p.gravity = opts.run.gravity;
   return p;
 }
@@ -102,7 +102,7 @@ hydro::TimestepParams timestep_params(const Options& opts) {
 gravity::DarkCentre dark_centre(const Options& opts) {
   gravity::DarkCentre c;
   c.r_c = opts.dark.r_c < 0.0 ? wall_radius(opts) : opts.dark.r_c;  // §2.4: r_min = r_c
-  c.absorbing = opts.dark.centre == "absorb";
+  c.absorbing = opts.dark.centre == CentreRule::absorb;
   return c;
 }
 

@@ -153,8 +153,8 @@ void build_shells(const RadialProfile& profile, const ShellLayout& layout, State
   }
 }
 
-ShellLayout layout_of(const Options& opts, double r_min, double r_outer,
-                      const std::string& velocity, double temperature) {
+ShellLayout layout_of(const Options& opts, double r_min, double r_outer, InitialVelocity velocity,
+                      double temperature) {
   ShellLayout l;
   l.n_gas = static_cast<std::size_t>(opts.initial.n_shells);
   l.n_dark = static_cast<std::size_t>(opts.dark.n_shells);
@@ -162,7 +162,7 @@ ShellLayout layout_of(const Options& opts, double r_min, double r_outer,
   l.r_c = opts.dark.r_c < 0.0 ? r_min : opts.dark.r_c;  // §2.4: r_min = r_c
   l.r_outer = r_outer;
   l.omega_b = opts.cosmology.omega_b;
-  l.growing_mode = velocity == "growing";
+  l.growing_mode = velocity == InitialVelocity::growing;
   l.u_gas = specific_energy(temperature, opts);
   return l;
 }

@@ -21,7 +21,7 @@ class Table final : public Problem {
     // clang-format off
     return {
       s.path(&T::file, "file", "profile table, one row of r, rho, v, u or T per edge; relative to the input file"),
-      s.key(&T::energy, "energy", one_of({"u", "T"}), "-", "", "fourth table column: specific energy u (code units) or temperature T (K)"),
+      s.choice(&T::energy, "energy", table_energy_names, "-", "", "fourth table column: specific energy u (code units) or temperature T (K)"),
     };
     // clang-format on
   }
@@ -34,7 +34,7 @@ class Table final : public Problem {
 
   void build(const Options& opts, State& state) const override {
     const TableOptions& to = opts.problem<TableOptions>();
-    const bool temperature = to.energy == "T";
+    const bool temperature = to.energy == TableEnergy::temperature;
     const ProfileTable table = read_profile_table(to.file, temperature);
     if (table.r.front() != opts.boundary.r_min)
       throw InputError(

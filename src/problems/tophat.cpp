@@ -22,7 +22,7 @@ class TophatProblem final : public Problem {
       s.key(&TH::radius, "radius", above(0), "code length", "R_i, eq 35", "radius of the top hat"),
       s.key(&TH::r_outer, "r_outer", above(0), "code length", "", "outer radius of the sphere simulated (unperturbed density rho_H beyond R_i)"),
       s.key(&TH::t_i, "t_i", above(0), "code time", "t_i, eq 26", "initial time: rho_H = 1/(6 pi t_i^2), H_i = 2/(3 t_i) (G = 1)"),
-      s.key(&TH::velocity, "velocity", one_of({"hubble", "growing"}), "-", "", "initial velocities: Hubble flow v = H_i r (eq 24) or the linear growing mode v = H_i r (1 - deltabar/3) (§4.1)"),
+      s.choice(&TH::velocity, "velocity", initial_velocity_names, "-", "", "initial velocities: Hubble flow v = H_i r (eq 24) or the linear growing mode v = H_i r (1 - deltabar/3) (§4.1)"),
       s.key(&TH::temperature, "temperature", at_least(0), "K", "", "initial gas temperature (through [gas] mu); 0: cold gas, u = 0"),
     };
     // clang-format on

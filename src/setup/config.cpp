@@ -54,7 +54,7 @@ std::vector<KeySpec> make_registry() {
     run.key(&R::max_steps, "max_steps", at_least(0), "steps", "", "largest number of steps; 0: no limit"),
     run.key(&R::gravity, "gravity", anything(), "-", "", "self-gravity on or off"),
 
-    units.key(&U::system, "system", one_of({"given", "cosmic"}), "-", "", "code units: length_cm and mass_g below, or (profile \"peak\" only) mass unit M_f and time unit t0, so that code time is t/t0"),
+    units.choice(&U::system, "system", unit_system_names, "-", "", "code units: length_cm and mass_g below, or (profile \"peak\" only) mass unit M_f and time unit t0, so that code time is t/t0"),
     units.key(&U::length_cm, "length_cm", above(0), "cm", "", "code length unit; the time unit follows from G = 1"),
     units.key(&U::mass_g, "mass_g", above(0), "g", "", "code mass unit"),
 
@@ -71,7 +71,7 @@ std::vector<KeySpec> make_registry() {
     scheme.key(&S::dt_max, "dt_max", at_least(0), "code time", "", "upper bound on the timestep; 0: none"),
 
     boundary.key(&B::r_min, "r_min", at_least(0), "code length", "", "radius of the rigid inner wall"),
-    boundary.key(&B::outer, "outer", one_of({"free", "pressure"}), "-", "", "outer boundary: free surface (p = 0 outside) or external pressure p_ext"),
+    boundary.choice(&B::outer, "outer", outer_boundary_names, "-", "", "outer boundary: free surface (p = 0 outside) or external pressure p_ext"),
     boundary.key(&B::p_ext, "p_ext", at_least(0), "code pressure", "", "external pressure when outer = \"pressure\""),
     boundary.key(&B::accrete, "accrete", anything(), "-", "", "the wall absorbs cold gas (below 1.2e4 K) that has settled on it: its innermost zone joins the core mass when that cold and thinner than accrete_width r_min; for cooling runs without freezing"),
     boundary.key(&B::accrete_width, "accrete_width", between(excl(0), excl(1)), "-", "", "thickness below which a cold zone on the wall is absorbed, in units of r_min"),
@@ -82,7 +82,7 @@ std::vector<KeySpec> make_registry() {
 
     dark.key(&D::n_shells, "n_shells", between(incl(0), incl(1e8)), "-", "N_d", "number of collisionless dark-matter shells, of equal mass"),
     dark.key(&D::r_c, "r_c", anything(), "code length", "r_c, §2.4", "radius of the central sphere of the dark shells; negative: [boundary] r_min, as the paper adopts"),
-    dark.key(&D::centre, "centre", one_of({"reflect", "absorb"}), "-", "", "dark shells reaching r_c bounce off a hard sphere (§2.4), or are absorbed into a central point mass (§3.3)"),
+    dark.choice(&D::centre, "centre", centre_rule_names, "-", "", "dark shells reaching r_c bounce off a hard sphere (§2.4), or are absorbed into a central point mass (§3.3)"),
 
     cosmology.key(&CO::model, "model", one_of({"eds"}), "-", "", "background: Einstein-de Sitter (Omega = 1)"),
     cosmology.key(&CO::h0, "h0", above(0), "km/s/Mpc", "H_0", "present Hubble rate (sets t0 = 2/(3 H_0), and with it the redshifts of the peak profile)"),
@@ -96,18 +96,18 @@ std::vector<KeySpec> make_registry() {
     output.key(&O::checkpoint_every_steps, "checkpoint_every_steps", at_least(0), "steps", "", "steps between checkpoints; 0: none by steps"),
 
     cooling.key(&C::enabled, "enabled", anything(), "-", "", "radiative cooling and heating of the gas, integrated by [energy] integrator"),
-    cooling.key(&C::method, "method", one_of({"table", "direct"}), "-", "", "cooling function: interpolated in tables built once per run, or the equilibrium solved at each call"),
+    cooling.choice(&C::method, "method", cooling_method_names, "-", "", "cooling function: interpolated in tables built once per run, or the equilibrium solved at each call"),
     cooling.key(&C::hydrogen_fraction, "hydrogen_fraction", between(excl(0), incl(1)), "-", "X", "hydrogen mass fraction of the primordial gas; helium 1 - X"),
     cooling.key(&C::compton, "compton", anything(), "-", "", "Compton cooling off the CMB"),
     cooling.key(&C::t_cmb, "t_cmb", above(0), "K", "", "CMB temperature at z = 0, T_CMB = t_cmb (1 + z)"),
     cooling.key(&C::he_excitation, "he_excitation", anything(), "-", "", "collisional excitation of He (2^3S, Cen 1992), absent from KWH Table 2"),
-    cooling.key(&C::uvb, "uvb", one_of({"none", "powerlaw", "table", "spectrum"}), "-", "", "UV background: none, a power law J21 (nu/nu_L)^-alpha, a TREECOOL-layout table of the six photo rates, or a spectrum table J_nu(z) (see README, UV background)"),
+    cooling.choice(&C::uvb, "uvb", uvb_kind_names, "-", "", "UV background: none, a power law J21 (nu/nu_L)^-alpha, a TREECOOL-layout table of the six photo rates, or a spectrum table J_nu(z) (see README, UV background)"),
     cooling.path(&C::uvb_file, "uvb_file", "when uvb = \"table\": TREECOOL-layout table of log10(1+z) and the six photo rates; when \"spectrum\": table of J_nu against nu/nu_L and z; relative to the input file"),
     cooling.key(&C::j21, "j21", at_least(0), "1e-21 erg s^-1 cm^-2 Hz^-1 sr^-1", "J_21", "power-law background: intensity at the H Lyman limit"),
     cooling.key(&C::alpha, "alpha", above(-1), "-", "alpha", "power-law background: spectral index, J ~ nu^-alpha"),
     cooling.key(&C::z_reion, "z_reion", at_least(0), "-", "", "power-law background: zero above this redshift"),
     cooling.path(&C::j21_file, "j21_file", "power-law background: table of z and J_21(z) replacing j21 and z_reion (zero above its last z); empty: j21 up to z_reion; relative to the input file"),
-    cooling.key(&C::cross_sections, "cross_sections", one_of({"osterbrock", "verner"}), "-", "", "photoionization cross-sections: Osterbrock 1989 (as KWH) or Verner et al. 1996 fits"),
+    cooling.choice(&C::cross_sections, "cross_sections", cooling::cross_sections_names, "-", "", "photoionization cross-sections: Osterbrock 1989 (as KWH) or Verner et al. 1996 fits"),
     cooling.key(&C::table_t_min, "table_t_min", above(0), "K", "", "cooling table: lowest temperature (of neutral gas)"),
     cooling.key(&C::table_t_max, "table_t_max", above(0), "K", "", "cooling table: highest temperature (of ionized gas)"),
     cooling.key(&C::table_points_per_dex, "table_points_per_dex", at_least(1), "-", "", "cooling table: nodes per decade of u"),
@@ -120,7 +120,7 @@ std::vector<KeySpec> make_registry() {
     energy.key(&E::rtol, "rtol", between(excl(0), excl(1)), "-", "", "relative tolerance of the stiff integrators"),
     energy.key(&E::atol, "atol", between(excl(0), excl(1)), "-", "", "absolute tolerance of each zone, as a fraction of its u at the start of the step"),
     energy.key(&E::max_internal_steps, "max_internal_steps", at_least(1), "steps", "", "internal steps a stiff integrator may take per zone (cvode) or system (arkode-imex) and hydro step before the run fails"),
-    energy.key(&E::freezing, "freezing", one_of({"auto", "on", "off"}), "-", "", "freezing of shells whose cooling time falls below c_f t_dyn (§2.4); auto: on for explicit, off for the stiff integrators"),
+    energy.choice(&E::freezing, "freezing", freezing_names, "-", "", "freezing of shells whose cooling time falls below c_f t_dyn (§2.4); auto: on for explicit, off for the stiff integrators"),
     energy.key(&E::c_f, "c_f", between(excl(0), excl(1)), "-", "c_f, §2.4", "freezing threshold t_cool / t_dyn"),
     energy.key(&E::freeze_lapse, "freeze_lapse", anything(), "-", "", "a shell flagged to freeze that has not cooled, is above 1.2e4 K and has t_cool > t_dyn (heated by its shock after the flag) loses the flag until t_cool < c_f t_dyn again; false: the flag stays, as design.md reads §2.4"),
   };
@@ -507,7 +507,7 @@ void check_dark_consistency(const Options& options, const std::string& origin) {
 // [units] system = "cosmic" takes its mass unit from the problem.
 void check_units(const Options& options, const std::string& origin) {
   const problems::Problem& problem = problems::of(options);
-  if (options.units.system == "cosmic" && !problem.cosmic_mass_g(options))
+  if (options.units.system == UnitSystem::cosmic && !problem.cosmic_mass_g(options))
     fail(fmt::format(
         "{}: [units] system = \"cosmic\" needs [initial] profile = {} (its mass "
         "unit is the problem's), not \"{}\"",
@@ -517,14 +517,14 @@ void check_units(const Options& options, const std::string& origin) {
 
 void check_consistency(const Options& options, const std::string& origin) {
   const auto& boundary = options.boundary;
-  if (boundary.outer == "free" && boundary.p_ext != 0.0)
+  if (boundary.outer == OuterBoundary::free && boundary.p_ext != 0.0)
     fail(
         fmt::format("{}: [boundary] p_ext = {} needs [boundary] outer = \"pressure\", not \"free\"",
                     origin, format_real(boundary.p_ext)));
   const auto& cooling = options.cooling;
-  if (cooling.uvb == "table" && cooling.uvb_file.empty())
+  if (cooling.uvb == UvbKind::table && cooling.uvb_file.empty())
     fail(origin + ": [cooling] uvb = \"table\" needs [cooling] uvb_file, a TREECOOL-layout table");
-  if (cooling.uvb == "spectrum" && cooling.uvb_file.empty())
+  if (cooling.uvb == UvbKind::spectrum && cooling.uvb_file.empty())
     fail(origin + ": [cooling] uvb = \"spectrum\" needs [cooling] uvb_file, a spectrum table");
   if (cooling.table_t_min >= cooling.table_t_max)
     fail(fmt::format("{}: [cooling] table_t_min = {} must be < table_t_max = {}", origin,
@@ -538,12 +538,14 @@ void check_consistency(const Options& options, const std::string& origin) {
   problem.check(options, origin);
   // A UV background and the CMB depend on the redshift, which only a problem with a
   // cosmological clock defines; without one the rates would silently be those of z = 0.
-  if (cooling.enabled && (cooling.uvb != "none" || cooling.compton) && !problem.has_redshift())
+  if (cooling.enabled && (cooling.uvb != UvbKind::none || cooling.compton) &&
+      !problem.has_redshift())
     fail(fmt::format(
         "{}: [cooling] {} needs a run with a redshift ([initial] profile = {}), not profile = "
         "\"{}\"",
         origin,
-        cooling.uvb != "none" ? "uvb = \"" + cooling.uvb + "\"" : std::string("compton = true"),
+        cooling.uvb != UvbKind::none ? fmt::format("uvb = \"{}\"", uvb_kind_names[cooling.uvb])
+                                     : std::string("compton = true"),
         quoted_names([](const auto& p) { return p.has_redshift(); }), problem.name()));
 }
 

@@ -215,8 +215,8 @@ void Simulation::make_energy_solver() {
   integrator_ = energy::make_energy_integrator(o, *cooling_, scales_);
   integrator_->register_zone_arrays(zones_);
   cooling_->set_redshift(cooling_redshift(state_.t));
-  const std::string& f = opts_.energy.freezing;
-  wall_rules_.freeze = f == "on" || (f == "auto" && o.name == "explicit");
+  const Freezing f = opts_.energy.freezing;
+  wall_rules_.freeze = f == Freezing::on || (f == Freezing::automatic && o.name == "explicit");
   freeze_flags_ = boundary::FreezeFlags(dm0_.size());
 }
 

@@ -3,7 +3,6 @@
 #include <memory>
 #include <span>
 #include <string_view>
-#include <vector>
 
 #include "onion/cooling/cooling_options.hpp"
 
@@ -70,9 +69,6 @@ class CoolingModel {
 // The model that [cooling] method names, with gamma from [gas]. Throws InputError for a UV
 // background table that cannot be read or parsed (the message names [cooling] uvb_file).
 std::unique_ptr<CoolingModel> make_cooling_model(const CoolingOptions& options, double gamma);
-
-// The names make_cooling_model accepts.
-std::vector<std::string_view> cooling_model_names();
 
 // Factors from code units to cgs for the cooling interface: rho_cgs = rho * density,
 // u_cgs = u * specific_energy, and a rate in erg cm^-3 s^-1 divided by `rate` is in code

@@ -2,6 +2,8 @@
 #include <span>
 #include <string_view>
 
+#include "onion/core/enum_names.hpp"
+
 // Photoionization by a uniform ultraviolet background: cross-sections of H, He and He+, and
 // the rates per ion that follow from a spectrum J_nu (KWH eqs 29-31):
 //   Gamma_X = int_{nu_X}^inf 4 pi J_nu / (h nu) sigma_X(nu) dnu              (s^-1)
@@ -21,7 +23,7 @@ enum class CrossSections {
   // The analytic fits of Verner et al. (1996, ApJ 465, 487, eq 1 and Table 1).
   verner,
 };
-CrossSections cross_sections_from_name(std::string_view name);  // "osterbrock" or "verner"
+inline constexpr EnumNames<CrossSections, 2> cross_sections_names{{"osterbrock", "verner"}};
 
 // sigma_X at photon energy E (eV), cm^2; 0 below threshold.
 double cross_section(Ion ion, double energy_ev, CrossSections set);

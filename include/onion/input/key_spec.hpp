@@ -2,6 +2,7 @@
 #include <functional>
 #include <initializer_list>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -11,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "onion/core/enum_names.hpp"
 #include "onion/input/options.hpp"
 
 // One input key: its section and name, kind, allowed values, unit, the paper's symbol, its
@@ -126,11 +128,56 @@ struct Section {
             [w = write, field](Options& o, const KeyValue& v) { w(o).*field = std::get<T>(v); }};
   }
 
+  // A choice among the values of an enumeration, written in TOML as their names; `onion keys`
+  // lists them in the enumeration's order.
+  template <class Enum, std::size_t N>
+  KeySpec choice(Enum Group::*field, std::string_view key_name, const EnumNames<Enum, N>& names,
+                 std::string_view unit, std::string_view symbol, std::string_view meaning) const {
+    return enum_key(field, key_name, names, {names.names.begin(), names.names.end()}, unit, symbol,
+                    meaning);
+  }
+  // The same, listing the values in the order of `listed`.
+  template <class Enum, std::size_t N>
+  KeySpec choice(Enum Group::*field, std::string_view key_name, const EnumNames<Enum, N>& names,
+                 std::initializer_list<Enum> listed, std::string_view unit, std::string_view symbol,
+                 std::string_view meaning) const {
+    std::vector<std::string_view> choices;
+    for (const Enum value : listed) choices.push_back(names[value]);
+    return enum_key(field, key_name, names, std::move(choices), unit, symbol, meaning);
+  }
+
   KeySpec path(std::string Group::*field, std::string_view key_name,
                std::string_view meaning) const {
     KeySpec spec = key(field, key_name, anything(), "-", "", meaning);
     spec.kind = KeyKind::path;
     return spec;
+  }
+
+ private:
+  // The value is checked against the choices before set() sees it (setup/config.cpp), so a
+  // name that is none of them is a caller's mistake.
+  template <class Enum, std::size_t N>
+  KeySpec enum_key(Enum Group::*field, std::string_view key_name, const EnumNames<Enum, N>& names,
+                   std::vector<std::string_view> choices, std::string_view unit,
+                   std::string_view symbol, std::string_view meaning) const {
+    return {name,
+            key_name,
+            KeyKind::choice,
+            one_of(std::move(choices)),
+            unit,
+            symbol,
+            meaning,
+            [r = read, field, names](const Options& o) {
+              return KeyValue{std::string(names[r(o).*field])};
+            },
+            [w = write, field, names, section = name, key_name](Options& o, const KeyValue& v) {
+              const std::string& text = std::get<std::string>(v);
+              const std::optional<Enum> value = names.find(text);
+              if (!value)
+                throw std::invalid_argument(
+                    fmt::format("[{}] {} = \"{}\": not a choice", section, key_name, text));
+              w(o).*field = *value;
+            }};
   }
 };
 

@@ -6,6 +6,7 @@
 
 #include "onion/cooling/cooling_options.hpp"
 #include "onion/core/constants.hpp"
+#include "onion/core/enum_names.hpp"
 
 // Every input key of a run, grouped by TOML section. Defaults here are the documented
 // defaults; the key registry in setup/config.cpp names each key, its unit, its range and its
@@ -41,11 +42,14 @@ struct RunOptions {
   bool gravity = true;   // self-gravity on or off
 };
 
+// given: length_cm and mass_g below. cosmic (profile "peak" only): the mass unit is the filter
+// mass M_f and the time unit the age t0 of the background, so that code time is t/t0 (the
+// paper's Figs 8-10); the length unit follows from G = 1.
+enum class UnitSystem { given, cosmic };
+inline constexpr EnumNames<UnitSystem, 2> unit_system_names{{"given", "cosmic"}};
+
 struct UnitOptions {
-  // "given": length_cm and mass_g below. "cosmic" (profile "peak" only): the mass unit is the
-  // filter mass M_f and the time unit the age t0 of the background, so that code time is
-  // t/t0 (the paper's Figs 8-10); the length unit follows from G = 1.
-  std::string system = "given";
+  UnitSystem system = UnitSystem::given;
   double length_cm = cgs::R_sun;
   double mass_g = cgs::M_sun;
 };
@@ -67,9 +71,13 @@ struct SchemeOptions {
   double dt_max = 0.0;     // upper bound on dt, code time; 0: none
 };
 
+// The gas's outer boundary: a free surface (p = 0 outside) or an external pressure p_ext.
+enum class OuterBoundary { free, pressure };
+inline constexpr EnumNames<OuterBoundary, 2> outer_boundary_names{{"free", "pressure"}};
+
 struct BoundaryOptions {
-  double r_min = 0.0;           // radius of the rigid inner wall, code length
-  std::string outer = "free";   // "free" (p = 0 outside) or "pressure"
+  double r_min = 0.0;  // radius of the rigid inner wall, code length
+  OuterBoundary outer = OuterBoundary::free;
   double p_ext = 0.0;           // external pressure when outer = "pressure", code pressure
   bool accrete = false;         // the wall absorbs cooled gas that has settled on it
   double accrete_width = 1e-3;  // ... once its zone is thinner than this, in units of r_min
@@ -81,11 +89,16 @@ struct InitialOptions {
   long n_shells = 500;                // N_g; 0: no gas (a pure dark-matter run)
 };
 
+// What a dark shell reaching r_c meets: a hard sphere it bounces off (§2.4), or the central
+// point mass of §3.3 that absorbs it.
+enum class CentreRule { reflect, absorb };
+inline constexpr EnumNames<CentreRule, 2> centre_rule_names{{"reflect", "absorb"}};
+
 // Collisionless dark-matter shells (§2.1 eqs 7-8, §2.3 eqs 16-17, §2.4).
 struct DarkOptions {
   long n_shells = 0;  // N_d, shells of equal mass
   double r_c = -1.0;  // hard central sphere, code length; < 0: [boundary] r_min (§2.4)
-  std::string centre = "reflect";  // "reflect" (§2.4) or "absorb" (the point mass of §3.3)
+  CentreRule centre = CentreRule::reflect;
 };
 
 struct CosmologyOptions {
@@ -104,6 +117,10 @@ struct OutputOptions {
   long checkpoint_every_steps = 0;  // steps between checkpoints; 0: none on this count
 };
 
+// The freezing of §2.4: on for the explicit integrator only (auto), on, or off.
+enum class Freezing { automatic, on, off };
+inline constexpr EnumNames<Freezing, 3> freezing_names{{"auto", "on", "off"}};
+
 // How the gas's internal energy is advanced over a hydro step with cooling on
 // (include/onion/energy/integrator.hpp), and the freezing of §2.4.
 struct EnergyOptions {
@@ -111,9 +128,9 @@ struct EnergyOptions {
   double rtol = 1e-6;                   // relative tolerance of the stiff solvers
   double atol = 1e-8;                   // absolute tolerance, relative to each zone's u^n
   long max_internal_steps = 20000;      // per zone (cvode) or system (arkode-imex) and step
-  std::string freezing = "auto";        // "auto" (on for explicit only), "on" or "off"
-  double c_f = 1e-2;                    // freeze where t_cool < c_f t_dyn (§2.4)
-  bool freeze_lapse = false;            // a flag lapses if the gas is hot with t_cool > t_dyn
+  Freezing freezing = Freezing::automatic;
+  double c_f = 1e-2;          // freeze where t_cool < c_f t_dyn (§2.4)
+  bool freeze_lapse = false;  // a flag lapses if the gas is hot with t_cool > t_dyn
 };
 
 struct Options {

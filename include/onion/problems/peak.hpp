@@ -1,7 +1,6 @@
 #pragma once
-#include <string>
-
 #include "onion/input/options.hpp"
+#include "onion/problems/initial_velocity.hpp"
 #include "onion/problems/peak_profile.hpp"
 
 // The problem "peak": the mean profile of a peak of a Gaussian random field (eqs 36-38) with
@@ -19,8 +18,8 @@ struct PeakOptions {
   double delta_p = 0.2;       // initial central contrast, which fixes z_i (eq 41)
   double mass = 32.0;         // total mass simulated, in units of M_f
   double wall = 0.99;  // r_min = wall x the initial outer radius of the innermost shell (§4.2)
-  std::string velocity = "growing";  // "growing" (§4.1) or "hubble"
-  double temperature = 0.0;          // initial gas temperature, K; 0: cold
+  InitialVelocity velocity = InitialVelocity::growing;
+  double temperature = 0.0;  // initial gas temperature, K; 0: cold
 };
 
 // eqs (39)-(41) for the [peak] keys, code units of the run.

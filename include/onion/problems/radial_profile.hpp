@@ -6,6 +6,7 @@
 #include "onion/core/constants.hpp"
 #include "onion/core/state.hpp"
 #include "onion/input/options.hpp"
+#include "onion/problems/initial_velocity.hpp"
 #include "onion/problems/peak_profile.hpp"
 
 // Spherical perturbations of an Einstein-de Sitter background at the initial time t_i, in code
@@ -106,10 +107,9 @@ struct ShellLayout {
 void build_shells(const RadialProfile& profile, const ShellLayout& layout, State& state);
 
 // The layout of a perturbation's shells from the keys every such problem shares ([initial]
-// n_shells, [dark], [cosmology] omega_b, [gas]): velocity "growing" or "hubble", temperature
-// in K.
-ShellLayout layout_of(const Options& opts, double r_min, double r_outer,
-                      const std::string& velocity, double temperature);
+// n_shells, [dark], [cosmology] omega_b, [gas]), with the gas at `temperature` (K).
+ShellLayout layout_of(const Options& opts, double r_min, double r_outer, InitialVelocity velocity,
+                      double temperature);
 
 // [section] r_outer must lie beyond the gas's wall and, with dark shells, their central sphere;
 // throws InputError naming `origin`.

@@ -1,13 +1,20 @@
 #pragma once
 #include <string>
 
+#include "onion/core/enum_names.hpp"
+
 // The problem "table": gas read point by point from a file (table_profile.hpp).
 namespace onion::problems {
 
+// What the table's fourth column holds: the specific energy u (code units) or the temperature
+// T (K).
+enum class TableEnergy { specific_energy, temperature };
+inline constexpr EnumNames<TableEnergy, 2> table_energy_names{{"u", "T"}};
+
 // [table]
 struct TableOptions {
-  std::string file;          // path, relative to the input file
-  std::string energy = "u";  // fourth column: "u" (code specific energy) or "T" (kelvin)
+  std::string file;  // path, relative to the input file
+  TableEnergy energy = TableEnergy::specific_energy;
 };
 
 }  // namespace onion::problems

@@ -1,5 +1,5 @@
 #pragma once
-#include <string>
+#include "onion/problems/initial_velocity.hpp"
 
 // The problem "tophat": the top hat of eq (35) in an Einstein-de Sitter background at t_i
 // (G = 1): density rho_H (1 + delta_i) inside R_i and rho_H outside, rho_H = 1 / (6 pi t_i^2)
@@ -12,8 +12,7 @@ struct TophatOptions {
   double radius = 1.0;   // R_i, code length
   double r_outer = 5.0;  // outer radius of the sphere simulated, code length
   double t_i = 1.0;      // initial time, code time; H_i = 2 / (3 t_i) (eq 24)
-  std::string velocity =
-      "hubble";              // "hubble" (v = H_i r, eq 24) or "growing" (H_i r (1 - deltabar/3))
+  InitialVelocity velocity = InitialVelocity::hubble;
   double temperature = 0.0;  // initial gas temperature, K; 0: cold
 };
 
