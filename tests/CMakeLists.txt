@@ -19,6 +19,7 @@ add_subdirectory(survival)
 add_subdirectory(sweep)
 add_subdirectory(docs)
 add_subdirectory(install)
+add_subdirectory(cli)
 
 # The tree's C++ follows .clang-format (label `format`); clang-format 14 is Debian 12's.
 find_program(ONION_CLANG_FORMAT NAMES clang-format-14 clang-format)

@@ -651,8 +651,8 @@ TEST_CASE("the registry: names, unknown names and bad tolerances") {
 }
 
 TEST_CASE("onion parcel: rows from T0 down to T_end, the budget closed, bad requests refused") {
-  for (const std::string& mode : {std::string("isochoric"), std::string("isobaric")}) {
-    INFO(mode);
+  for (const ParcelMode mode : {ParcelMode::isochoric, ParcelMode::isobaric}) {
+    INFO(parcel_mode_names[mode]);
     ParcelRequest r;
     r.T0 = 1e6;
     r.mode = mode;
@@ -678,15 +678,12 @@ TEST_CASE("onion parcel: rows from T0 down to T_end, the budget closed, bad requ
     CHECK(last[1] <= r.T_end);
     CHECK(last[1] > 5e3);  // cooling stops at the 1e4 K edge
     CHECK(last[2] + last[5] - last[6] == doctest::Approx(first[2]).epsilon(1e-11));
-    if (mode == "isochoric") CHECK(last[3] == first[3]);
-    if (mode == "isobaric") CHECK(last[3] > 10.0 * first[3]);  // compressed as it cooled
+    if (mode == ParcelMode::isochoric) CHECK(last[3] == first[3]);
+    if (mode == ParcelMode::isobaric) CHECK(last[3] > 10.0 * first[3]);  // compressed as it cooled
   }
   ParcelRequest bad;
   bad.n_H = -1.0;
   std::ostringstream out;
-  CHECK_THROWS_AS(write_parcel(out, bad), InputError);
-  bad = ParcelRequest{};
-  bad.mode = "adiabatic";
   CHECK_THROWS_AS(write_parcel(out, bad), InputError);
   bad = ParcelRequest{};
   bad.T_end = 2e6;  // above T0

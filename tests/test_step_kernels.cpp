@@ -210,6 +210,23 @@ TEST_CASE("the step's kernels over ranges of edges and zones give the bits of th
   }
 }
 
+TEST_CASE("undo_kick_drift: r^n and v^{n-1/2} back to rounding, with and without damping") {
+  std::mt19937_64 rng(2468);
+  for (const double t_relax : {0.0, 3.0, 0.1}) {  // h = 0, h < 1 and h > 1 at dt_n = 0.3
+    CAPTURE(t_relax);
+    GasState before = random_gas(33, rng, false);
+    before.v[0] = 0.0;
+    GasState g = before;
+    hydro::kick(g, 0.3, t_relax);
+    hydro::drift(g, 0.01);
+    hydro::undo_kick_drift(g, 0.3, 0.01, t_relax);
+    for (std::size_t k = 0; k < g.edges(); ++k) {
+      CHECK(g.r[k] == doctest::Approx(before.r[k]).epsilon(1e-14));
+      CHECK(g.v[k] == doctest::Approx(before.v[k]).epsilon(1e-14).scale(1.0));
+    }
+  }
+}
+
 TEST_CASE("gas_timestep: of equal candidates in different lanes, the first shell is reported") {
   for (std::size_t n = 1; n < 12; ++n) {
     GasState g;

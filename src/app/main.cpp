@@ -127,7 +127,12 @@ int cooling_curve_command(const std::string& input, const std::vector<std::strin
 // One gas parcel cooled through an energy integrator, with the [cooling], [gas], [scheme] and
 // [units] keys of an input file (or the defaults), as CSV.
 int parcel_command(const std::string& input, const std::vector<std::string>& sets,
-                   const std::string& out, onion::energy::ParcelRequest request) {
+                   const std::string& out, const std::string& mode,
+                   onion::energy::ParcelRequest request) {
+  const auto parsed = onion::energy::parcel_mode_names.find(mode);
+  if (!parsed)
+    throw onion::InputError(fmt::format("--mode {}: must be isochoric or isobaric", mode));
+  request.mode = *parsed;
   const onion::Options opts =
       input.empty() ? onion::default_options(sets) : onion::load_options(input, sets);
   request.cooling = opts.cooling;
@@ -244,7 +249,8 @@ int main(int argc, char** argv) {
   parcel->add_option("--rtol", parcel_request.integrator.rtol, "relative tolerance (default 1e-6)");
   parcel->add_option("--atol", parcel_request.integrator.atol_rel,
                      "absolute tolerance, relative to u at the start of each step (default 1e-8)");
-  parcel->add_option("--mode", parcel_request.mode,
+  std::string parcel_mode = "isochoric";
+  parcel->add_option("--mode", parcel_mode,
                      "isochoric, or isobaric (compressed to keep p, with its P dV work)");
   parcel->add_option("--z", parcel_request.z, "redshift (default 0)");
   parcel->add_option("--config", config,
@@ -321,7 +327,7 @@ int main(int argc, char** argv) {
       if (sweep_jobs > 0) sweep_command.jobs = sweep_jobs;
       return onion::sweep::run_sweep(sweep_command);
     }
-    if (*parcel) return parcel_command(config, sets, out, parcel_request);
+    if (*parcel) return parcel_command(config, sets, out, parcel_mode, parcel_request);
     if (*white_frenk) return white_frenk_command(config, sets, out, halo, wf_from, wf_to, wf_step);
     if (*keys) {
       fmt::print("{}", onion::key_table_markdown());

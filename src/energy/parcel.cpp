@@ -34,8 +34,6 @@ void check_request(const ParcelRequest& r) {
   check(r.t_stop >= 0.0 && std::isfinite(r.t_stop),
         fmt::format("--t-stop {}: must be finite and >= 0", r.t_stop));
   check(r.dt > 0.0 && std::isfinite(r.dt), fmt::format("--dt {}: must be finite and > 0", r.dt));
-  check(r.mode == "isochoric" || r.mode == "isobaric",
-        fmt::format("--mode {}: must be isochoric or isobaric", r.mode));
   check(r.z > -1.0 && std::isfinite(r.z), fmt::format("--z {}: must be finite and > -1", r.z));
 }
 
@@ -82,7 +80,7 @@ void write_parcel(std::ostream& out, const ParcelRequest& r) {
       "# onion parcel: {} cooling from T0 = {} K to T_end = {} K{}, n_H = {} cm^-3 (rho = {} g "
       "cm^-3), z = {}, integrator = {} (rtol = {}, atol = {} u^n), dt = {} t_cool0 ({} s){}, "
       "cooling method = {}, gamma = {}\n",
-      r.mode, number(r.T0), number(r.T_end),
+      parcel_mode_names[r.mode], number(r.T0), number(r.T_end),
       r.t_stop > 0.0 ? fmt::format(" or t = {} s", number(r.t_stop)) : "", number(r.n_H),
       number(rho), number(r.z), integrator->name(), number(r.integrator.rtol),
       number(r.integrator.atol_rel), number(r.dt), number(dt_fixed * units.time_s()),
@@ -116,7 +114,7 @@ void write_parcel(std::ostream& out, const ParcelRequest& r) {
     rho_old[0] = gas.rho[0];
     double rho_new = gas.rho[0];
     work[0] = 0.0;
-    if (r.mode == "isobaric") {
+    if (r.mode == ParcelMode::isobaric) {
       rho_new = p0 / ((r.gamma - 1.0) * u) / scales.density;
       const double p_n = (r.gamma - 1.0) * gas.rho[0] * gas.u[0];  // code pressure
       work[0] = -p_n * (1.0 / rho_new - 1.0 / gas.rho[0]);         // eq (14)

@@ -156,6 +156,18 @@ void drift(GasState& gas, double dt_next, Range edges) {
   drift_loop(gas.r.data(), gas.v.data(), e.begin, e.end, dt_next);
 }
 
+void undo_kick_drift(GasState& gas, double dt_n, double dt_next, double t_relax) {
+  const double h = t_relax > 0.0 ? 0.5 * dt_n / t_relax : 0.0;
+  for (std::size_t i = 0; i < gas.edges(); ++i) {
+    gas.r[i] -= gas.v[i] * dt_next;
+    if (i == 0) continue;
+    if (h == 0.0)
+      gas.v[i] -= gas.accel[i] * dt_n;
+    else if (h != 1.0)  // at h = 1 the damped kick kept nothing of v^{n-1/2}
+      gas.v[i] = (gas.v[i] * (1.0 + h) - gas.accel[i] * dt_n) / (1.0 - h);
+  }
+}
+
 void update_zones(GasState& gas, const SchemeParams& params) {
   update_zones_loop(gas.r.data(), gas.v.data(), gas.dm.data(), gas.rho.data(), gas.u.data(),
                     gas.p.data(), gas.q.data(), gas.zones(), params.gamma - 1.0, params.c_q);

@@ -9,14 +9,13 @@
 
 #include "onion/core/constants.hpp"
 #include "onion/core/error.hpp"
+#include "onion/energy/preheat.hpp"
 #include "onion/gravity/interior_mass.hpp"
 #include "onion/io/json.hpp"
 #include "onion/io/run_output.hpp"
 #include "onion/io/text_file.hpp"
 #include "onion/problems/problem.hpp"
 #include "onion/setup/config.hpp"
-#include "onion/sim/checkpoint_fields.hpp"
-#include "onion/sim/checkpoint_state.hpp"
 #include "onion/sim/invariants.hpp"
 #include "onion/sim/phase_clock.hpp"
 #include "onion/sim/progress.hpp"
@@ -43,18 +42,27 @@ boundary::WallRules wall_rules(const Options& o) {
           .freeze_lapse = o.energy.freeze_lapse};
 }
 
+// [gas] preheat_temperature as a specific energy, through [gas] mu.
+double preheat_u(const Options& o, const Units& units) {
+  return cgs::k_B * o.gas.preheat_temperature /
+         ((o.gas.gamma - 1.0) * o.gas.mu * cgs::m_p * units.specific_energy_cgs());
+}
+
 }  // namespace
 
-Simulation::Simulation(Options opts)
+Simulation::Simulation(Options opts, State state)
     : opts_(std::move(opts)),
       units_(problems::run_units(opts_)),
       wall_rules_(wall_rules(opts_)),
       scheme_(problems::scheme_params(opts_)),
       dt_params_(problems::timestep_params(opts_)),
       centre_(problems::dark_centre(opts_)),
-      state_(problems::initial_state(opts_)),
+      state_(std::move(state)),
       temperatures_([this](std::size_t i) { return temperature_of(i); }) {
   if (problems::has_redshift(opts_)) cosmology_ = problems::run_cosmology(opts_);
+}
+
+Simulation::Simulation(Options opts) : Simulation(opts, problems::initial_state(opts)) {
   has_dark_ = state_.dark.size() > 0;
   wall_.emplace(state_, zones_, temperatures_, scheme_, has_dark_);
   events_ = analysis::ShellEvents(state_.gas.zones());
@@ -65,78 +73,6 @@ Simulation::Simulation(Options opts)
   s0_ = analysis::entropy(state_.gas, scheme_.gamma);
   const double scale = e0_.kinetic + e0_.thermal + std::abs(e0_.potential);
   energy_scale_ = scale > 0.0 ? scale : 1.0;
-}
-
-namespace {
-// The loop's own scalars in a checkpoint, beside those of State (sim/checkpoint_state.cpp).
-std::string limiter_key(std::size_t k) {
-  return "limiter_steps." + std::string(hydro::limiter_names[k]);
-}
-}  // namespace
-
-Simulation::Simulation(Options opts, const Checkpoint& cp)
-    : opts_(std::move(opts)),
-      units_(problems::run_units(opts_)),
-      wall_rules_(wall_rules(opts_)),
-      scheme_(problems::scheme_params(opts_)),
-      dt_params_(problems::timestep_params(opts_)),
-      centre_(problems::dark_centre(opts_)),
-      state_(unpack_state(cp)),
-      temperatures_([this](std::size_t i) { return temperature_of(i); }) {
-  if (problems::has_redshift(opts_)) cosmology_ = problems::run_cosmology(opts_);
-  has_dark_ = cp.scalar("has_dark") != 0.0;  // the wall's bookkeeping needs it first
-  wall_.emplace(state_, zones_, temperatures_, scheme_, has_dark_);
-  events_.register_zone_arrays(zones_);
-  make_energy_solver();
-  sim::CheckpointReader fields(cp);
-  checkpoint_fields(fields);
-  source_file_ = cp.source_file;
-  resumed_ = true;
-}
-
-// The loop's own part of a checkpoint, beside State's (sim/checkpoint_state.cpp): one list for
-// saving and restoring (sim/checkpoint_fields.hpp).
-template <class Fields>
-void Simulation::checkpoint_fields(Fields& f) {
-  f.value("has_dark", has_dark_);
-  f.values("shells.dm0", dm0_);
-  wall_->checkpoint(f);
-  events_.checkpoint(f, wall_->ids());
-  f.values("freeze_pending", freeze_flags_.values());
-  if (integrator_) integrator_->checkpoint(f);
-  f.value("radiated", radiated_);
-  f.value("e0.kinetic", e0_.kinetic);
-  f.value("e0.thermal", e0_.thermal);
-  f.value("e0.potential", e0_.potential);
-  f.value("e0.external", e0_.external);
-  f.value("s0", s0_);
-  f.value("energy_scale", energy_scale_);
-  f.value("energy_error", summary_.energy_error);
-  for (std::size_t k = 0; k < hydro::limiter_names.size(); ++k) {
-    // Checkpoints from before the acceleration criterion have no count for it.
-    if (k == static_cast<std::size_t>(hydro::Limiter::acceleration))
-      f.optional_value(limiter_key(k), summary_.limiter_steps[k]);
-    else
-      f.value(limiter_key(k), summary_.limiter_steps[k]);
-  }
-  f.value("next_snapshot", next_snapshot_);
-  f.value("last.dt", last_.dt);
-  f.value("last.limiter", last_.limiter);
-  f.value("last.index", last_.index);
-  f.value("output.snapshots", output_position_.snapshots);
-  f.values("output.segment_rows", output_position_.segment_rows);
-  f.value("wall_seconds", wall_before_);  // a restarted run adds its own
-}
-
-void Simulation::save_checkpoint(const std::filesystem::path& out_dir) {
-  Checkpoint cp;
-  cp.config_toml = to_toml(opts_);
-  cp.source_file = source_file_.empty() ? opts_.source_file : source_file_;
-  pack_state(state_, cp);
-  output_position_ = out_->checkpoint_position();
-  sim::CheckpointWriter fields(cp);
-  checkpoint_fields(fields);
-  write_checkpoint(out_dir / "checkpoint.h5", cp);
 }
 
 Simulation::~Simulation() = default;
@@ -216,7 +152,9 @@ void Simulation::make_energy_solver() {
   integrator_->register_zone_arrays(zones_);
   cooling_->set_redshift(cooling_redshift(state_.t));
   const Freezing f = opts_.energy.freezing;
-  wall_rules_.freeze = f == Freezing::on || (f == Freezing::automatic && o.name == "explicit");
+  // auto: on where the paper's cooling timestep binds (explicit), as in the paper.
+  wall_rules_.freeze =
+      f == Freezing::on || (f == Freezing::automatic && integrator_->needs_cooling_timestep());
   freeze_flags_ = boundary::FreezeFlags(dm0_.size());
 }
 
@@ -232,59 +170,33 @@ double Simulation::cooling_redshift(double t) const {
 void Simulation::advance_energy(GasState& gas, const hydro::ZoneWork& work, double dt) {
   if (!integrator_) {
     for (std::size_t i = 0; i < gas.zones(); ++i) gas.u[i] += work.work[i];  // eq (14)
-    hold_preheated(gas);
-    return;
+  } else {
+    // The rates at the redshift of mid-step.
+    const energy::EnergyStep step{state_.t,  dt,           cooling_redshift(state_.t + 0.5 * dt),
+                                  gas.u,     work.rho_old, gas.rho,
+                                  work.work, gas.dm,       {},
+                                  {}};
+    u_before_.assign(gas.u.begin(), gas.u.end());
+    try {
+      radiated_ += integrator_->advance(step);
+    } catch (const NumericalError& e) {
+      // The last snapshot shows the state at t^n that the message names, not a mix: rho^n and
+      // u^n are kept, r^n and v^{n-1/2} restored; q stays the step's q^{n+1}.
+      hydro::undo_kick_drift(gas, 0.5 * (state_.dt_prev + dt), dt, scheme_.t_relax);
+      gas.rho = work.rho_old;
+      gas.u = u_before_;
+      hydro::equation_of_state(scheme_.gamma, gas.rho, gas.u, gas.p);
+      throw NumericalError(fmt::format("step {}: {}", state_.step + 1, e.what()));
+    }
+    zone_radiated_.resize(gas.zones());
+    for (std::size_t i = 0; i < gas.zones(); ++i)
+      zone_radiated_[i] = (u_before_[i] + work.work[i]) - gas.u[i];
   }
-  // The rates at the redshift of mid-step.
-  const energy::EnergyStep step{state_.t,  dt,           cooling_redshift(state_.t + 0.5 * dt),
-                                gas.u,     work.rho_old, gas.rho,
-                                work.work, gas.dm,       {},
-                                {}};
-  u_before_.assign(gas.u.begin(), gas.u.end());
-  try {
-    radiated_ += integrator_->advance(step);
-  } catch (const NumericalError& e) {
-    roll_back_step(gas, work, dt);
-    throw NumericalError(fmt::format("step {}: {}", state_.step + 1, e.what()));
-  }
-  zone_radiated_.resize(gas.zones());
-  for (std::size_t i = 0; i < gas.zones(); ++i)
-    zone_radiated_[i] = (u_before_[i] + work.work[i]) - gas.u[i];
-  hold_preheated(gas);
-}
-
-// "The gas is held at a finite temperature prior to shocking" (§5): set, not floored, so the
-// infall's adiabatic compression does not heat it either. The energy the hold adds (or takes)
-// is booked in E_rad as negative radiation, so E_tot still closes; the shell events (which
-// read zone_radiated_) see only the cooling.
-void Simulation::hold_preheated(GasState& gas) {
-  const double temperature = opts_.gas.preheat_temperature;
-  if (temperature <= 0.0) return;
-  const double u_hold =
-      cgs::k_B * temperature /
-      ((scheme_.gamma - 1.0) * opts_.gas.mu * cgs::m_p * units_.specific_energy_cgs());
-  const std::vector<double>& t_shock = events_.t_shock();
-  double added = 0.0;
-  for (std::size_t i = 0; i < gas.zones(); ++i) {
-    if (!std::isnan(t_shock[wall_->id(i)])) continue;
-    added += gas.dm[i] * (u_hold - gas.u[i]);
-    gas.u[i] = u_hold;
-  }
-  radiated_ -= added;
-}
-
-// The integrator failed inside the step, after the drift: the last snapshot should show the
-// state at t^n that the message names, not a mix. rho^n and u^n are kept; r^n and v^{n-1/2}
-// follow from undoing eqs (10) and (9) (to rounding); q stays the step's q^{n+1}.
-void Simulation::roll_back_step(GasState& gas, const hydro::ZoneWork& work, double dt) {
-  const double dt_n = 0.5 * (state_.dt_prev + dt);  // eq (12)
-  for (std::size_t i = 0; i < gas.edges(); ++i) {
-    gas.r[i] -= gas.v[i] * dt;
-    if (i > 0) gas.v[i] -= gas.accel[i] * dt_n;
-  }
-  gas.rho = work.rho_old;
-  gas.u = u_before_;
-  hydro::equation_of_state(scheme_.gamma, gas.rho, gas.u, gas.p);
+  // The shell events (which read zone_radiated_) see only the cooling; the hold's energy is
+  // booked in E_rad as negative radiation.
+  if (opts_.gas.preheat_temperature > 0.0)
+    radiated_ -=
+        energy::hold_unshocked(gas, preheat_u(opts_, units_), events_.t_shock(), wall_->ids());
 }
 
 double Simulation::temperature_of(std::size_t i) const {

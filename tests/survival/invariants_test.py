@@ -20,7 +20,7 @@ edge is non-finite, each of which is checked (and reported) first; rho = 0 is ov
 The last snapshot is at the time the message names: after the step for the invariant
 checks, and at the start of the failing step for the energy integrators, which fail inside
 the step after the gas has moved: the run undoes the drift and kick first
-(Simulation::roll_back_step), so that snapshot is the state of t^n (here, failing at step
+(hydro::undo_kick_drift), so that snapshot is the state of t^n (here, failing at step
 1, the same as the first snapshot).
 usage: invariants_test.py --onion ONION --out DIR
 """

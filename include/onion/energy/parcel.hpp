@@ -4,6 +4,7 @@
 
 #include "onion/cooling/cooling_options.hpp"
 #include "onion/core/constants.hpp"
+#include "onion/core/enum_names.hpp"
 #include "onion/core/units.hpp"
 #include "onion/energy/integrator.hpp"
 
@@ -14,6 +15,10 @@
 // at rho = p / ((gamma - 1) u).
 namespace onion::energy {
 
+// isobaric: compressed at each step to keep the pressure of the start, with its p dV work.
+enum class ParcelMode { isochoric, isobaric };
+inline constexpr EnumNames<ParcelMode, 2> parcel_mode_names{{"isochoric", "isobaric"}};
+
 struct ParcelRequest {
   double n_H = 1.0;      // initial hydrogen density, cm^-3
   double T0 = 1e6;       // initial temperature, K
@@ -23,9 +28,9 @@ struct ParcelRequest {
   // fixed, as a hydro step set by other criteria would be. An integrator that needs the
   // cooling timestep (explicit) takes the smaller of this and eq (21) with c_cool.
   double dt = 0.01;
-  double c_cool = 0.1;             // c_c of eq (21) ([scheme] c_cool)
-  std::string mode = "isochoric";  // or "isobaric"
-  double z = 0.0;                  // redshift of the rates
+  double c_cool = 0.1;  // c_c of eq (21) ([scheme] c_cool)
+  ParcelMode mode = ParcelMode::isochoric;
+  double z = 0.0;  // redshift of the rates
   IntegratorOptions integrator;
   CoolingOptions cooling;               // the physics and the method ([cooling] keys)
   double gamma = 5.0 / 3.0;             // [gas] gamma

@@ -76,6 +76,11 @@ void advance(State& state, const SchemeParams& params, double dt_next,
 void kick(GasState& gas, double dt_n, double t_relax, Range edges = {});  // eq (9)
 void drift(GasState& gas, double dt_next, Range edges = {});              // eq (10)
 
+// drift(dt_next) after kick(dt_n, t_relax) undone: r^n and v^{n-1/2} back from r^{n+1} and
+// v^{n+1/2}, to rounding. For a step that fails after the drift, whose last snapshot must show
+// the state at t^n.
+void undo_kick_drift(GasState& gas, double dt_n, double dt_next, double t_relax);
+
 }  // namespace onion::hydro
 
 #include "onion/hydro/gas_scheme_inl.hpp"

@@ -56,6 +56,8 @@ class Simulation {
   [[nodiscard]] std::optional<double> redshift() const;
 
  private:
+  // What both public constructors share: the run's parameters from `opts`, and `state`.
+  Simulation(Options opts, State state);
   [[nodiscard]] hydro::Timestep choose_timestep();
   void write_snapshot();
   void record_history(const hydro::Timestep& dt);
@@ -63,10 +65,7 @@ class Simulation {
   void write_summary(const std::filesystem::path& out_dir) const;
   // The gas's energy over a step: the work of eq (14) (the integrators add cooling here).
   void advance_energy(GasState& gas, const hydro::ZoneWork& work, double dt);
-  // §5's pre-heating test: holds every zone that has not shocked at [gas] preheat_temperature.
-  void hold_preheated(GasState& gas);
   void track_shells();
-  void roll_back_step(GasState& gas, const hydro::ZoneWork& work, double dt);
   // With [cooling] enabled: the cooling model and the [energy] integrator; else nothing.
   void make_energy_solver();
   // The redshift of the rates at time t: the run's clock, or z = 0 without one.
@@ -76,6 +75,7 @@ class Simulation {
   [[nodiscard]] double temperature_of(std::size_t i) const;
   // The rules at the inner wall at the end of a step (boundary/inner_wall.hpp).
   void apply_inner_wall();
+  // sim/simulation_checkpoint.cpp
   void save_checkpoint(const std::filesystem::path& out_dir);
   template <class Fields>
   void checkpoint_fields(Fields& f);

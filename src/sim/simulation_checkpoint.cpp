@@ -1,0 +1,78 @@
+#include "onion/sim/simulation.hpp"
+
+#include <string>
+
+#include "onion/io/checkpoint.hpp"
+#include "onion/setup/config.hpp"
+#include "onion/sim/checkpoint_fields.hpp"
+#include "onion/sim/checkpoint_state.hpp"
+
+// A run's checkpoint: State's fields (sim/checkpoint_state.cpp) and the loop's, listed once in
+// checkpoint_fields for saving and restoring (sim/checkpoint_fields.hpp).
+namespace onion {
+
+namespace {
+// The loop's own scalars in a checkpoint, beside those of State (sim/checkpoint_state.cpp).
+std::string limiter_key(std::size_t k) {
+  return "limiter_steps." + std::string(hydro::limiter_names[k]);
+}
+}  // namespace
+
+Simulation::Simulation(Options opts, const Checkpoint& cp)
+    : Simulation(std::move(opts), unpack_state(cp)) {
+  has_dark_ = cp.scalar("has_dark") != 0.0;  // the wall's bookkeeping needs it first
+  wall_.emplace(state_, zones_, temperatures_, scheme_, has_dark_);
+  events_.register_zone_arrays(zones_);
+  make_energy_solver();
+  sim::CheckpointReader fields(cp);
+  checkpoint_fields(fields);
+  source_file_ = cp.source_file;
+  resumed_ = true;
+}
+
+// The loop's own part of a checkpoint, beside State's (sim/checkpoint_state.cpp): one list for
+// saving and restoring (sim/checkpoint_fields.hpp).
+template <class Fields>
+void Simulation::checkpoint_fields(Fields& f) {
+  f.value("has_dark", has_dark_);
+  f.values("shells.dm0", dm0_);
+  wall_->checkpoint(f);
+  events_.checkpoint(f, wall_->ids());
+  f.values("freeze_pending", freeze_flags_.values());
+  if (integrator_) integrator_->checkpoint(f);
+  f.value("radiated", radiated_);
+  f.value("e0.kinetic", e0_.kinetic);
+  f.value("e0.thermal", e0_.thermal);
+  f.value("e0.potential", e0_.potential);
+  f.value("e0.external", e0_.external);
+  f.value("s0", s0_);
+  f.value("energy_scale", energy_scale_);
+  f.value("energy_error", summary_.energy_error);
+  for (std::size_t k = 0; k < hydro::limiter_names.size(); ++k) {
+    // Checkpoints from before the acceleration criterion have no count for it.
+    if (k == static_cast<std::size_t>(hydro::Limiter::acceleration))
+      f.optional_value(limiter_key(k), summary_.limiter_steps[k]);
+    else
+      f.value(limiter_key(k), summary_.limiter_steps[k]);
+  }
+  f.value("next_snapshot", next_snapshot_);
+  f.value("last.dt", last_.dt);
+  f.value("last.limiter", last_.limiter);
+  f.value("last.index", last_.index);
+  f.value("output.snapshots", output_position_.snapshots);
+  f.values("output.segment_rows", output_position_.segment_rows);
+  f.value("wall_seconds", wall_before_);  // a restarted run adds its own
+}
+
+void Simulation::save_checkpoint(const std::filesystem::path& out_dir) {
+  Checkpoint cp;
+  cp.config_toml = to_toml(opts_);
+  cp.source_file = source_file_.empty() ? opts_.source_file : source_file_;
+  pack_state(state_, cp);
+  output_position_ = out_->checkpoint_position();
+  sim::CheckpointWriter fields(cp);
+  checkpoint_fields(fields);
+  write_checkpoint(out_dir / "checkpoint.h5", cp);
+}
+
+}  // namespace onion

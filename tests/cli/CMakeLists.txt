@@ -1,0 +1,7 @@
+# The command line's own options (not input keys): bad values refused with one line, exit 2.
+if(NOT ONION_PYTHON)
+  return()
+endif()
+add_test(NAME cli.bad_options
+         COMMAND ${ONION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bad_options.py --onion $<TARGET_FILE:onion>)
+set_tests_properties(cli.bad_options PROPERTIES LABELS cli)

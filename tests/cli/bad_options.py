@@ -1,0 +1,37 @@
+"""Bad values of the command line's own options: each must exit 2 with one line on stderr that
+names the option and the value, and write nothing to stdout.
+
+usage: bad_options.py --onion ONION
+"""
+import argparse
+import subprocess
+import sys
+
+# (arguments, text the one line must contain)
+CASES = [
+    (["parcel", "--mode", "adiabatic"], "--mode adiabatic: must be isochoric or isobaric"),
+    (["parcel", "--nH", "-1"], "--nH -1"),
+    (["parcel", "--T0", "1e4", "--T-end", "2e4"], "--T-end"),
+    (["parcel", "--dt", "0"], "--dt 0"),
+    (["parcel", "--z", "-2"], "--z -2"),
+    (["parcel", "--integrator", "rk4"], "rk4"),
+]
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--onion", required=True)
+    args = ap.parse_args()
+    failed = 0
+    for argv, text in CASES:
+        p = subprocess.run([args.onion, *argv], capture_output=True, text=True, timeout=60)
+        lines = p.stderr.strip().splitlines()
+        ok = p.returncode == 2 and len(lines) == 1 and text in lines[0] and not p.stdout
+        print(("ok   " if ok else "FAIL ") + " ".join(argv) + f": exit {p.returncode}, "
+              + repr(p.stderr.strip()))
+        failed += not ok
+    sys.exit(1 if failed else 0)
+
+
+if __name__ == "__main__":
+    main()
