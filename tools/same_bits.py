@@ -2,7 +2,8 @@
 """Runs the same inputs with two onion binaries and says whether their outputs are the same bits.
 
 For a change that must not move a number (a refactoring): every dataset and attribute of run.h5
-and of each snapshot file, and every value of summary.json except the wall-clock ones must be
+and of each snapshot file (the resolved input in /config key by key: a key only the new binary
+knows is listed, not counted), and every value of summary.json except the wall-clock ones must be
 identical, NaN matching NaN.
 The cases cover each rule at the inner wall (freezing, accretion, the cushion, the lapse),
 each energy integrator, dark shells, pre-heating and the table and polytrope profiles; each
@@ -18,11 +19,14 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import tomllib
 
 import h5py
 import numpy as np
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(root, "tests", "regression"))
+from check import flatten  # noqa: E402  (nested tables to "section.key")
 collapse = os.path.join(root, "examples", "collapse.toml")
 peak_1e9 = ["--set", "peak.filter_mass=1e9"]
 CASES = {
@@ -75,6 +79,8 @@ def h5_differences(path_a, path_b):
             for k, v in obj.attrs.items():
                 if k not in other.attrs or not same(v, other.attrs[k]):
                     out.append(f"{name}@{k}")
+            if name == "config":  # compared by config_differences
+                return
             if isinstance(obj, h5py.Dataset) and not same(obj[()], other[()]):
                 out.append(name)
         fa.visititems(visit)
@@ -82,6 +88,21 @@ def h5_differences(path_a, path_b):
         fb.visit(lambda name: extra.append(name) if name not in fa else None)
         out += [f"{n} extra" for n in extra]
     return out
+
+
+def config_differences(path_a, path_b):
+    """run.h5's /config, the resolved input as TOML, key by key: a key only the new binary
+    knows (a new input key, at the default that keeps the old behaviour) is not a difference
+    but is listed, so that the reader can check that its default is the old behaviour.
+    Returns (differences, keys only in the new)."""
+    texts = []
+    for path in (path_a, path_b):
+        with h5py.File(path, "r") as f:
+            raw = f["config"][()]
+            texts.append(raw.decode() if isinstance(raw, bytes) else str(raw))
+    a, b = (flatten(tomllib.loads(t)) for t in texts)
+    diffs = [f"config {k}: {a[k]!r} != {b.get(k)!r}" for k in sorted(a) if a[k] != b.get(k)]
+    return diffs, sorted(set(b) - set(a))
 
 
 def snapshot_differences(dir_a, dir_b):
@@ -136,6 +157,8 @@ def main():
         codes = [run(binary, toml, sets, d) for binary, d in zip((args.old, args.new), dirs)]
         diffs = [] if codes[0] == codes[1] else [f"exit codes {codes[0]} != {codes[1]}"]
         diffs += h5_differences(*(os.path.join(d, "run.h5") for d in dirs))
+        config_diffs, new_keys = config_differences(*(os.path.join(d, "run.h5") for d in dirs))
+        diffs += config_diffs
         diffs += snapshot_differences(*dirs)
         summaries = []
         for d in dirs:
@@ -144,7 +167,8 @@ def main():
         diffs += json_differences(*summaries)
         steps = summaries[1].get("steps")
         print(f"{name:28s} {'same' if not diffs else 'DIFFERENT'}  ({steps} steps, exit {codes[1]})"
-              + ("" if not diffs else ": " + "; ".join(diffs[:8])), flush=True)
+              + ("" if not diffs else ": " + "; ".join(diffs[:8]))
+              + ("" if not new_keys else f" (new keys: {', '.join(new_keys)})"), flush=True)
         failed += bool(diffs)
     sys.exit(1 if failed else 0)
 
