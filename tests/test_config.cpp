@@ -68,7 +68,7 @@ TEST_CASE("the registry is consistent with Options") {
     CHECK_FALSE(key.unit.empty());
     CHECK_FALSE(key.meaning.empty());
   }
-  CHECK(names.size() == 94);
+  CHECK(names.size() == 101);
   CHECK(find_key("scheme", "c_qq") == nullptr);
   // The defaults satisfy their own ranges and each other.
   CHECK_NOTHROW(validate_options(Options{}));
@@ -87,7 +87,7 @@ TEST_CASE("every key can be set and read back through its binding") {
   CHECK(describe_allowed(*find_key("gas", "gamma")) == "> 1");
   CHECK(describe_allowed(*find_key("initial", "n_shells")) == "in [0, 100000000]");
   CHECK(describe_allowed(*find_key("initial", "profile")) ==
-        "one of polytrope, table, tophat, gaussian, peak");
+        "one of polytrope, table, tophat, gaussian, peak, noh");
 }
 
 TEST_CASE("an empty file gives the defaults") {
@@ -261,6 +261,10 @@ TEST_CASE("keys that contradict each other") {
   check_message(error_for("[initial]\nprofile = \"tophat\"\n[tophat]\nr_outer = 0.5\n"
                           "[boundary]\nr_min = 0.5\n"),
                 {"input.toml:", "[tophat] r_outer = 0.5 must be > [boundary] r_min = 0.5"});
+  check_message(error_for("[initial]\nprofile = \"tophat\"\n[dark]\nn_shells = 10\nr_c = 0.01\n"
+                          "[cosmology]\nomega_b = 0.5\n[scheme]\nenergy_update = \"compatible\"\n"),
+                {"input.toml:", "[scheme] energy_update = \"compatible\" is for gas only so far",
+                 "[dark] n_shells = 10"});
   // An override can settle what the file left contradictory.
   const TempDir dir;
   CHECK(load_error(dir.write("[boundary]\np_ext = 0.5\n"), {"boundary.outer=pressure"}).empty());
@@ -281,6 +285,7 @@ TEST_CASE("to_toml gives back the same Options") {
   options.run.gravity = false;
   options.gas.gamma = 5.0 / 3.0;
   options.scheme.c_courant = 0.1;
+  options.scheme.energy_update = EnergyUpdate::compatible;
   options.units.length_cm = 3.0856775814913673e21;
   options.problem<problems::PolytropeOptions>().mass = 2.0;
   options.boundary.outer = OuterBoundary::pressure;

@@ -166,3 +166,120 @@ TEST_CASE(
   CHECK(fused.gas.rho == split.gas.rho);
   CHECK(*std::max_element(fused.gas.q.begin(), fused.gas.q.end()) > 0.0);
 }
+
+namespace {
+
+// Spherical Noh on a grid: N zones of equal width in r in [0, 1], rho = 1, u = 1e-6, v = -1
+// (the centre at rest), no gravity, a free surface.
+State noh_state(std::size_t n) {
+  State s;
+  s.gas.resize(n);
+  for (std::size_t i = 0; i <= n; ++i) s.gas.r[i] = static_cast<double>(i) / static_cast<double>(n);
+  for (std::size_t i = 1; i <= n; ++i) s.gas.v[i] = -1.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    s.gas.rho[i] = 1.0;
+    s.gas.dm[i] = 4.0 * pi / 3.0 * (std::pow(s.gas.r[i + 1], 3) - std::pow(s.gas.r[i], 3));
+    s.gas.u[i] = 1e-6;
+  }
+  hydro::edge_masses(s.gas.dm, s.gas.dm_edge);
+  hydro::equation_of_state(5.0 / 3.0, s.gas.rho, s.gas.u, s.gas.p);
+  gravity::interior_mass_gas_only(s);
+  return s;
+}
+
+double kinetic_plus_thermal(const GasState& gas) {
+  double e = 0.0;
+  for (std::size_t i = 0; i < gas.edges(); ++i) e += 0.5 * gas.dm_edge[i] * gas.v[i] * gas.v[i];
+  for (std::size_t i = 0; i < gas.zones(); ++i) e += gas.dm[i] * gas.u[i];
+  return e;
+}
+
+// One step of [scheme] energy_update = "compatible" as Simulation::step takes it, the energy
+// being eq (14)'s work alone.
+void compatible_adiabatic_step(State& s, const hydro::SchemeParams& params, double dt,
+                               hydro::ZoneWork& work, hydro::CompatibleScratch& scratch) {
+  hydro::compatible_step(s.gas, params, dt, work, scratch);
+  for (std::size_t i = 0; i < s.gas.zones(); ++i) s.gas.u[i] += work.work[i];
+  hydro::equation_of_state(params.gamma, s.gas.rho, s.gas.u, s.gas.p);
+  s.advance_clock(dt);
+}
+
+}  // namespace
+
+TEST_CASE("compatible_step: the total energy of a Noh shock kept to round-off; eq (14) loses it") {
+  hydro::SchemeParams params;
+  params.gravity = false;
+  State compatible = noh_state(200), paper = compatible;
+  const double e0 = kinetic_plus_thermal(compatible.gas);
+  hydro::ZoneWork work;
+  hydro::CompatibleScratch scratch;
+  hydro::TimestepParams dt_params;
+  dt_params.gravity = false;
+  auto dt_of = [&](const State& s) {
+    return std::min(hydro::gas_timestep(s.gas, dt_params).dt, 0.3 - s.t);
+  };
+  double worst = 0.0;
+  while (compatible.t < 0.3) {  // the shock is at r = 0.1, 20 zones out
+    compatible_adiabatic_step(compatible, params, dt_of(compatible), work, scratch);
+    worst = std::max(worst, std::abs(kinetic_plus_thermal(compatible.gas) - e0) / e0);
+  }
+  CHECK(worst < 1e-13);
+  CHECK(*std::max_element(compatible.gas.q.begin(), compatible.gas.q.end()) > 0.0);
+  // Behind the shock (at r = 0.1) the gas has u = v^2/2 = 0.5; in front it is still cold. (Its
+  // density, 64, is reached only at higher resolution: these equal-width zones put little
+  // mass near the centre, where wall heating lowers it.)
+  for (const std::size_t i : {40, 60, 70}) {
+    CAPTURE(i);
+    CHECK(compatible.gas.r[i] < 0.1);
+    CHECK(compatible.gas.u[i] == doctest::Approx(0.5).epsilon(0.1));
+  }
+  CHECK(compatible.gas.r[90] > 0.1);
+  CHECK(compatible.gas.u[90] < 1e-5);
+  hydro::edge_acceleration(paper.gas, params, paper.gas.accel);
+  while (paper.t < 0.3)
+    hydro::advance(paper, params, dt_of(paper), gravity::interior_mass_gas_only);
+  CHECK(std::abs(kinetic_plus_thermal(paper.gas) - e0) / e0 > 1e-4);
+}
+
+TEST_CASE("compatible_step: second order in dt on a smooth flow") {
+  // A shell of gas between r = 0.5 and 1.5 with a smooth pressure bump, held outside by the
+  // mean pressure: sound waves and no shock within t = 0.2 (q off to keep the flow smooth).
+  hydro::SchemeParams params;
+  params.gravity = false;
+  params.c_q = 0.0;
+  params.p_ext = (params.gamma - 1.0) * 1.0;
+  const std::size_t n = 40;
+  State s0;
+  s0.gas.resize(n);
+  for (std::size_t i = 0; i <= n; ++i) s0.gas.r[i] = 0.5 + static_cast<double>(i) / n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double rc = 0.5 * (s0.gas.r[i] + s0.gas.r[i + 1]);
+    s0.gas.rho[i] = 1.0;
+    s0.gas.dm[i] = 4.0 * pi / 3.0 * (std::pow(s0.gas.r[i + 1], 3) - std::pow(s0.gas.r[i], 3));
+    s0.gas.u[i] = 1.0 + 0.2 * std::cos(pi * (rc - 1.0));
+  }
+  hydro::edge_masses(s0.gas.dm, s0.gas.dm_edge);
+  hydro::equation_of_state(params.gamma, s0.gas.rho, s0.gas.u, s0.gas.p);
+  auto run = [&](int steps) {
+    State s = s0;
+    hydro::ZoneWork work;
+    hydro::CompatibleScratch scratch;
+    for (int k = 0; k < steps; ++k)
+      compatible_adiabatic_step(s, params, 0.2 / steps, work, scratch);
+    return s;
+  };
+  const State a = run(25), b = run(50), c = run(100);
+  double e_ab = 0.0, e_bc = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    e_ab = std::max(e_ab, std::abs(a.gas.u[i] - b.gas.u[i]));
+    e_bc = std::max(e_bc, std::abs(b.gas.u[i] - c.gas.u[i]));
+  }
+  for (std::size_t i = 0; i <= n; ++i) {
+    e_ab = std::max(e_ab, std::abs(a.gas.r[i] - b.gas.r[i]));
+    e_bc = std::max(e_bc, std::abs(b.gas.r[i] - c.gas.r[i]));
+  }
+  CAPTURE(e_ab);
+  CAPTURE(e_bc);
+  CHECK(e_bc > 0.0);
+  CHECK(e_ab / e_bc == doctest::Approx(4.0).epsilon(0.1));  // first order would give 2
+}

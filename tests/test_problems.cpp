@@ -2,11 +2,13 @@
 // the questions a run asks of them answered by the problem, not by comparing its name.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <set>
 #include <string>
 
 #include "onion/core/error.hpp"
 #include "onion/input/options.hpp"
+#include "onion/problems/noh.hpp"
 #include "onion/problems/peak.hpp"
 #include "onion/problems/problem.hpp"
 #include "onion/problems/tophat.hpp"
@@ -28,7 +30,7 @@ TEST_CASE("every problem is a choice of [initial] profile and owns a section of 
       CHECK(find_key(key.section, key.name) == find_key(p->name(), key.name));
     }
   }
-  CHECK(seen.size() == 5);
+  CHECK(seen.size() == 6);
 }
 
 TEST_CASE("a problem's inputs: defaults until set, copied with the Options, each its own") {
@@ -72,4 +74,55 @@ TEST_CASE("clock, wall and units come from the problem") {
   o.units.system = UnitSystem::cosmic;
   o.boundary.r_min = 0.0;
   CHECK_THROWS_AS(validate_options(o), InputError);
+}
+
+TEST_CASE("zone spacings: equal masses, equal widths, widths in a constant ratio") {
+  using problems::ZoneSpacing;
+  const double r_in = 0.5, r_out = 2.0;
+  const std::size_t n = 20;
+  const auto mass = problems::uniform_sphere_edges(ZoneSpacing::equal_mass, r_in, r_out, n, 1.0);
+  const auto width = problems::uniform_sphere_edges(ZoneSpacing::equal_radius, r_in, r_out, n, 1.0);
+  const auto ratio = problems::uniform_sphere_edges(ZoneSpacing::geometric, r_in, r_out, n, 1.1);
+  for (const auto* r : {&mass, &width, &ratio}) {
+    REQUIRE(r->size() == n + 1);
+    CHECK(r->front() == r_in);
+    CHECK(r->back() == r_out);
+  }
+  const double shell = (r_out * r_out * r_out - r_in * r_in * r_in) / static_cast<double>(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    CHECK(std::pow(mass[i + 1], 3) - std::pow(mass[i], 3) == doctest::Approx(shell));
+    CHECK(width[i + 1] - width[i] == doctest::Approx((r_out - r_in) / static_cast<double>(n)));
+    if (i > 0) CHECK((ratio[i + 1] - ratio[i]) / (ratio[i] - ratio[i - 1]) == doctest::Approx(1.1));
+  }
+  // A ratio of 1 is equal widths.
+  const auto one = problems::uniform_sphere_edges(ZoneSpacing::geometric, r_in, r_out, n, 1.0);
+  for (std::size_t i = 0; i <= n; ++i) CHECK(one[i] == doctest::Approx(width[i]));
+}
+
+TEST_CASE("noh: uniform cold gas falling in, the centre at rest; no gravity, no wall") {
+  Options o;
+  o.initial.profile = "noh";
+  o.initial.n_shells = 50;
+  o.run.gravity = false;
+  o.problem<problems::NohOptions>().speed = 2.0;
+  const State s = problems::initial_state(o);
+  REQUIRE(s.gas.zones() == 50);
+  CHECK(s.gas.r.front() == 0.0);
+  CHECK(s.gas.r.back() == 1.0);
+  CHECK(s.gas.v[0] == 0.0);
+  for (std::size_t i = 1; i <= 50; ++i) CHECK(s.gas.v[i] == -2.0);
+  double mass = 0.0;
+  for (std::size_t i = 0; i < 50; ++i) {
+    CHECK(s.gas.rho[i] == doctest::Approx(1.0));
+    mass += s.gas.dm[i];
+  }
+  CHECK(mass == doctest::Approx(4.0 * 3.141592653589793 / 3.0));
+  o.run.gravity = true;
+  CHECK_THROWS_WITH_AS(validate_options(o),
+                       doctest::Contains("profile = \"noh\" is a test without gravity"),
+                       InputError);
+  o.run.gravity = false;
+  o.boundary.r_min = 0.1;
+  CHECK_THROWS_WITH_AS(validate_options(o), doctest::Contains("[boundary] r_min = 0.1 must be 0"),
+                       InputError);
 }

@@ -7,13 +7,14 @@
 
 namespace onion::analysis {
 
-Energies energies(const State& state, bool gravity, double p_ext) {
+Energies energies(const State& state, bool gravity, double p_ext, bool gas_synchronous) {
   const GasState& gas = state.gas;
   const DarkShells& dark = state.dark;
   Energies e;
   const double half_dt = 0.5 * state.dt_prev;
+  const double gas_half_dt = gas_synchronous ? 0.0 : half_dt;
   for (std::size_t i = 0; i < gas.edges(); ++i) {
-    const double v = gas.v[i] + gas.accel[i] * half_dt;
+    const double v = gas.v[i] + gas.accel[i] * gas_half_dt;
     e.kinetic += 0.5 * gas.dm_edge[i] * v * v;
   }
   for (std::size_t j = 0; j < dark.size(); ++j) {
@@ -27,6 +28,10 @@ Energies energies(const State& state, bool gravity, double p_ext) {
     e.external = p_ext * 4.0 * pi / 3.0 * r * r * r;
   }
   return e;
+}
+
+Energies energies(const State& state, const hydro::SchemeParams& scheme) {
+  return energies(state, scheme.gravity, scheme.p_ext, scheme.compatible);
 }
 
 double entropy(const GasState& gas, double gamma) {

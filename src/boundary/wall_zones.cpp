@@ -55,7 +55,7 @@ WallZones::WallZones(State& state, ZoneRegistry& zones, ZoneTemperatures& temper
 }
 
 double WallZones::total_energy() const {
-  return analysis::energies(state_, scheme_.gravity, scheme_.p_ext).total();
+  return analysis::energies(state_, scheme_).total();
 }
 
 void WallZones::remove_innermost() {

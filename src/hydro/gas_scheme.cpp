@@ -168,6 +168,65 @@ void undo_kick_drift(GasState& gas, double dt_n, double dt_next, double t_relax)
   }
 }
 
+namespace {
+
+// The corrector's zone loop of compatible_step: the work of zone i from P^{n+1/2} on its edges'
+// areas at t^{n+1/2} (as edge_acceleration_loop has them) times the edges' displacements.
+ONION_MULTIVERSION
+void compatible_work_loop(const double* __restrict r_half, const double* __restrict v_bar,
+                          const double* __restrict dm, const double* __restrict p_half,
+                          const double* __restrict q_half, double* __restrict work,
+                          double* __restrict viscous_work, std::size_t n, double dt) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const double area_in = 4.0 * pi * (r_half[i] * r_half[i]);
+    const double area_out = 4.0 * pi * (r_half[i + 1] * r_half[i + 1]);
+    const double dv = (area_out * v_bar[i + 1] - area_in * v_bar[i]) * dt / dm[i];
+    work[i] = -((p_half[i] + q_half[i]) * dv);
+    viscous_work[i] = -(q_half[i] * dv);
+  }
+}
+
+ONION_MULTIVERSION
+void density_loop(const double* __restrict r, const double* __restrict dm, double* __restrict rho,
+                  std::size_t n) {
+  constexpr double four_thirds_pi = 4.0 * pi / 3.0;
+  for (std::size_t i = 0; i < n; ++i)
+    rho[i] = dm[i] / (four_thirds_pi * (r[i + 1] * r[i + 1] * r[i + 1] - r[i] * r[i] * r[i]));
+}
+
+}  // namespace
+
+void compatible_step(GasState& gas, const SchemeParams& params, double dt, ZoneWork& work,
+                     CompatibleScratch& s) {
+  const std::size_t n = gas.zones();
+  if (n == 0) return;
+  s.r0.assign(gas.r.begin(), gas.r.end());
+  s.v0.assign(gas.v.begin(), gas.v.end());
+  s.p0.assign(gas.p.begin(), gas.p.end());
+  // Predictor, to t^{n+1/2}: work.rho_old keeps rho^n.
+  drift(gas, 0.5 * dt);
+  update_zones_work(gas, params, work);
+  const double gm1 = params.gamma - 1.0;
+  for (std::size_t i = 0; i < n; ++i) gas.p[i] = gm1 * gas.rho[i] * (gas.u[i] + work.work[i]);
+  edge_acceleration(gas, params, gas.accel);  // eq (9) at t^{n+1/2}
+  // Corrector, to t^{n+1}.
+  s.r_half.assign(gas.r.begin(), gas.r.end());
+  std::copy(s.r0.begin(), s.r0.end(), gas.r.begin());
+  kick(gas, dt, params.t_relax);
+  s.v_bar.resize(gas.edges());
+  for (std::size_t i = 0; i < gas.edges(); ++i) s.v_bar[i] = 0.5 * (s.v0[i] + gas.v[i]);
+  compatible_work_loop(s.r_half.data(), s.v_bar.data(), gas.dm.data(), gas.p.data(), gas.q.data(),
+                       work.work.data(), work.viscous_work.data(), n, dt);
+  for (std::size_t i = 1; i < gas.edges(); ++i) gas.r[i] += s.v_bar[i] * dt;
+  density_loop(gas.r.data(), gas.dm.data(), gas.rho.data(), n);
+  std::copy(s.p0.begin(), s.p0.end(), gas.p.begin());
+}
+
+void undo_compatible_step(GasState& gas, const CompatibleScratch& s) {
+  std::copy(s.r0.begin(), s.r0.end(), gas.r.begin());
+  std::copy(s.v0.begin(), s.v0.end(), gas.v.begin());
+}
+
 void update_zones(GasState& gas, const SchemeParams& params) {
   update_zones_loop(gas.r.data(), gas.v.data(), gas.dm.data(), gas.rho.data(), gas.u.data(),
                     gas.p.data(), gas.q.data(), gas.zones(), params.gamma - 1.0, params.c_q);

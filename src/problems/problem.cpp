@@ -82,6 +82,7 @@ hydro::SchemeParams scheme_params(const Options& opts) {
   p.c_q = opts.scheme.c_q;
   p.p_ext = opts.boundary.outer == OuterBoundary::pressure ? opts.boundary.p_ext : 0.0;
   p.gravity = opts.run.gravity;
+  p.compatible = opts.scheme.energy_update == EnergyUpdate::compatible;
   return p;
 }
 

@@ -9,11 +9,12 @@ const Problem& table_problem();
 const Problem& tophat_problem();
 const Problem& gaussian_problem();
 const Problem& peak_problem();
+const Problem& noh_problem();
 
 const std::vector<const Problem*>& registry() {
   static const std::vector<const Problem*> all = {
       &polytrope_problem(), &table_problem(), &tophat_problem(),
-      &gaussian_problem(),  &peak_problem(),
+      &gaussian_problem(),  &peak_problem(),  &noh_problem(),
   };
   return all;
 }

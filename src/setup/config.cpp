@@ -69,6 +69,7 @@ std::vector<KeySpec> make_registry() {
     scheme.key(&S::c_vel, "c_vel", above(0), "-", "c_v, eq 22", "timestep factor of the time for neighbouring edges to meet"),
     scheme.key(&S::c_acc, "c_acc", above(0), "-", "", "timestep factor of the time in which the edges' accelerations close a zone, (dr / -(a_k+1 - a_k))^(1/2): onion's addition to eqs 19-22, for zones at rest between very different pressures"),
     scheme.key(&S::dt_max, "dt_max", at_least(0), "code time", "", "upper bound on the timestep; 0: none"),
+    scheme.choice(&S::energy_update, "energy_update", energy_update_names, "-", "eq 14", "paper: eq (14) as printed, first order in time; compatible: a midpoint step whose internal-energy change comes from the same forces and edge displacements as the kinetic energy's, so that without gravity and cooling the total energy is conserved to round-off (gas only so far)"),
 
     boundary.key(&B::r_min, "r_min", at_least(0), "code length", "", "radius of the rigid inner wall"),
     boundary.choice(&B::outer, "outer", outer_boundary_names, "-", "", "outer boundary: free surface (p = 0 outside) or external pressure p_ext"),
@@ -77,7 +78,7 @@ std::vector<KeySpec> make_registry() {
     boundary.key(&B::accrete_width, "accrete_width", between(excl(0), excl(1)), "-", "", "thickness below which a cold zone on the wall is absorbed, in units of r_min"),
     boundary.key(&B::cushion, "cushion", at_least(0), "zones", "", "gas below 1.2e4 K that rests (edges under 5% of free fall) as a sheet thinner than accrete_width r_min on at most this many innermost zones of lighter gas sinks through them to the wall (they move out by its volume), where it freezes or accretes; 0: off, as in the paper"),
 
-    initial.key(&I::profile, "profile", one_of(problems::names()), "-", "", "initial profile: a relaxed polytrope, a table file, or a perturbation of an Einstein-de Sitter background (gas, dark matter or both): the top hat of eq 35, the Gaussian of eq 23 or the mean peak of eqs 36-41"),
+    initial.key(&I::profile, "profile", one_of(problems::names()), "-", "", "initial profile: a relaxed polytrope, a table file, or a perturbation of an Einstein-de Sitter background (gas, dark matter or both): the top hat of eq 35, the Gaussian of eq 23 or the mean peak of eqs 36-41; or a shock test (noh)"),
     initial.key(&I::n_shells, "n_shells", between(incl(0), incl(1e8)), "-", "N_g", "number of gas shells; 0: no gas (a pure dark-matter top hat), else at least 2"),
 
     dark.key(&D::n_shells, "n_shells", between(incl(0), incl(1e8)), "-", "N_d", "number of collisionless dark-matter shells, of equal mass"),
@@ -533,6 +534,11 @@ void check_consistency(const Options& options, const std::string& origin) {
     fail(fmt::format("{}: [cooling] table_nh_min = {} must be < table_nh_max = {}", origin,
                      format_real(cooling.table_nh_min), format_real(cooling.table_nh_max)));
   check_dark_consistency(options, origin);
+  if (options.scheme.energy_update == EnergyUpdate::compatible && options.dark.n_shells > 0)
+    fail(fmt::format(
+        "{}: [scheme] energy_update = \"compatible\" is for gas only so far, not with [dark] "
+        "n_shells = {} (use \"paper\")",
+        origin, options.dark.n_shells));
   check_units(options, origin);
   const problems::Problem& problem = problems::of(options);
   problem.check(options, origin);

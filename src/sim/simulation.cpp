@@ -69,7 +69,7 @@ Simulation::Simulation(Options opts) : Simulation(opts, problems::initial_state(
   events_.register_zone_arrays(zones_);
   dm0_ = state_.gas.dm;
   make_energy_solver();
-  e0_ = analysis::energies(state_, scheme_.gravity, scheme_.p_ext);
+  e0_ = analysis::energies(state_, scheme_);
   s0_ = analysis::entropy(state_.gas, scheme_.gamma);
   const double scale = e0_.kinetic + e0_.thermal + std::abs(e0_.potential);
   energy_scale_ = scale > 0.0 ? scale : 1.0;
@@ -115,9 +115,13 @@ hydro::Timestep Simulation::step() {
   const hydro::Timestep dt = choose_timestep();
   clock.enter(parts.dynamics);
   GasState& gas = state_.gas;
-  hydro::kick(gas, 0.5 * (state_.dt_prev + dt.dt), scheme_.t_relax);  // eqs (9), (12)
-  hydro::drift(gas, dt.dt);                                           // eq (10)
-  hydro::update_zones_work(gas, scheme_, work_);  // eqs (11), (15) and the work of eq (14)
+  if (scheme_.compatible) {
+    hydro::compatible_step(gas, scheme_, dt.dt, work_, compatible_);
+  } else {
+    hydro::kick(gas, 0.5 * (state_.dt_prev + dt.dt), scheme_.t_relax);  // eqs (9), (12)
+    hydro::drift(gas, dt.dt);                                           // eq (10)
+    hydro::update_zones_work(gas, scheme_, work_);  // eqs (11), (15) and the work of eq (14)
+  }
   clock.enter(parts.energy);
   advance_energy(gas, work_, dt.dt);  // eq (14), or an integrator with cooling
   clock.enter(parts.dynamics);
@@ -130,7 +134,8 @@ hydro::Timestep Simulation::step() {
   } else {
     gravity::interior_mass_gas_only(state_);
   }
-  hydro::edge_acceleration(gas, scheme_, gas.accel);  // a^{n+1} for the next kick
+  // a^{n+1} for the next kick (compatible_step left a^{n+1/2}, which it does not reuse).
+  if (!scheme_.compatible) hydro::edge_acceleration(gas, scheme_, gas.accel);
   state_.advance_clock(dt.dt);
   clock.enter(parts.shells);
   track_shells();
@@ -182,7 +187,10 @@ void Simulation::advance_energy(GasState& gas, const hydro::ZoneWork& work, doub
     } catch (const NumericalError& e) {
       // The last snapshot shows the state at t^n that the message names, not a mix: rho^n and
       // u^n are kept, r^n and v^{n-1/2} restored; q stays the step's q^{n+1}.
-      hydro::undo_kick_drift(gas, 0.5 * (state_.dt_prev + dt), dt, scheme_.t_relax);
+      if (scheme_.compatible)
+        hydro::undo_compatible_step(gas, compatible_);
+      else
+        hydro::undo_kick_drift(gas, 0.5 * (state_.dt_prev + dt), dt, scheme_.t_relax);
       gas.rho = work.rho_old;
       gas.u = u_before_;
       hydro::equation_of_state(scheme_.gamma, gas.rho, gas.u, gas.p);
@@ -233,16 +241,15 @@ void Simulation::write_snapshot() {
 }
 
 void Simulation::record_history(const hydro::Timestep& dt) {
-  const io::HistoryPoint point{
-      .state = state_,
-      .z = redshift(),
-      .dt = dt,
-      .energies = analysis::energies(state_, scheme_.gravity, scheme_.p_ext),
-      .radiated = radiated_,
-      .frozen = wall_->frozen_energy(),
-      .entropy = analysis::entropy(state_.gas, scheme_.gamma),
-      .shocked_mass = events_.shocked_mass(dm0_),
-      .cooled_mass = events_.cooled_mass(dm0_)};
+  const io::HistoryPoint point{.state = state_,
+                               .z = redshift(),
+                               .dt = dt,
+                               .energies = analysis::energies(state_, scheme_),
+                               .radiated = radiated_,
+                               .frozen = wall_->frozen_energy(),
+                               .entropy = analysis::entropy(state_.gas, scheme_.gamma),
+                               .shocked_mass = events_.shocked_mass(dm0_),
+                               .cooled_mass = events_.cooled_mass(dm0_)};
   const double error = std::abs(point.total() - e0_.total()) / energy_scale_;
   summary_.energy_error = std::max(summary_.energy_error, error);
   out_->append_history(io::history_row(point));

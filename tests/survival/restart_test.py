@@ -2,7 +2,7 @@
 `onion run --restart DIR` (killed and restarted several times) ends with snapshots, history
 and summary.json bit-identical, apart from wall-clock fields, to the same run left alone.
 
-Cases: gas only (the pulsating polytrope), mixed gas and dark matter (the §3.4 top hat), and
+Cases: gas only (the pulsating polytrope, with each [scheme] energy_update), mixed gas and dark matter (the §3.4 top hat), and
 a cooling collapse (examples/collapse.toml at N_g = 200) with each energy integrator, whose
 checkpoints carry the integrator's state, the shell events and the zones removed at the wall:
 frozen (freezing on) for explicit and arkode-imex, absorbed by the wall ([boundary] accrete,
@@ -34,6 +34,11 @@ args = p.parse_args()
 cases = {
     "gas": (os.path.join(root, "examples", "polytrope.toml"),
             ["run.t_end=20", "output.snapshot_every=0.05", "output.checkpoint_every_steps=3000"]),
+    # v at t^n and the predictor's scratch: nothing of [scheme] energy_update = "compatible"
+    # outlives a step but the State.
+    "gas-compatible": (os.path.join(root, "examples", "polytrope.toml"),
+                       ["run.t_end=20", "output.snapshot_every=0.05",
+                        "output.checkpoint_every_steps=3000", "scheme.energy_update=compatible"]),
     "mixed": (os.path.join(root, "validation", "dark", "discreteness.toml"),
               ["output.snapshot_every=0.1", "output.checkpoint_every_steps=1000"]),
 }

@@ -1,5 +1,6 @@
 #pragma once
 #include "onion/core/state.hpp"
+#include "onion/hydro/gas_scheme.hpp"
 
 namespace onion::analysis {
 
@@ -20,7 +21,11 @@ struct Energies {
 // scheme conserves. With an outer pressure p_ext the gas is not isolated: the pressure does
 // the work -p_ext dV on it, so K + U + W + p_ext V (V inside the outermost gas edge) is what
 // is conserved, and `external` holds p_ext V (zero for a free surface, p_ext = 0).
-Energies energies(const State& state, bool gravity, double p_ext = 0.0);
+// With `gas_synchronous` the gas's velocities are already at t^n (hydro::compatible_step).
+Energies energies(const State& state, bool gravity, double p_ext = 0.0,
+                  bool gas_synchronous = false);
+// The same for a run of these parameters.
+Energies energies(const State& state, const hydro::SchemeParams& scheme);
 
 // Total entropy sum dm ln(p / rho^gamma) / (gamma - 1): in units of k_B / (mu m_H) times mass,
 // so a change divided by the gas mass is the mean change of specific entropy. Cold zones

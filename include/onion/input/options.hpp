@@ -60,7 +60,12 @@ struct GasOptions {
   double preheat_temperature = 0.0;  // K; unshocked gas is held there (§5); 0: off
 };
 
-// The safety constants of the paper's scheme (§2.3, §2.4).
+// The gas's energy update: eq (14) as printed, or the total-energy-conserving one built from the
+// forces and displacements of the momentum update (hydro::compatible_step).
+enum class EnergyUpdate { paper, compatible };
+inline constexpr EnumNames<EnergyUpdate, 2> energy_update_names{{"paper", "compatible"}};
+
+// The safety constants of the paper's scheme (§2.3, §2.4), and its energy update.
 struct SchemeOptions {
   double c_q = 4.0;        // artificial viscosity, eq (15)
   double c_dyn = 0.01;     // c_d, eq (19)
@@ -69,6 +74,7 @@ struct SchemeOptions {
   double c_vel = 0.05;     // c_v, eq (22)
   double c_acc = 0.2;      // onion's: hydro::acceleration_timestep
   double dt_max = 0.0;     // upper bound on dt, code time; 0: none
+  EnergyUpdate energy_update = EnergyUpdate::paper;
 };
 
 // The gas's outer boundary: a free surface (p = 0 outside) or an external pressure p_ext.

@@ -99,11 +99,12 @@ class Simulation {
   boundary::ZoneTemperatures temperatures_;  // of the step's end
   // The gas zones the wall's rules remove and reorder, with their ids at t = 0 and E_frozen.
   std::optional<boundary::WallZones> wall_;
-  hydro::ZoneWork work_;               // rho^n and the work of eq (14) of the last step
-  std::vector<double> u_before_;       // u^n of the step being taken (scratch)
-  std::vector<double> zone_radiated_;  // specific energy each zone radiated in the last step
-  analysis::ShellEvents events_;       // shock, cooling and freezing of every gas shell
-  std::vector<double> dm0_;            // gas zone masses by index at t = 0
+  hydro::ZoneWork work_;                 // rho^n and the work of eq (14) of the last step
+  hydro::CompatibleScratch compatible_;  // with [scheme] energy_update = "compatible"
+  std::vector<double> u_before_;         // u^n of the step being taken (scratch)
+  std::vector<double> zone_radiated_;    // specific energy each zone radiated in the last step
+  analysis::ShellEvents events_;         // shock, cooling and freezing of every gas shell
+  std::vector<double> dm0_;              // gas zone masses by index at t = 0
   analysis::Energies e0_;
   double s0_ = 0.0;
   double energy_scale_ = 1.0;
