@@ -68,7 +68,7 @@ TEST_CASE("the registry is consistent with Options") {
     CHECK_FALSE(key.unit.empty());
     CHECK_FALSE(key.meaning.empty());
   }
-  CHECK(names.size() == 101);
+  CHECK(names.size() == 109);
   CHECK(find_key("scheme", "c_qq") == nullptr);
   // The defaults satisfy their own ranges and each other.
   CHECK_NOTHROW(validate_options(Options{}));
@@ -87,7 +87,7 @@ TEST_CASE("every key can be set and read back through its binding") {
   CHECK(describe_allowed(*find_key("gas", "gamma")) == "> 1");
   CHECK(describe_allowed(*find_key("initial", "n_shells")) == "in [0, 100000000]");
   CHECK(describe_allowed(*find_key("initial", "profile")) ==
-        "one of polytrope, table, tophat, gaussian, peak, noh");
+        "one of polytrope, table, tophat, gaussian, peak, noh, sedov");
 }
 
 TEST_CASE("an empty file gives the defaults") {

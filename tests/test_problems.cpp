@@ -11,6 +11,7 @@
 #include "onion/problems/noh.hpp"
 #include "onion/problems/peak.hpp"
 #include "onion/problems/problem.hpp"
+#include "onion/problems/sedov.hpp"
 #include "onion/problems/tophat.hpp"
 #include "onion/setup/config.hpp"
 
@@ -30,7 +31,7 @@ TEST_CASE("every problem is a choice of [initial] profile and owns a section of 
       CHECK(find_key(key.section, key.name) == find_key(p->name(), key.name));
     }
   }
-  CHECK(seen.size() == 6);
+  CHECK(seen.size() == 7);
 }
 
 TEST_CASE("a problem's inputs: defaults until set, copied with the Options, each its own") {
@@ -124,5 +125,43 @@ TEST_CASE("noh: uniform cold gas falling in, the centre at rest; no gravity, no 
   o.run.gravity = false;
   o.boundary.r_min = 0.1;
   CHECK_THROWS_WITH_AS(validate_options(o), doctest::Contains("[boundary] r_min = 0.1 must be 0"),
+                       InputError);
+}
+
+TEST_CASE("sedov: E as heat in the innermost zones, by mass; bad sizes refused") {
+  Options o;
+  o.initial.profile = "sedov";
+  o.initial.n_shells = 40;
+  o.run.gravity = false;
+  auto& so = o.problem<problems::SedovOptions>();
+  so.zones = 3;
+  auto heat = [](const State& s, std::size_t zones) {
+    double e = 0.0;
+    for (std::size_t i = 0; i < zones; ++i) e += s.gas.dm[i] * s.gas.u[i];
+    return e;
+  };
+  State s = problems::initial_state(o);
+  const double heated_mass = s.gas.dm[0] + s.gas.dm[1] + s.gas.dm[2];
+  CHECK(heat(s, 3) == doctest::Approx(1.0 + 1e-10 * heated_mass).epsilon(1e-14));
+  CHECK(s.gas.u[0] == doctest::Approx(s.gas.u[2]));
+  CHECK(s.gas.u[3] == 1e-10);
+  so.radius = 0.15;  // zones of width 0.03: five inside
+  s = problems::initial_state(o);
+  CHECK(s.gas.u[4] > 1.0);
+  CHECK(s.gas.u[5] == 1e-10);
+  CHECK(heat(s, 5) == doctest::Approx(1.0).epsilon(1e-9));
+  so.radius = 0.0;
+  so.zones = 41;
+  CHECK_THROWS_WITH_AS(
+      validate_options(o),
+      doctest::Contains("[sedov] zones = 41 must be at most [initial] n_shells = 40"), InputError);
+  so.zones = 1;
+  so.radius = 1.2;
+  CHECK_THROWS_WITH_AS(validate_options(o),
+                       doctest::Contains("[sedov] radius = 1.2 must be < r_outer"), InputError);
+  so.radius = 0.0;
+  o.run.gravity = true;
+  CHECK_THROWS_WITH_AS(validate_options(o),
+                       doctest::Contains("profile = \"sedov\" is a test without gravity"),
                        InputError);
 }

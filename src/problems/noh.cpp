@@ -1,10 +1,7 @@
 #include "onion/problems/noh.hpp"
 
-#include <cmath>
-
 #include <fmt/format.h>
 
-#include "onion/core/constants.hpp"
 #include "onion/core/error.hpp"
 #include "onion/problems/problem.hpp"
 
@@ -46,16 +43,8 @@ class NohProblem final : public Problem {
   void build(const Options& opts, State& state) const override {
     const NohOptions& o = opts.problem<NohOptions>();
     const auto n = static_cast<std::size_t>(opts.initial.n_shells);
-    GasState& gas = state.gas;
-    gas.resize(n);
-    gas.r = uniform_sphere_edges(o.spacing, 0.0, o.r_outer, n, o.ratio);
-    for (std::size_t i = 1; i <= n; ++i) gas.v[i] = -o.speed;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double r0 = gas.r[i], r1 = gas.r[i + 1];
-      gas.rho[i] = o.density;
-      gas.dm[i] = o.density * 4.0 * pi / 3.0 * (r1 * r1 * r1 - r0 * r0 * r0);
-      gas.u[i] = o.u;
-    }
+    fill_uniform_sphere(state.gas, o.spacing, o.r_outer, n, o.ratio, o.density, o.u);
+    for (std::size_t i = 1; i <= n; ++i) state.gas.v[i] = -o.speed;
     state.core_mass = 0.0;
   }
 };

@@ -10,11 +10,12 @@ const Problem& tophat_problem();
 const Problem& gaussian_problem();
 const Problem& peak_problem();
 const Problem& noh_problem();
+const Problem& sedov_problem();
 
 const std::vector<const Problem*>& registry() {
   static const std::vector<const Problem*> all = {
-      &polytrope_problem(), &table_problem(), &tophat_problem(),
-      &gaussian_problem(),  &peak_problem(),  &noh_problem(),
+      &polytrope_problem(), &table_problem(), &tophat_problem(), &gaussian_problem(),
+      &peak_problem(),      &noh_problem(),   &sedov_problem(),
   };
   return all;
 }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "onion/core/constants.hpp"
+
 namespace onion::problems {
 
 std::vector<double> uniform_sphere_edges(ZoneSpacing spacing, double r_inner, double r_outer,
@@ -29,6 +31,18 @@ std::vector<double> uniform_sphere_edges(ZoneSpacing spacing, double r_inner, do
   }
   r[n] = r_outer;
   return r;
+}
+
+void fill_uniform_sphere(GasState& gas, ZoneSpacing spacing, double r_outer, std::size_t n,
+                         double ratio, double density, double u) {
+  gas.resize(n);
+  gas.r = uniform_sphere_edges(spacing, 0.0, r_outer, n, ratio);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r0 = gas.r[i], r1 = gas.r[i + 1];
+    gas.rho[i] = density;
+    gas.dm[i] = density * 4.0 * pi / 3.0 * (r1 * r1 * r1 - r0 * r0 * r0);
+    gas.u[i] = u;
+  }
 }
 
 }  // namespace onion::problems

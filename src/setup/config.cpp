@@ -78,7 +78,7 @@ std::vector<KeySpec> make_registry() {
     boundary.key(&B::accrete_width, "accrete_width", between(excl(0), excl(1)), "-", "", "thickness below which a cold zone on the wall is absorbed, in units of r_min"),
     boundary.key(&B::cushion, "cushion", at_least(0), "zones", "", "gas below 1.2e4 K that rests (edges under 5% of free fall) as a sheet thinner than accrete_width r_min on at most this many innermost zones of lighter gas sinks through them to the wall (they move out by its volume), where it freezes or accretes; 0: off, as in the paper"),
 
-    initial.key(&I::profile, "profile", one_of(problems::names()), "-", "", "initial profile: a relaxed polytrope, a table file, or a perturbation of an Einstein-de Sitter background (gas, dark matter or both): the top hat of eq 35, the Gaussian of eq 23 or the mean peak of eqs 36-41; or a shock test (noh)"),
+    initial.key(&I::profile, "profile", one_of(problems::names()), "-", "", "initial profile: a relaxed polytrope, a table file, or a perturbation of an Einstein-de Sitter background (gas, dark matter or both): the top hat of eq 35, the Gaussian of eq 23 or the mean peak of eqs 36-41; or a shock test (noh, sedov)"),
     initial.key(&I::n_shells, "n_shells", between(incl(0), incl(1e8)), "-", "N_g", "number of gas shells; 0: no gas (a pure dark-matter top hat), else at least 2"),
 
     dark.key(&D::n_shells, "n_shells", between(incl(0), incl(1e8)), "-", "N_d", "number of collisionless dark-matter shells, of equal mass"),

@@ -121,6 +121,25 @@ def period_from_crossings(t, x):
     return (tc[-1] - tc[0]) / (len(tc) - 1), len(tc) - 1
 
 
+def crossing_radius(r, values, level):
+    """The outermost r where `values` falls through `level` outwards, linearly interpolated:
+    a captured shock's position."""
+    k = int(np.nonzero((values[:-1] >= level) & (values[1:] < level))[0][-1])
+    return float(r[k] + (level - values[k]) * (r[k + 1] - r[k]) / (values[k + 1] - values[k]))
+
+
+def runs_per_update(onion, toml, out, sizes, measure, updates=("compatible", "paper")):
+    """`measure(folder)` of a run of `toml` at each [initial] n_shells of `sizes` with each
+    [scheme] energy_update, keyed by (update, n)."""
+    results = {}
+    for update in updates:
+        for n in sizes:
+            folder = run(onion, toml, os.path.join(out, f"{update}_n{n}"),
+                         [f"initial.n_shells={n}", f"scheme.energy_update={update}"])
+            results[update, n] = measure(folder)
+    return results
+
+
 def finish(checks, figure_path):
     print(f"  figure: {figure_path}")
     sys.exit(checks.report())

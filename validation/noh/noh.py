@@ -43,18 +43,11 @@ def measure(folder):
     r = 0.5 * (g["r"][1:] + g["r"][:-1])
     rho = g["rho"]
     plateau = float(np.mean(rho[(r > 0.08) & (r < 0.16)]))
-    k = int(np.nonzero((rho[:-1] >= 40.0) & (rho[1:] < 40.0))[0][-1])
-    shock = float(r[k] + (40.0 - rho[k]) * (r[k + 1] - r[k]) / (rho[k + 1] - rho[k]))
-    return {"r": r, "rho": rho, "plateau": plateau, "shock": shock,
+    return {"r": r, "rho": rho, "plateau": plateau, "shock": ov.crossing_radius(r, rho, 40.0),
             "energy_error": run.summary["energy_error"], "steps": run.summary["steps"]}
 
 
-results = {}
-for update in ("compatible", "paper"):
-    for n in sizes:
-        folder = ov.run(args.onion, toml, os.path.join(args.out, f"{update}_n{n}"),
-                        [f"initial.n_shells={n}", f"scheme.energy_update={update}"])
-        results[update, n] = measure(folder)
+results = ov.runs_per_update(args.onion, toml, args.out, sizes, measure)
 
 c = ov.Checks("Noh's spherical implosion, gamma = 5/3, t = 0.6, N = 200 ... 3200")
 print(f"  {'update':>10} {'N':>5} {'plateau':>9} {'shock':>9} {'energy err':>11} {'steps':>7}")

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "onion/core/enum_names.hpp"
+#include "onion/core/state.hpp"
 
 // How the edges of the test problems' uniform spheres are laid out: equal masses (the paper's
 // choice for its collapses), equal widths in r (the usual one for Noh and Sedov tests), or
@@ -17,5 +18,9 @@ inline constexpr EnumNames<ZoneSpacing, 3> zone_spacing_names{
 // exactly r_outer; `ratio` (> 0) is the ratio of neighbouring widths for `geometric`.
 [[nodiscard]] std::vector<double> uniform_sphere_edges(ZoneSpacing spacing, double r_inner,
                                                        double r_outer, std::size_t n, double ratio);
+
+// Gas at rest of uniform density and specific energy u on those edges, from the centre.
+void fill_uniform_sphere(GasState& gas, ZoneSpacing spacing, double r_outer, std::size_t n,
+                         double ratio, double density, double u);
 
 }  // namespace onion::problems
