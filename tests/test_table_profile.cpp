@@ -108,6 +108,34 @@ TEST_CASE("a uniform sphere gives equal-mass shells at the cube-root radii") {
   }
 }
 
+TEST_CASE("equal widths and geometric widths: each zone's mass that of the table's density") {
+  // rho = 1 + r, given at five points so that zones straddle table rows.
+  const ProfileTable t{{0.5, 0.8, 1.0, 1.7, 2.0},
+                       {1.5, 1.8, 2.0, 2.7, 3.0},
+                       {0.0, -0.3, -0.5, -1.2, -1.5},
+                       {1.0, 1.0, 1.0, 1.0, 1.0}};
+  const auto mass_inside = [](double r) {
+    return 4.0 * pi * (r * r * r / 3.0 + r * r * r * r / 4.0);
+  };
+  const std::size_t n = 6;
+  for (const ZoneSpacing spacing : {ZoneSpacing::equal_radius, ZoneSpacing::geometric}) {
+    CAPTURE(zone_spacing_names[spacing]);
+    GasState gas;
+    shells_from_table(t, n, false, 0.6, 5.0 / 3.0, code_units, gas, spacing, 1.2);
+    CHECK(gas.r.front() == 0.5);
+    CHECK(gas.r.back() == 2.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double width = gas.r[i + 1] - gas.r[i];
+      if (spacing == ZoneSpacing::equal_radius) CHECK(width == doctest::Approx(0.25));
+      if (spacing == ZoneSpacing::geometric && i > 0)
+        CHECK(width / (gas.r[i] - gas.r[i - 1]) == doctest::Approx(1.2));
+      CHECK(gas.dm[i] ==
+            doctest::Approx(mass_inside(gas.r[i + 1]) - mass_inside(gas.r[i])).epsilon(1e-13));
+    }
+    for (std::size_t i = 0; i <= n; ++i) CHECK(gas.v[i] == doctest::Approx(0.5 - gas.r[i]));
+  }
+}
+
 TEST_CASE("an inner wall and a density gradient keep the shells at equal mass") {
   // rho = 1 + r, given at five points so that shells straddle table rows.
   const ProfileTable t{{0.5, 0.8, 1.0, 1.7, 2.0},

@@ -22,6 +22,8 @@ class Table final : public Problem {
     return {
       s.path(&T::file, "file", "profile table, one row of r, rho, v, u or T per edge; relative to the input file"),
       s.choice(&T::energy, "energy", table_energy_names, "-", "", "fourth table column: specific energy u (code units) or temperature T (K)"),
+      s.choice(&T::spacing, "spacing", zone_spacing_names, "-", "", "zone layout: equal masses (of the table's density), equal widths in r, or widths growing outwards by ratio"),
+      s.key(&T::ratio, "ratio", between(incl(0.5), incl(2)), "-", "", "spacing = \"geometric\": ratio of neighbouring zones' widths, outer to inner"),
     };
     // clang-format on
   }
@@ -42,7 +44,8 @@ class Table final : public Problem {
                       "table {}, r = {}",
                       opts.source_file, opts.boundary.r_min, to.file, table.r.front()));
     shells_from_table(table, static_cast<std::size_t>(opts.initial.n_shells), temperature,
-                      opts.gas.mu, opts.gas.gamma, run_units(opts), state.gas);
+                      opts.gas.mu, opts.gas.gamma, run_units(opts), state.gas, to.spacing,
+                      to.ratio);
     state.core_mass = 0.0;
   }
 };

@@ -128,6 +128,11 @@ class EnclosedMass {
 
   [[nodiscard]] double total() const { return at_point_.back(); }
 
+  [[nodiscard]] double mass_within(double r) const {
+    const std::size_t k = segment_of(table_.r, r);
+    return at_point_[k] + segment_mass(k, r - table_.r[k]);
+  }
+
   // Inverts the mass within one table segment by bisection: robust, and only called a few
   // times per shell.
   [[nodiscard]] double radius_enclosing(double mass) const {
@@ -200,7 +205,8 @@ ProfileTable read_profile_table(const fs::path& file, bool energy_is_temperature
 }
 
 void shells_from_table(const ProfileTable& table, std::size_t n_shells, bool energy_is_temperature,
-                       double mu, double gamma, const Units& units, GasState& gas) {
+                       double mu, double gamma, const Units& units, GasState& gas,
+                       ZoneSpacing spacing, double ratio) {
   check_table_shape(table, n_shells);
   const EnclosedMass enclosed(table);
   const double n = static_cast<double>(n_shells);
@@ -209,17 +215,24 @@ void shells_from_table(const ProfileTable& table, std::size_t n_shells, bool ene
                                                      units.specific_energy_cgs()
                                                : 1.0;
 
+  const bool equal_mass = spacing == ZoneSpacing::equal_mass;
   gas.resize(n_shells);
-  gas.r.front() = table.r.front();
-  gas.r.back() = table.r.back();
-  for (std::size_t i = 1; i < n_shells; ++i)
-    gas.r[i] = enclosed.radius_enclosing(enclosed.total() * static_cast<double>(i) / n);
+  if (equal_mass) {
+    gas.r.front() = table.r.front();
+    gas.r.back() = table.r.back();
+    for (std::size_t i = 1; i < n_shells; ++i)
+      gas.r[i] = enclosed.radius_enclosing(enclosed.total() * static_cast<double>(i) / n);
+  } else {
+    gas.r = uniform_sphere_edges(spacing, table.r.front(), table.r.back(), n_shells, ratio);
+  }
   for (std::size_t i = 0; i <= n_shells; ++i) gas.v[i] = interpolate(table.r, table.v, gas.r[i]);
   for (std::size_t i = 0; i < n_shells; ++i) {
-    gas.dm[i] = dm;
-    gas.rho[i] = dm / shell_volume(gas.r[i], gas.r[i + 1]);
-    const double r_mid =
-        enclosed.radius_enclosing(enclosed.total() * (static_cast<double>(i) + 0.5) / n);
+    const double m0 = equal_mass ? 0.0 : enclosed.mass_within(gas.r[i]);
+    const double m1 = equal_mass ? 0.0 : enclosed.mass_within(gas.r[i + 1]);
+    gas.dm[i] = equal_mass ? dm : m1 - m0;
+    gas.rho[i] = gas.dm[i] / shell_volume(gas.r[i], gas.r[i + 1]);
+    const double r_mid = enclosed.radius_enclosing(
+        equal_mass ? enclosed.total() * (static_cast<double>(i) + 0.5) / n : 0.5 * (m0 + m1));
     gas.u[i] = u_per_e * interpolate(table.r, table.e, r_mid);
   }
 }
