@@ -340,3 +340,37 @@ TEST_CASE("invalid UTF-8 is a one-line error naming the line, not a crash in the
   CHECK(load_options(file).run.name == "\xce\xbb-run");
   fs::remove(file);
 }
+
+TEST_CASE("hostile input: deep nesting, overflowing literals, invalid UTF-8 through --set") {
+  // toml11 recurses into arrays and inline tables: 10,000 levels crashed it (issue 22, item 4).
+  const std::string deep_array = std::string(10000, '[') + std::string(10000, ']');
+  check_message(error_for("[run]\nt_end = " + deep_array + "\n"),
+                {"input.toml:2: nested too deeply (more than 100 levels"});
+  std::string deep_table;
+  for (int k = 0; k < 5000; ++k) deep_table += "{a = ";
+  deep_table += "1" + std::string(5000, '}');
+  check_message(error_for("[run]\nt_end = " + deep_table + "\n"), {"nested too deeply"});
+  // Brackets inside strings and comments do not count; 100 levels are still read.
+  CHECK(
+      error_for("[run]\nname = \"" + std::string(500, '[') + "\" # " + std::string(500, '{') + "\n")
+          .empty());
+  CHECK(error_for("[run]\nname = '''" + std::string(500, '[') + "'''\n").empty());
+  check_message(
+      error_for("[run]\nt_end = " + std::string(100, '[') + "1" + std::string(100, ']') + "\n"),
+      {"[run] t_end", "expected a real number"});
+  check_message(error_for("[run]\n", {"run.t_end=" + deep_array}),
+                {"--set run.t_end=", "nested too deeply"});
+  // Literals beyond a double or a 64-bit integer (issue 22, item 6).
+  check_message(error_for("[run]\nt_end = 1e999\n"), {"[run] t_end", "out of range of a double"});
+  check_message(error_for("[run]\nt_end = -1e999\n"), {"out of range of a double"});
+  check_message(error_for("[run]\nmax_steps = 99999999999999999999\n"),
+                {"[run] max_steps", "out of range of a 64-bit integer"});
+  check_message(error_for("[run]\n", {"run.t_end=1e400"}), {"out of range of a double"});
+  // Invalid UTF-8 in a --set value, quoted or not (issue 22, item 7).
+  check_message(error_for("[run]\n", {"run.name=a\xff"
+                                      "b"}),
+                {"--set run.name=", "not valid UTF-8"});
+  check_message(error_for("[run]\n", {"run.name=\"a\xff"
+                                      "b\""}),
+                {"not valid UTF-8"});
+}

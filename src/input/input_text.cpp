@@ -87,9 +87,38 @@ std::size_t first_invalid_utf8_line(std::string_view text) {
   return 0;
 }
 
+std::size_t first_too_deep_line(std::string_view text) {
+  std::size_t line = 1, depth = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+    } else if (c == '#') {
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+    } else if (c == '"' || c == '\'') {
+      // A string, basic or literal, one-line or multi-line: skipped to its closing quotes.
+      const std::size_t quotes = text.substr(i, 3) == std::string(3, c) ? 3 : 1;
+      const std::string_view close = text.substr(i, quotes);
+      for (i += quotes; i < text.size() && text.substr(i, quotes) != close; ++i) {
+        if (text[i] == '\n') ++line;
+        if (c == '"' && text[i] == '\\') ++i;  // an escape: the next character is not a quote
+      }
+      i += quotes - 1;
+    } else if (c == '[' || c == '{') {
+      if (++depth > max_nesting) return line;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return 0;
+}
+
 toml::value parse_document(const std::string& text, const std::string& name) {
   if (const std::size_t line = first_invalid_utf8_line(text); line > 0)
     fail(fmt::format("{}:{}: not valid UTF-8 (a TOML file must be UTF-8)", name, line));
+  if (const std::size_t line = first_too_deep_line(text); line > 0)
+    fail(fmt::format("{}:{}: nested too deeply (more than {} levels of arrays and inline tables)",
+                     name, line, max_nesting));
   std::istringstream parsed(text);
   try {
     return toml::parse(parsed, name);

@@ -22,8 +22,15 @@ std::string trim(std::string_view text);
 // UTF-8; 0 if there is none.
 std::size_t first_invalid_utf8_line(std::string_view text);
 
+// toml11 parses nested arrays and inline tables by recursion, so that some ten thousand
+// levels overflow the stack before it can complain: the text is checked with this first. The
+// 1-based line where brackets and braces outside strings and comments first nest deeper than
+// max_nesting; 0 if they never do.
+inline constexpr std::size_t max_nesting = 100;
+std::size_t first_too_deep_line(std::string_view text);
+
 // The TOML document `text` of the file `name`. Fails with "name:line: not valid UTF-8 ..." or
-// "name:line: TOML syntax error: ...".
+// "name:line: nested too deeply ..." or "name:line: TOML syntax error: ...".
 toml::value parse_document(const std::string& text, const std::string& name);
 
 }  // namespace onion::input_text

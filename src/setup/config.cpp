@@ -313,11 +313,17 @@ std::optional<std::string> violation(const KeySpec& key, const KeyValue& value) 
   if (key.kind == KeyKind::real) {
     const double x = std::get<double>(value);
     if (!std::isfinite(x)) return "must be finite";
+    // toml11 reads a literal beyond the range of a double (1e999) as the largest double.
+    if (std::abs(x) == std::numeric_limits<double>::max()) return "out of range of a double";
     if (!satisfies(key.allowed, x)) return must;
   }
-  if (key.kind == KeyKind::integer &&
-      !satisfies(key.allowed, static_cast<double>(std::get<long>(value))))
-    return must;
+  if (key.kind == KeyKind::integer) {
+    // ... and an integer beyond 64 bits as the largest (or smallest) one.
+    const long n = std::get<long>(value);
+    if (n == std::numeric_limits<long>::max() || n == std::numeric_limits<long>::min())
+      return "out of range of a 64-bit integer";
+    if (!satisfies(key.allowed, static_cast<double>(n))) return must;
+  }
   return std::nullopt;
 }
 
@@ -428,6 +434,10 @@ std::optional<toml::value> parse_toml_value(const std::string& text) {
 // TOML syntax, except that a string key also takes a bare word: the shell has already eaten
 // the quotes of --set run.name="x".
 KeyValue override_value(const KeySpec& key, const std::string& text, const std::string& label) {
+  if (input_text::first_invalid_utf8_line(text) > 0) fail(label + ": not valid UTF-8");
+  if (input_text::first_too_deep_line(text) > 0)
+    fail(fmt::format("{}: nested too deeply (more than {} levels of arrays and inline tables)",
+                     label, input_text::max_nesting));
   if (is_text(key.kind) && !text.starts_with('"') && !text.starts_with('\'')) return text;
   if (const auto parsed = parse_toml_value(text))
     if (auto value = from_toml(*parsed, key.kind)) return *value;
