@@ -343,12 +343,14 @@ TEST_CASE("invalid UTF-8 is a one-line error naming the line, not a crash in the
 
 TEST_CASE("hostile input: deep nesting, overflowing literals, invalid UTF-8 through --set") {
   // toml11 recurses into arrays and inline tables: 10,000 levels crashed it (issue 22, item 4).
-  const std::string deep_array = std::string(10000, '[') + std::string(10000, ']');
-  check_message(error_for("[run]\nt_end = " + deep_array + "\n"),
-                {"input.toml:2: nested too deeply (more than 100 levels"});
-  std::string deep_table;
-  for (int k = 0; k < 5000; ++k) deep_table += "{a = ";
-  deep_table += "1" + std::string(5000, '}');
+  std::string deep_array;  // an array may span lines
+  for (int k = 0; k < 10000; ++k) deep_array += "[\n";
+  for (int k = 0; k < 10000; ++k) deep_array += "]\n";
+  check_message(error_for("[run]\nt_end = " + deep_array),
+                {"input.toml:102: nested too deeply (more than 100 levels"});
+  std::string deep_table;  // an inline table may not
+  for (int k = 0; k < 2000; ++k) deep_table += "{a = ";
+  deep_table += "1" + std::string(2000, '}');
   check_message(error_for("[run]\nt_end = " + deep_table + "\n"), {"nested too deeply"});
   // Brackets inside strings and comments do not count; 100 levels are still read.
   CHECK(
@@ -358,7 +360,7 @@ TEST_CASE("hostile input: deep nesting, overflowing literals, invalid UTF-8 thro
   check_message(
       error_for("[run]\nt_end = " + std::string(100, '[') + "1" + std::string(100, ']') + "\n"),
       {"[run] t_end", "expected a real number"});
-  check_message(error_for("[run]\n", {"run.t_end=" + deep_array}),
+  check_message(error_for("[run]\n", {"run.t_end=" + std::string(10000, '[')}),
                 {"--set run.t_end=", "nested too deeply"});
   // Literals beyond a double or a 64-bit integer (issue 22, item 6).
   check_message(error_for("[run]\nt_end = 1e999\n"), {"[run] t_end", "out of range of a double"});
@@ -373,4 +375,25 @@ TEST_CASE("hostile input: deep nesting, overflowing literals, invalid UTF-8 thro
   check_message(error_for("[run]\n", {"run.name=\"a\xff"
                                       "b\""}),
                 {"not valid UTF-8"});
+  // What toml11 takes quadratic time over is refused first (issue 22, item 5): a line of
+  // 160,000 numbers, 16,000 keys in one section.
+  std::string numbers = "[run]\nt_end = [1.0";
+  for (int k = 1; k < 160000; ++k) numbers += ", 1.0";
+  check_message(error_for(numbers + "]\n"),
+                {"input.toml:2: a line of 800008 characters, longer than an input line may be"});
+  std::string keys = "[run]\n";
+  for (int k = 0; k < 16000; ++k) {  // appended piece by piece: gcc 12 warns on a + b + c
+    keys += 'k';
+    keys += std::to_string(k);
+    keys += " = 1\n";
+  }
+  check_message(error_for(keys), {"input.toml: [run] has 16000 entries, more than an input file"});
+  // A huge value is quoted in part (issue 22, item 10).
+  const std::string huge = error_for("[run]\nt_end = \"" + std::string(10000, 'x') + "\"\n");
+  check_message(huge, {"[run] t_end = \"xxx", "x ...: expected a real number"});
+  CHECK(huge.size() < 300);
+  const std::string huge_set =
+      error_for("[run]\n", {"run.t_end=" + std::string(100000, '1') + "x"});
+  check_message(huge_set, {"--set run.t_end=111", "1 ...: expected a real number"});
+  CHECK(huge_set.size() < 300);
 }

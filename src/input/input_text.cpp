@@ -60,6 +60,13 @@ std::string trim(std::string_view text) {
   return std::string(text.substr(begin, end - begin + 1));
 }
 
+std::string excerpt(std::string_view text, std::size_t max) {
+  if (text.size() <= max) return std::string(text);
+  std::size_t cut = max;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+  return std::string(text.substr(0, cut)) + " ...";
+}
+
 std::size_t first_invalid_utf8_line(std::string_view text) {
   std::size_t line = 1;
   for (std::size_t i = 0; i < text.size();) {
@@ -116,6 +123,14 @@ std::size_t first_too_deep_line(std::string_view text) {
 toml::value parse_document(const std::string& text, const std::string& name) {
   if (const std::size_t line = first_invalid_utf8_line(text); line > 0)
     fail(fmt::format("{}:{}: not valid UTF-8 (a TOML file must be UTF-8)", name, line));
+  std::size_t line_number = 1;
+  for (std::size_t begin = 0; begin < text.size(); ++line_number) {
+    const std::size_t end = std::min(text.find('\n', begin), text.size());
+    if (end - begin > max_line_length)
+      fail(fmt::format("{}:{}: a line of {} characters, longer than an input line may be ({})",
+                       name, line_number, end - begin, max_line_length));
+    begin = end + 1;
+  }
   if (const std::size_t line = first_too_deep_line(text); line > 0)
     fail(fmt::format("{}:{}: nested too deeply (more than {} levels of arrays and inline tables)",
                      name, line, max_nesting));

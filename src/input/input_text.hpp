@@ -16,6 +16,10 @@ namespace onion::input_text {
 // `text` without the spaces and tabs at either end.
 std::string trim(std::string_view text);
 
+// `text` cut to at most `max` bytes at a character boundary, with " ..." if cut: what a message
+// quotes of the user's text, so that its one line stays readable whatever was written.
+std::string excerpt(std::string_view text, std::size_t max = 80);
+
 // TOML text must be UTF-8, and toml11 3.7 reads past the end of its buffer on some invalid
 // sequences inside strings (found by fuzz/fuzz_input_file), so text is checked with this
 // before toml11 sees it. The 1-based line of the first byte that does not belong to valid
@@ -29,8 +33,13 @@ std::size_t first_invalid_utf8_line(std::string_view text);
 inline constexpr std::size_t max_nesting = 100;
 std::size_t first_too_deep_line(std::string_view text);
 
+// toml11 looks for the end of a value's line at every value, so a long line costs it the
+// square of its length (an array of 160,000 numbers took over 100 s): longer lines are refused.
+inline constexpr std::size_t max_line_length = 16384;
+
 // The TOML document `text` of the file `name`. Fails with "name:line: not valid UTF-8 ..." or
-// "name:line: nested too deeply ..." or "name:line: TOML syntax error: ...".
+// "name:line: nested too deeply ...", "name:line: a line of N characters ..." or
+// "name:line: TOML syntax error: ...".
 toml::value parse_document(const std::string& text, const std::string& name);
 
 }  // namespace onion::input_text

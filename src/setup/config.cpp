@@ -363,15 +363,31 @@ toml::value parse_file(const fs::path& file) {
   return input_text::parse_document(whole.str(), name);
 }
 
-// So that the first error reported is the first in the file.
-std::vector<std::pair<std::string, const toml::value*>> in_file_order(const toml::table& table) {
+// No section has nearly this many keys. toml11 finds a value's line by counting the file's
+// lines up to it, so ordering n entries costs n scans of the file: a table this large is
+// refused first (16,000 unknown keys took 46 s).
+constexpr std::size_t max_table_entries = 1000;
+
+// So that the first error reported is the first in the file. `what` names the table.
+std::vector<std::pair<std::string, const toml::value*>> in_file_order(const toml::table& table,
+                                                                      const std::string& what) {
+  if (table.size() > max_table_entries)
+    fail(fmt::format("{} has {} entries, more than an input file may have ({})", what, table.size(),
+                     max_table_entries));
+  struct Placed {
+    std::pair<std::size_t, std::size_t> at;  // line, column
+    std::string name;
+    const toml::value* value;
+  };
+  std::vector<Placed> placed;
+  for (const auto& [name, value] : table) {
+    const auto where = value.location();
+    placed.push_back({{where.line(), where.column()}, name, &value});
+  }
+  std::sort(placed.begin(), placed.end(),
+            [](const Placed& a, const Placed& b) { return a.at < b.at; });
   std::vector<std::pair<std::string, const toml::value*>> entries;
-  for (const auto& [name, value] : table) entries.emplace_back(name, &value);
-  std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
-    const auto la = a.second->location();
-    const auto lb = b.second->location();
-    return std::pair(la.line(), la.column()) < std::pair(lb.line(), lb.column());
-  });
+  for (Placed& p : placed) entries.emplace_back(std::move(p.name), p.value);
   return entries;
 }
 
@@ -383,7 +399,7 @@ std::string source_text(const toml::value& value) {
   if (begin >= line.size()) return "...";
   std::string text = line.substr(begin, where.region());
   if (text.size() < where.region()) text += " ...";  // a value spanning lines
-  return text;
+  return input_text::excerpt(text);
 }
 
 std::string line_of(const std::string& file, const toml::value& value) {
@@ -392,7 +408,7 @@ std::string line_of(const std::string& file, const toml::value& value) {
 
 void apply_section(Options& options, const std::string& section, const toml::value& body,
                    const std::string& file, const fs::path& base) {
-  for (const auto& [name, value] : in_file_order(body.as_table())) {
+  for (const auto& [name, value] : in_file_order(body.as_table(), file + ": [" + section + "]")) {
     const std::string at = line_of(file, *value);
     const KeySpec* key = find_key(section, name);
     if (!key) fail(at + ": " + unknown_key(section, name));
@@ -405,7 +421,7 @@ void apply_section(Options& options, const std::string& section, const toml::val
 
 void apply_file(Options& options, const toml::value& root, const std::string& file,
                 const fs::path& base) {
-  for (const auto& [section, body] : in_file_order(root.as_table())) {
+  for (const auto& [section, body] : in_file_order(root.as_table(), file)) {
     const std::string at = line_of(file, *body);
     if (!is_section(section))
       fail(at + ": " +
@@ -445,7 +461,7 @@ KeyValue override_value(const KeySpec& key, const std::string& text, const std::
 }
 
 void apply_override(Options& options, const std::string& text) {
-  const std::string label = "--set " + text;
+  const std::string label = "--set " + input_text::excerpt(text);
   const auto equals = text.find('=');
   const auto dot = text.find('.');
   if (equals == std::string::npos || dot == std::string::npos || dot > equals)
