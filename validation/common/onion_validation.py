@@ -140,6 +140,39 @@ def runs_per_update(onion, toml, out, sizes, measure, updates=("compatible", "pa
     return results
 
 
+def check_updates(checks, results, sizes, errors, paper_energy_floor, order=1.0, tolerance=0.25):
+    """The checks both shock tests make of runs_per_update's results: the compatible update
+    keeps the energy to 1e-10 at every N, the paper's loses more than `paper_energy_floor`, and
+    each of the compatible update's `errors` (name -> one error per N) converges at `order`
+    (within the fraction `tolerance`) from each N to the next."""
+    for n in sizes:
+        checks.less(f"compatible, N = {n}: energy error", results["compatible", n]["energy_error"],
+                    1e-10)
+        paper = results["paper", n]["energy_error"]
+        checks.true(f"paper, N = {n}: energy error > {paper_energy_floor:g} (eq 14 in the shock)",
+                    paper > paper_energy_floor, f"{paper:.3e}")
+    for name, err in errors.items():
+        for k in range(1, len(sizes)):
+            checks.within(f"compatible: order of the {name} error from N = {sizes[k - 1]} to "
+                          f"{sizes[k]}", float(np.log2(err[k - 1] / err[k])), order, tolerance)
+
+
+def density_panel(ax, results, sizes, r_exact, rho_exact, exact_label, title):
+    """The density of runs_per_update's results against an exact profile: the compatible
+    update at every N, the paper's at the largest."""
+    ax.plot(r_exact, rho_exact, "k-", lw=1, label=exact_label)
+    for n in sizes:
+        m = results["compatible", n]
+        ax.plot(m["r"], m["rho"], "-", lw=1, label=f"compatible, N = {n}")
+    m = results["paper", sizes[-1]]
+    ax.plot(m["r"], m["rho"], "--", lw=1, label=f"paper (eq 14), N = {sizes[-1]}")
+    ax.set_xlim(0, r_exact[-1])
+    ax.set_xlabel("r")
+    ax.set_ylabel("density")
+    ax.set_title(title)
+    ax.legend(fontsize=8)
+
+
 def finish(checks, figure_path):
     print(f"  figure: {figure_path}")
     sys.exit(checks.report())

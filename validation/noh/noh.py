@@ -54,20 +54,15 @@ print(f"  {'update':>10} {'N':>5} {'plateau':>9} {'shock':>9} {'energy err':>11}
 for (update, n), m in results.items():
     print(f"  {update:>10} {n:>5} {m['plateau']:>9.4f} {m['shock']:>9.5f} "
           f"{m['energy_error']:>11.3e} {m['steps']:>7}")
+
+
 def extrapolated(update, what):
     return 2 * results[update, sizes[-1]][what] - results[update, sizes[-2]][what]
 
 
 plateau_err = [abs(results["compatible", n]["plateau"] / PLATEAU - 1) for n in sizes]
 shock_err = [abs(results["compatible", n]["shock"] / SHOCK - 1) for n in sizes]
-for n in sizes:
-    c.less(f"compatible, N = {n}: energy error", results["compatible", n]["energy_error"], 1e-10)
-    c.true(f"paper, N = {n}: energy error > 1e-3 (eq 14 loses energy in the shock)",
-           results["paper", n]["energy_error"] > 1e-3, f"{results['paper', n]['energy_error']:.3e}")
-for k in range(1, len(sizes)):
-    for what, err in (("plateau", plateau_err), ("shock radius", shock_err)):
-        c.within(f"compatible: order of the {what} error from N = {sizes[k - 1]} to {sizes[k]}",
-                 float(np.log2(err[k - 1] / err[k])), 1.0, 0.25)
+ov.check_updates(c, results, sizes, {"plateau": plateau_err, "shock radius": shock_err}, 1e-3)
 c.within("compatible: extrapolated plateau", extrapolated("compatible", "plateau"), PLATEAU, 0.005)
 c.within("compatible: extrapolated shock radius", extrapolated("compatible", "shock"), SHOCK, 0.005)
 paper_off = abs(extrapolated("paper", "plateau") / PLATEAU - 1)
@@ -75,18 +70,9 @@ c.true("paper: extrapolated plateau more than 1% off", paper_off > 0.01, f"{100 
 
 fig, ax = plt.subplots(1, 2, figsize=(12, 4.8))
 rr = np.linspace(1e-3, 0.4, 2000)
-ax[0].plot(rr, exact_density(rr), "k-", lw=1, label="exact (Noh 1987)")
-for n in sizes:
-    m = results["compatible", n]
-    ax[0].plot(m["r"], m["rho"], "-", lw=1, label=f"compatible, N = {n}")
-m = results["paper", sizes[-1]]
-ax[0].plot(m["r"], m["rho"], "--", lw=1, label=f"paper (eq 14), N = {sizes[-1]}")
-ax[0].set_xlim(0, 0.4)
+ov.density_panel(ax[0], results, sizes, rr, exact_density(rr), "exact (Noh 1987)",
+                 f"density at t = {T}")
 ax[0].set_ylim(0, 75)
-ax[0].set_xlabel("r")
-ax[0].set_ylabel("density")
-ax[0].set_title("density at t = 0.6")
-ax[0].legend(fontsize=8)
 for update, style in (("compatible", "o-"), ("paper", "s--")):
     pe = [abs(results[update, n]["plateau"] / PLATEAU - 1) for n in sizes]
     se = [abs(results[update, n]["shock"] / SHOCK - 1) for n in sizes]

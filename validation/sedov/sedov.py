@@ -87,14 +87,7 @@ for (update, n), m in results.items():
           f"{m['steps']:>7}")
 shock_err = [abs(results["compatible", n]["shock"] / R - 1) for n in sizes]
 l1 = [results["compatible", n]["l1"] for n in sizes]
-for n in sizes:
-    c.less(f"compatible, N = {n}: energy error", results["compatible", n]["energy_error"], 1e-10)
-    c.true(f"paper, N = {n}: energy error > 1e-2 (eq 14 loses energy in the blast)",
-           results["paper", n]["energy_error"] > 1e-2, f"{results['paper', n]['energy_error']:.3e}")
-for k in range(1, len(sizes)):
-    for what, err in (("L1 density", l1), ("shock radius", shock_err)):
-        c.within(f"compatible: order of the {what} error from N = {sizes[k - 1]} to {sizes[k]}",
-                 float(np.log2(err[k - 1] / err[k])), 1.0, 0.25)
+ov.check_updates(c, results, sizes, {"L1 density": l1, "shock radius": shock_err}, 1e-2)
 paper_l1 = [results["paper", n]["l1"] for n in sizes]
 c.true("paper: L1 error grows with N", all(b > a for a, b in zip(paper_l1, paper_l1[1:])),
        " -> ".join(f"{x:.4f}" for x in paper_l1))
@@ -103,17 +96,8 @@ c.within("compatible: extrapolated shock radius", extrapolated, R, 0.005)
 
 fig, ax = plt.subplots(1, 2, figsize=(12, 4.8))
 rr = np.linspace(1e-3, 1.2, 3000)
-ax[0].plot(rr, exact_density(rr), "k-", lw=1, label="similarity solution")
-for n in sizes:
-    m = results["compatible", n]
-    ax[0].plot(m["r"], m["rho"], "-", lw=1, label=f"compatible, N = {n}")
-m = results["paper", sizes[-1]]
-ax[0].plot(m["r"], m["rho"], "--", lw=1, label=f"paper (eq 14), N = {sizes[-1]}")
-ax[0].set_xlim(0, 1.2)
-ax[0].set_xlabel("r")
-ax[0].set_ylabel("density")
-ax[0].set_title(f"density at t = {T}")
-ax[0].legend(fontsize=8)
+ov.density_panel(ax[0], results, sizes, rr, exact_density(rr), "similarity solution",
+                 f"density at t = {T}")
 for update, style in (("compatible", "o-"), ("paper", "s--")):
     ax[1].loglog(sizes, [results[update, n]["l1"] for n in sizes], style, label=f"{update}: L1 density")
     ax[1].loglog(sizes, [abs(results[update, n]["shock"] / R - 1) for n in sizes], style, mfc="none",
