@@ -68,7 +68,13 @@ int restart_command(const std::filesystem::path& dir, const std::string& input,
         dir.string(), differences.front(),
         differences.size() > 1 ? fmt::format(" and {} more", differences.size() - 1) : ""));
   if (quiet) opts.output.progress = false;
+  const double t_end = opts.run.t_end;
   onion::Simulation sim(std::move(opts), cp);
+  // A run already past its end would stop at once and say nothing (issue 22).
+  if (!(sim.state().t < t_end))
+    throw onion::InputError(
+        fmt::format("cannot restart {}: run.t_end = {} is not after the checkpoint's t = {}",
+                    dir.string(), t_end, sim.state().t));
   report(sim.run(dir), dir, quiet);
   return 0;
 }

@@ -3,5 +3,6 @@ if(NOT ONION_PYTHON)
   return()
 endif()
 add_test(NAME cli.bad_options
-         COMMAND ${ONION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bad_options.py --onion $<TARGET_FILE:onion>)
+         COMMAND ${ONION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bad_options.py --onion $<TARGET_FILE:onion>
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/bad_options)
 set_tests_properties(cli.bad_options PROPERTIES LABELS cli)

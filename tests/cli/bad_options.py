@@ -1,11 +1,16 @@
 """Bad values of the command line's own options: each must exit 2 with one line on stderr that
 names the option and the value, and write nothing to stdout.
 
-usage: bad_options.py --onion ONION
+A restart whose run.t_end is not after its checkpoint's time is refused the same way.
+
+usage: bad_options.py --onion ONION --out DIR
 """
 import argparse
+import os
 import subprocess
 import sys
+
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
 
 # (arguments, text the one line must contain)
 CASES = [
@@ -21,9 +26,18 @@ CASES = [
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--onion", required=True)
+    ap.add_argument("--out", required=True)
     args = ap.parse_args()
+    # A checkpoint at t > 1 to restart from with an end before it.
+    polytrope = os.path.join(ROOT, "examples", "polytrope.toml")
+    ckpt = os.path.join(args.out, "past-end")
+    subprocess.run([args.onion, "run", polytrope, "--quiet", "--out", ckpt,
+                    "--set", "run.t_end=2", "--set", "output.checkpoint_every_steps=200",
+                    "--set", "output.snapshot_every=0"], check=True, capture_output=True)
+    cases = CASES + [(["run", "--restart", ckpt, "--set", "run.t_end=0.5", "--quiet"],
+                      "run.t_end = 0.5 is not after the checkpoint's t = ")]
     failed = 0
-    for argv, text in CASES:
+    for argv, text in cases:
         p = subprocess.run([args.onion, *argv], capture_output=True, text=True, timeout=60)
         lines = p.stderr.strip().splitlines()
         ok = p.returncode == 2 and len(lines) == 1 and text in lines[0] and not p.stdout
