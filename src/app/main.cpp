@@ -1,4 +1,5 @@
 // The onion command-line program: parses the command line and hands over to the library.
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -312,8 +313,12 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : exit_input;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    // One line, as every other input error (CLI11's own report takes two).
+    std::string what = e.what();
+    std::replace(what.begin(), what.end(), '\n', ' ');
+    fmt::print(stderr, "onion: error: {} (onion --help lists the commands)\n", what);
+    return exit_input;
   }
   try {
     if (*run && !restart.empty()) {

@@ -20,6 +20,11 @@ CASES = [
     (["parcel", "--dt", "0"], "--dt 0"),
     (["parcel", "--z", "-2"], "--z -2"),
     (["parcel", "--integrator", "rk4"], "rk4"),
+    # What the command-line parser itself refuses (issue 22, item 8).
+    ([], "subcommand"),
+    (["run", "x.toml", "--bogus"], "--bogus"),
+    (["sweep", "f.toml", "--jobs", "0"], "--jobs"),
+    (["cooling-curve", "--nH", "abc"], "abc"),
 ]
 
 
