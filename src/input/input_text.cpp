@@ -120,6 +120,12 @@ std::size_t first_too_deep_line(std::string_view text) {
   return 0;
 }
 
+void check_nesting(std::string_view text, const std::string& where) {
+  if (first_too_deep_line(text) > 0)
+    fail(fmt::format("{}: nested too deeply (more than {} levels of arrays and inline tables)",
+                     where, max_nesting));
+}
+
 toml::value parse_document(const std::string& text, const std::string& name) {
   if (const std::size_t line = first_invalid_utf8_line(text); line > 0)
     fail(fmt::format("{}:{}: not valid UTF-8 (a TOML file must be UTF-8)", name, line));
@@ -132,8 +138,7 @@ toml::value parse_document(const std::string& text, const std::string& name) {
     begin = end + 1;
   }
   if (const std::size_t line = first_too_deep_line(text); line > 0)
-    fail(fmt::format("{}:{}: nested too deeply (more than {} levels of arrays and inline tables)",
-                     name, line, max_nesting));
+    check_nesting(text, fmt::format("{}:{}", name, line));
   std::istringstream parsed(text);
   try {
     return toml::parse(parsed, name);

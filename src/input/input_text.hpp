@@ -32,6 +32,8 @@ std::size_t first_invalid_utf8_line(std::string_view text);
 // max_nesting; 0 if they never do.
 inline constexpr std::size_t max_nesting = 100;
 std::size_t first_too_deep_line(std::string_view text);
+// Fails with "`where`: nested too deeply (...)" if `text` nests too deeply.
+void check_nesting(std::string_view text, const std::string& where);
 
 // toml11 looks for the end of a value's line at every value, so a long line costs it the
 // square of its length (an array of 160,000 numbers took over 100 s): longer lines are refused.

@@ -1,8 +1,5 @@
 #include "onion/problems/noh.hpp"
 
-#include <fmt/format.h>
-
-#include "onion/core/error.hpp"
 #include "onion/problems/problem.hpp"
 
 namespace onion::problems {
@@ -30,14 +27,7 @@ class NohProblem final : public Problem {
   }
 
   void check(const Options& opts, const std::string& origin) const override {
-    if (opts.run.gravity)
-      throw InputError(origin +
-                       ": [initial] profile = \"noh\" is a test without gravity: set [run] "
-                       "gravity = false");
-    if (opts.boundary.r_min != 0.0)
-      throw InputError(fmt::format(
-          "{}: [initial] profile = \"noh\" falls onto the centre: [boundary] r_min = {} must be 0",
-          origin, keys::format_real(opts.boundary.r_min)));
+    check_centred_test(opts, origin, name(), "falls onto the centre");
   }
 
   void build(const Options& opts, State& state) const override {

@@ -129,4 +129,16 @@ State initial_state(const Options& opts) {
   return state;
 }
 
+void check_centred_test(const Options& opts, const std::string& origin, std::string_view profile,
+                        std::string_view at_centre) {
+  if (opts.run.gravity)
+    throw InputError(fmt::format(
+        "{}: [initial] profile = \"{}\" is a test without gravity: set [run] gravity = false",
+        origin, profile));
+  if (opts.boundary.r_min != 0.0)
+    throw InputError(
+        fmt::format("{}: [initial] profile = \"{}\" {}: [boundary] r_min = {} must be 0", origin,
+                    profile, at_centre, keys::format_real(opts.boundary.r_min)));
+}
+
 }  // namespace onion::problems

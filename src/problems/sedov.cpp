@@ -32,15 +32,7 @@ class SedovProblem final : public Problem {
   }
 
   void check(const Options& opts, const std::string& origin) const override {
-    if (opts.run.gravity)
-      throw InputError(origin +
-                       ": [initial] profile = \"sedov\" is a test without gravity: set [run] "
-                       "gravity = false");
-    if (opts.boundary.r_min != 0.0)
-      throw InputError(fmt::format(
-          "{}: [initial] profile = \"sedov\" explodes at the centre: [boundary] r_min = {} must "
-          "be 0",
-          origin, keys::format_real(opts.boundary.r_min)));
+    check_centred_test(opts, origin, name(), "explodes at the centre");
     const SedovOptions& o = opts.problem<SedovOptions>();
     if (o.radius == 0.0 && o.zones > opts.initial.n_shells)
       throw InputError(fmt::format("{}: [sedov] zones = {} must be at most [initial] n_shells = {}",

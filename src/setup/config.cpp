@@ -435,9 +435,9 @@ void apply_file(Options& options, const toml::value& root, const std::string& fi
 // ---------------------------------------------------------------------------------------------
 // Overrides from the command line
 
+// The value of an override as TOML; override_value has checked that it is UTF-8 and shallow.
 std::optional<toml::value> parse_toml_value(const std::string& text) {
   if (text.find('\n') != std::string::npos) return std::nullopt;  // one value, not a document
-  if (input_text::first_invalid_utf8_line(text) > 0) return std::nullopt;
   std::istringstream in("value = " + text);
   try {
     const toml::value document = toml::parse(in, "--set");
@@ -451,9 +451,7 @@ std::optional<toml::value> parse_toml_value(const std::string& text) {
 // the quotes of --set run.name="x".
 KeyValue override_value(const KeySpec& key, const std::string& text, const std::string& label) {
   if (input_text::first_invalid_utf8_line(text) > 0) fail(label + ": not valid UTF-8");
-  if (input_text::first_too_deep_line(text) > 0)
-    fail(fmt::format("{}: nested too deeply (more than {} levels of arrays and inline tables)",
-                     label, input_text::max_nesting));
+  input_text::check_nesting(text, label);
   if (is_text(key.kind) && !text.starts_with('"') && !text.starts_with('\'')) return text;
   if (const auto parsed = parse_toml_value(text))
     if (auto value = from_toml(*parsed, key.kind)) return *value;

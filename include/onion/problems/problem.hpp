@@ -85,6 +85,12 @@ void complete_state(State& state, const hydro::SchemeParams& params);
 // The state at t = 0 for `opts`: the problem's, completed.
 [[nodiscard]] State initial_state(const Options& opts);
 
+// What the shock tests at the centre (noh, sedov) need: no gravity and no inner wall. Throws
+// InputError naming `origin`; `at_centre` says what the test does there ("falls onto the
+// centre").
+void check_centred_test(const Options& opts, const std::string& origin, std::string_view profile,
+                        std::string_view at_centre);
+
 // Specific internal energy of gas at temperature T, through [gas] mu (no cooling yet sets it).
 [[nodiscard]] double specific_energy(double temperature, const Options& opts);
 
