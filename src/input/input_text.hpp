@@ -36,7 +36,7 @@ std::size_t first_too_deep_line(std::string_view text);
 void check_nesting(std::string_view text, const std::string& where);
 
 // toml11 looks for the end of a value's line at every value, so a long line costs it the
-// square of its length (an array of 160,000 numbers took over 100 s): longer lines are refused.
+// square of its length: longer lines are refused.
 inline constexpr std::size_t max_line_length = 16384;
 
 // The TOML document `text` of the file `name`. Fails with "name:line: not valid UTF-8 ..." or

@@ -365,7 +365,7 @@ toml::value parse_file(const fs::path& file) {
 
 // No section has nearly this many keys. toml11 finds a value's line by counting the file's
 // lines up to it, so ordering n entries costs n scans of the file: a table this large is
-// refused first (16,000 unknown keys took 46 s).
+// refused first.
 constexpr std::size_t max_table_entries = 1000;
 
 // So that the first error reported is the first in the file. `what` names the table.
