@@ -131,7 +131,9 @@ const gravity::DarkCentre centre{r_c, false};
 void full_step(State& s) {
   hydro::Timestep dt = hydro::gas_timestep(s.gas, dt_params);
   dt = hydro::min(dt, hydro::dark_timestep(s.dark, dt_params.c_dyn));
-  hydro::advance(s, scheme, dt.dt, [&](State& st) { gravity::dark_step(st, dt.dt, centre); });
+  hydro::advance(s, scheme, dt.dt, [&](State& st) {
+    gravity::dark_step(st, 0.5 * (st.dt_prev + dt.dt), dt.dt, centre);
+  });
   check_gas_invariants(s);
   check_dark_invariants(s);
 }

@@ -261,10 +261,6 @@ TEST_CASE("keys that contradict each other") {
   check_message(error_for("[initial]\nprofile = \"tophat\"\n[tophat]\nr_outer = 0.5\n"
                           "[boundary]\nr_min = 0.5\n"),
                 {"input.toml:", "[tophat] r_outer = 0.5 must be > [boundary] r_min = 0.5"});
-  check_message(error_for("[initial]\nprofile = \"tophat\"\n[dark]\nn_shells = 10\nr_c = 0.01\n"
-                          "[cosmology]\nomega_b = 0.5\n[scheme]\nenergy_update = \"compatible\"\n"),
-                {"input.toml:", "[scheme] energy_update = \"compatible\" is for gas only so far",
-                 "[dark] n_shells = 10"});
   // An override can settle what the file left contradictory.
   const TempDir dir;
   CHECK(load_error(dir.write("[boundary]\np_ext = 0.5\n"), {"boundary.outer=pressure"}).empty());

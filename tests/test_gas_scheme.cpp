@@ -198,7 +198,8 @@ double kinetic_plus_thermal(const GasState& gas) {
 // being eq (14)'s work alone.
 void compatible_adiabatic_step(State& s, const hydro::SchemeParams& params, double dt,
                                hydro::ZoneWork& work, hydro::CompatibleScratch& scratch) {
-  hydro::compatible_step(s.gas, params, dt, work, scratch);
+  hydro::compatible_predict(s.gas, params, dt, work, scratch);
+  hydro::compatible_correct(s.gas, params, dt, work, scratch);
   for (std::size_t i = 0; i < s.gas.zones(); ++i) s.gas.u[i] += work.work[i];
   hydro::equation_of_state(params.gamma, s.gas.rho, s.gas.u, s.gas.p);
   s.advance_clock(dt);
@@ -206,7 +207,8 @@ void compatible_adiabatic_step(State& s, const hydro::SchemeParams& params, doub
 
 }  // namespace
 
-TEST_CASE("compatible_step: the total energy of a Noh shock kept to round-off; eq (14) loses it") {
+TEST_CASE(
+    "compatible update: the total energy of a Noh shock kept to round-off; eq (14) loses it") {
   hydro::SchemeParams params;
   params.gravity = false;
   State compatible = noh_state(200), paper = compatible;
@@ -241,7 +243,7 @@ TEST_CASE("compatible_step: the total energy of a Noh shock kept to round-off; e
   CHECK(std::abs(kinetic_plus_thermal(paper.gas) - e0) / e0 > 1e-4);
 }
 
-TEST_CASE("compatible_step: second order in dt on a smooth flow") {
+TEST_CASE("compatible update: second order in dt on a smooth flow") {
   // A shell of gas between r = 0.5 and 1.5 with a smooth pressure bump, held outside by the
   // mean pressure: sound waves and no shock within t = 0.2 (q off to keep the flow smooth).
   hydro::SchemeParams params;

@@ -7,14 +7,13 @@
 
 namespace onion::analysis {
 
-Energies energies(const State& state, bool gravity, double p_ext, bool gas_synchronous) {
+Energies energies(const State& state, bool gravity, double p_ext, bool synchronous) {
   const GasState& gas = state.gas;
   const DarkShells& dark = state.dark;
   Energies e;
-  const double half_dt = 0.5 * state.dt_prev;
-  const double gas_half_dt = gas_synchronous ? 0.0 : half_dt;
+  const double half_dt = synchronous ? 0.0 : 0.5 * state.dt_prev;
   for (std::size_t i = 0; i < gas.edges(); ++i) {
-    const double v = gas.v[i] + gas.accel[i] * gas_half_dt;
+    const double v = gas.v[i] + gas.accel[i] * half_dt;
     e.kinetic += 0.5 * gas.dm_edge[i] * v * v;
   }
   for (std::size_t j = 0; j < dark.size(); ++j) {

@@ -180,8 +180,7 @@ std::size_t absorb_inside(State& state, double r_c) {
   return n - kept;
 }
 
-void dark_step(State& state, double dt_next, const DarkCentre& centre) {
-  const double dt_n = 0.5 * (state.dt_prev + dt_next);  // eq (12)
+void dark_step(State& state, double dt_n, double dt_next, const DarkCentre& centre) {
   if (centre.absorbing) {
     // No reflection: a shell that crosses r_c is absorbed instead.
     dark_kick_drift(state.dark, dt_n, dt_next, -std::numeric_limits<double>::infinity());

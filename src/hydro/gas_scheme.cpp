@@ -196,20 +196,24 @@ void density_loop(const double* __restrict r, const double* __restrict dm, doubl
 
 }  // namespace
 
-void compatible_step(GasState& gas, const SchemeParams& params, double dt, ZoneWork& work,
-                     CompatibleScratch& s) {
-  const std::size_t n = gas.zones();
-  if (n == 0) return;
+void compatible_predict(GasState& gas, const SchemeParams& params, double dt, ZoneWork& work,
+                        CompatibleScratch& s) {
+  if (gas.zones() == 0) return;
   s.r0.assign(gas.r.begin(), gas.r.end());
   s.v0.assign(gas.v.begin(), gas.v.end());
   s.p0.assign(gas.p.begin(), gas.p.end());
-  // Predictor, to t^{n+1/2}: work.rho_old keeps rho^n.
   drift(gas, 0.5 * dt);
-  update_zones_work(gas, params, work);
+  update_zones_work(gas, params, work);  // work.rho_old keeps rho^n
   const double gm1 = params.gamma - 1.0;
-  for (std::size_t i = 0; i < n; ++i) gas.p[i] = gm1 * gas.rho[i] * (gas.u[i] + work.work[i]);
+  for (std::size_t i = 0; i < gas.zones(); ++i)
+    gas.p[i] = gm1 * gas.rho[i] * (gas.u[i] + work.work[i]);
+}
+
+void compatible_correct(GasState& gas, const SchemeParams& params, double dt, ZoneWork& work,
+                        CompatibleScratch& s) {
+  const std::size_t n = gas.zones();
+  if (n == 0) return;
   edge_acceleration(gas, params, gas.accel);  // eq (9) at t^{n+1/2}
-  // Corrector, to t^{n+1}.
   s.r_half.assign(gas.r.begin(), gas.r.end());
   std::copy(s.r0.begin(), s.r0.end(), gas.r.begin());
   kick(gas, dt, params.t_relax);

@@ -28,6 +28,16 @@ std::string limiter_name(hydro::Limiter l) {
   return std::string(hydro::limiter_names[static_cast<std::size_t>(l)]);
 }
 
+// The shells' data, not their sort's workspace.
+void copy_dark_shells(const DarkShells& from, DarkShells& to) {
+  to.r = from.r;
+  to.v = from.v;
+  to.m = from.m;
+  to.m_int = from.m_int;
+  to.accel = from.accel;
+  to.id = from.id;
+}
+
 double total_mass(const GasState& gas) {
   return std::accumulate(gas.dm.begin(), gas.dm.end(), 0.0);
 }
@@ -116,7 +126,7 @@ hydro::Timestep Simulation::step() {
   clock.enter(parts.dynamics);
   GasState& gas = state_.gas;
   if (scheme_.compatible) {
-    hydro::compatible_step(gas, scheme_, dt.dt, work_, compatible_);
+    compatible_motion(dt.dt);
   } else {
     hydro::kick(gas, 0.5 * (state_.dt_prev + dt.dt), scheme_.t_relax);  // eqs (9), (12)
     hydro::drift(gas, dt.dt);                                           // eq (10)
@@ -126,12 +136,12 @@ hydro::Timestep Simulation::step() {
   advance_energy(gas, work_, dt.dt);  // eq (14), or an integrator with cooling
   clock.enter(parts.dynamics);
   hydro::equation_of_state(scheme_.gamma, gas.rho, gas.u, gas.p);  // eq (4)
-  if (has_dark_) {
+  if (has_dark_ && !scheme_.compatible) {
     // The dark kick and drift (eqs 16-17) on the same dt^n and dt^{n+1/2}, then the interior
     // masses of both components from one merge (gravity/shells.hpp).
-    gravity::dark_step(state_, dt.dt, centre_);
+    gravity::dark_step(state_, 0.5 * (state_.dt_prev + dt.dt), dt.dt, centre_);  // eq (12)
     if (!scheme_.gravity) std::fill(state_.dark.accel.begin(), state_.dark.accel.end(), 0.0);
-  } else {
+  } else if (!has_dark_) {
     gravity::interior_mass_gas_only(state_);
   }
   // a^{n+1} for the next kick (compatible_step left a^{n+1/2}, which it does not reuse).
@@ -142,6 +152,25 @@ hydro::Timestep Simulation::step() {
   apply_inner_wall();
   ++summary_.limiter_steps[static_cast<std::size_t>(dt.limiter)];
   return dt;
+}
+
+// The motion of the compatible update, gas and dark shells alike midpoint steps from velocities
+// at t^n: the interior masses of t^{n+1/2} between the gas's two stages, from the dark shells'
+// first half drift.
+void Simulation::compatible_motion(double dt) {
+  GasState& gas = state_.gas;
+  hydro::compatible_predict(gas, scheme_, dt, work_, compatible_);
+  if (has_dark_) {
+    if (integrator_) copy_dark_shells(state_.dark, dark_before_);  // for a failed step's undo
+    core_before_ = state_.core_mass;
+    gravity::dark_step(state_, 0.0, 0.5 * dt, centre_);
+    if (!scheme_.gravity) std::fill(state_.dark.accel.begin(), state_.dark.accel.end(), 0.0);
+  }
+  hydro::compatible_correct(gas, scheme_, dt, work_, compatible_);
+  if (has_dark_) {
+    gravity::dark_step(state_, dt, 0.5 * dt, centre_);
+    if (!scheme_.gravity) std::fill(state_.dark.accel.begin(), state_.dark.accel.end(), 0.0);
+  }
 }
 
 void Simulation::make_energy_solver() {
@@ -187,10 +216,16 @@ void Simulation::advance_energy(GasState& gas, const hydro::ZoneWork& work, doub
     } catch (const NumericalError& e) {
       // The last snapshot shows the state at t^n that the message names, not a mix: rho^n and
       // u^n are kept, r^n and v^{n-1/2} restored; q stays the step's q^{n+1}.
-      if (scheme_.compatible)
+      if (scheme_.compatible) {
         hydro::undo_compatible_step(gas, compatible_);
-      else
+        if (has_dark_) {
+          copy_dark_shells(dark_before_, state_.dark);
+          state_.core_mass = core_before_;
+          gravity::interior_masses(state_);
+        }
+      } else {
         hydro::undo_kick_drift(gas, 0.5 * (state_.dt_prev + dt), dt, scheme_.t_relax);
+      }
       gas.rho = work.rho_old;
       gas.u = u_before_;
       hydro::equation_of_state(scheme_.gamma, gas.rho, gas.u, gas.p);

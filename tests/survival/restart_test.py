@@ -35,12 +35,15 @@ cases = {
     "gas": (os.path.join(root, "examples", "polytrope.toml"),
             ["run.t_end=20", "output.snapshot_every=0.05", "output.checkpoint_every_steps=3000"]),
     # v at t^n and the predictor's scratch: nothing of [scheme] energy_update = "compatible"
-    # outlives a step but the State.
+    # outlives a step but the State (for the dark shells too: to past the collapse at t = 37).
     "gas-compatible": (os.path.join(root, "examples", "polytrope.toml"),
                        ["run.t_end=20", "output.snapshot_every=0.05",
                         "output.checkpoint_every_steps=3000", "scheme.energy_update=compatible"]),
     "mixed": (os.path.join(root, "validation", "dark", "discreteness.toml"),
               ["output.snapshot_every=0.1", "output.checkpoint_every_steps=1000"]),
+    "mixed-compatible": (os.path.join(root, "validation", "dark", "discreteness.toml"),
+                         ["run.t_end=45", "output.snapshot_every=0.1",
+                          "output.checkpoint_every_steps=1000", "scheme.energy_update=compatible"]),
 }
 wall = {"explicit": ["energy.freezing=on", "boundary.cushion=1"],
         "cvode": ["energy.freezing=off", "boundary.accrete=true", "boundary.cushion=1"],

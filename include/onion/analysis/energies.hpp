@@ -21,9 +21,9 @@ struct Energies {
 // scheme conserves. With an outer pressure p_ext the gas is not isolated: the pressure does
 // the work -p_ext dV on it, so K + U + W + p_ext V (V inside the outermost gas edge) is what
 // is conserved, and `external` holds p_ext V (zero for a free surface, p_ext = 0).
-// With `gas_synchronous` the gas's velocities are already at t^n (hydro::compatible_step).
-Energies energies(const State& state, bool gravity, double p_ext = 0.0,
-                  bool gas_synchronous = false);
+// With `synchronous` the velocities of gas and dark shells are already at t^n (the compatible
+// update, hydro::compatible_predict).
+Energies energies(const State& state, bool gravity, double p_ext = 0.0, bool synchronous = false);
 // The same for a run of these parameters.
 Energies energies(const State& state, const hydro::SchemeParams& scheme);
 

@@ -22,8 +22,9 @@ struct DarkSortWorkspace {
 // and every other pass reads memory in order. Shells cross each other and the gas freely;
 // after each drift gravity::sort_by_radius restores the order, moving r, v, m and id together.
 struct DarkShells {
-  std::vector<double> r;      // radius at t^n
-  std::vector<double> v;      // velocity at t^{n-1/2} before a step, t^{n+1/2} after it
+  std::vector<double> r;  // radius at t^n
+  // velocity at t^{n-1/2} before a step, t^{n+1/2} after it; at t^n with the compatible update
+  std::vector<double> v;
   std::vector<double> m;      // shell mass (fixed)
   std::vector<double> m_int;  // mass interior to the shell at t^n (see gravity/shells.hpp)
   std::vector<double> accel;  // -m_int / r^2 at t^n

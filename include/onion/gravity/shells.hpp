@@ -47,11 +47,15 @@ struct DarkCentre {
 // the arrays are compacted only on a step that absorbs something. Returns how many went.
 std::size_t absorb_inside(State& state, double r_c);
 
-// The dark part of a step, run inside the gas step's interior-mass callback (after the gas
-// drift, while state.dt_prev is still dt^{n-1/2}): kick and drift (eqs 16-17) with
-// dt^n = (dt^{n-1/2} + dt^{n+1/2}) / 2 (eq 12), reflection at or absorption inside r_c, then
-// the interior masses of everything (interior_masses) for the accelerations of t^{n+1}.
-void dark_step(State& state, double dt_next, const DarkCentre& centre);
+// The dark part of a step: kick over dt_n with the accelerations there are, drift over dt_next
+// (eqs 16-17), reflection at or absorption inside r_c, then the interior masses of everything
+// (interior_masses) at the new positions, whose gas edges must already be there. The paper's
+// step is dark_step(state, dt^n, dt^{n+1/2}) after the gas drift, dt^n = (dt^{n-1/2} +
+// dt^{n+1/2}) / 2 (eq 12). The compatible update's, with velocities at t^n, is drift-kick-drift
+// (r^{n+1} = r^n + vbar dt is the drift of v^{n+1} over the second half): dark_step(state, 0,
+// dt/2) with the gas at t^{n+1/2}, for the interior masses there, and dark_step(state, dt,
+// dt/2) with the gas at t^{n+1}.
+void dark_step(State& state, double dt_n, double dt_next, const DarkCentre& centre);
 
 // Interior masses of every gas edge (gas.m) and every dark shell (dark.m_int) by one merge of
 // the sorted gas edges with the sorted dark shells, then the dark accelerations. Sorts the

@@ -17,7 +17,8 @@ struct SchemeParams {
   double p_ext = 0.0;  // pressure outside the outermost edge; 0 is a free surface
   bool gravity = true;
   double t_relax = 0.0;     // > 0 adds the damping -v/t_relax to eq (9) (polytrope relaxation)
-  bool compatible = false;  // [scheme] energy_update = "compatible": compatible_step, not eq (14)
+  bool compatible = false;  // [scheme] energy_update = "compatible": compatible_predict and
+                            // compatible_correct, not eq (14)
 };
 
 // The indices [begin, end) of the edges or zones a kernel works on (clamped to those there
@@ -77,7 +78,7 @@ void advance(State& state, const SchemeParams& params, double dt_next,
 void kick(GasState& gas, double dt_n, double t_relax, Range edges = {});  // eq (9)
 void drift(GasState& gas, double dt_next, Range edges = {});              // eq (10)
 
-// What compatible_step keeps between its stages: the edges at t^n and the predictor's
+// What the compatible update keeps between its stages: the edges at t^n and the predictor's
 // positions (scratch; sized by it).
 struct CompatibleScratch {
   std::vector<double> r0, v0, p0, r_half, v_bar;
@@ -85,19 +86,25 @@ struct CompatibleScratch {
 
 // [scheme] energy_update = "compatible": the gas from t^n to t^{n+1} = t^n + dt with r, v and u
 // all at t^n, as the midpoint rule (Caramana, Burton, Shashkov & Whalen 1998, J. Comput. Phys.
-// 146, 227, on this grid). Predictor: r^{n+1/2} = r^n + v^n dt/2, rho and q there (eqs 11, 15),
-// u^{n+1/2} by eq (14) over the half step, and the accelerations a^{n+1/2} of eq (9) there.
-// Corrector: v^{n+1} = v^n + a^{n+1/2} dt, r^{n+1} = r^n + vbar dt with vbar = (v^n + v^{n+1})/2,
-// rho^{n+1} by eq (11), and each zone's work as the forces its P^{n+1/2} = p + q exerts on its
-// two edges (those of eq 9) times their displacements vbar dt. The kinetic energy changes by
-// sum m a^{n+1/2} vbar dt, the same sum, so without gravity, cooling and p_ext the total energy
-// is conserved to round-off; with them, to second order in dt. Leaves u and p at t^n (work.work
-// is u's change; the energy integrators add it), rho at t^{n+1}, q and accel at t^{n+1/2}. The
-// interior masses are taken as they are: gas-only shells do not cross.
-void compatible_step(GasState& gas, const SchemeParams& params, double dt, ZoneWork& work,
-                     CompatibleScratch& scratch);
+// 146, 227, on this grid), in two stages between which the caller sets the interior masses of
+// t^{n+1/2} (gas-only shells do not cross, so theirs stay as they are).
+//
+// compatible_predict: r^{n+1/2} = r^n + v^n dt/2, rho and q there (eqs 11, 15), and p^{n+1/2}
+// from u^{n+1/2} by eq (14) over the half step.
+//
+// compatible_correct: the accelerations a^{n+1/2} of eq (9), v^{n+1} = v^n + a^{n+1/2} dt,
+// r^{n+1} = r^n + vbar dt with vbar = (v^n + v^{n+1})/2, rho^{n+1} by eq (11), and each zone's
+// work as the forces its P^{n+1/2} = p + q exerts on its two edges (those of eq 9) times their
+// displacements vbar dt. The kinetic energy changes by sum m a^{n+1/2} vbar dt, the same sum, so
+// without gravity, cooling and p_ext the total energy is conserved to round-off; with them, to
+// second order in dt. Leaves u and p at t^n (work.work is u's change; the energy integrators
+// add it), rho at t^{n+1}, q and accel at t^{n+1/2}.
+void compatible_predict(GasState& gas, const SchemeParams& params, double dt, ZoneWork& work,
+                        CompatibleScratch& scratch);
+void compatible_correct(GasState& gas, const SchemeParams& params, double dt, ZoneWork& work,
+                        CompatibleScratch& scratch);
 
-// compatible_step's motion undone: r^n and v^n back (rho^n is in work.rho_old).
+// The compatible update's motion undone: r^n and v^n back (rho^n is in work.rho_old).
 void undo_compatible_step(GasState& gas, const CompatibleScratch& scratch);
 
 // drift(dt_next) after kick(dt_n, t_relax) undone: r^n and v^{n-1/2} back from r^{n+1} and

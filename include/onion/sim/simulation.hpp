@@ -64,6 +64,7 @@ class Simulation {
   void check_invariants() const;
   void write_summary(const std::filesystem::path& out_dir) const;
   // The gas's energy over a step: the work of eq (14) (the integrators add cooling here).
+  void compatible_motion(double dt);
   void advance_energy(GasState& gas, const hydro::ZoneWork& work, double dt);
   void track_shells();
   // With [cooling] enabled: the cooling model and the [energy] integrator; else nothing.
@@ -101,6 +102,8 @@ class Simulation {
   std::optional<boundary::WallZones> wall_;
   hydro::ZoneWork work_;                 // rho^n and the work of eq (14) of the last step
   hydro::CompatibleScratch compatible_;  // with [scheme] energy_update = "compatible"
+  DarkShells dark_before_;               // the dark shells at t^n of a compatible step (scratch)
+  double core_before_ = 0.0;             // and the core's mass
   std::vector<double> u_before_;         // u^n of the step being taken (scratch)
   std::vector<double> zone_radiated_;    // specific energy each zone radiated in the last step
   analysis::ShellEvents events_;         // shock, cooling and freezing of every gas shell
