@@ -170,60 +170,92 @@ void undo_kick_drift(GasState& gas, double dt_n, double dt_next, double t_relax)
 
 namespace {
 
-// The corrector's zone loop of compatible_step: the work of zone i from P^{n+1/2} on its edges'
-// areas at t^{n+1/2} (as edge_acceleration_loop has them) times the edges' displacements.
+// The predictor's zone loop: eqs (11) and (15) at r^{n+1/2} and p^{n+1/2} from u^n and the work
+// of eq (14) over the half step, leaving rho (rho^n, also kept in rho_old) and u as they are.
 ONION_MULTIVERSION
-void compatible_work_loop(const double* __restrict r_half, const double* __restrict v_bar,
-                          const double* __restrict dm, const double* __restrict p_half,
-                          const double* __restrict q_half, double* __restrict work,
-                          double* __restrict viscous_work, std::size_t n, double dt) {
+void predict_zones_loop(const double* __restrict r_half, const double* __restrict v,
+                        const double* __restrict dm, const double* __restrict rho,
+                        const double* __restrict p, const double* __restrict u,
+                        double* __restrict q, double* __restrict p_half, double* __restrict rho_old,
+                        std::size_t n, double gm1, double c_q) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const ZoneChange z = zone_change(r_half, v, dm, rho, i, c_q);
+    const double w = -((p[i] + z.q) * (z.vol_new - z.vol_old));
+    rho_old[i] = rho[i];
+    q[i] = z.q;
+    p_half[i] = gm1 * (1.0 / z.vol_new) * (u[i] + w);  // eq (4)
+  }
+}
+
+// The corrector's edge loop: v^{n+1} = v^n + a^{n+1/2} dt (damped as kick_loop damps it),
+// vbar and r^{n+1} = r^n + vbar dt. The wall, edge 0, stays at rest.
+ONION_MULTIVERSION
+void kick_average_drift_loop(const double* __restrict a, const double* __restrict r0,
+                             double* __restrict v, double* __restrict v_bar, double* __restrict r,
+                             std::size_t edges, double dt, double t_relax) {
+  v_bar[0] = v[0];
+  r[0] = r0[0];
+  const double h = t_relax > 0.0 ? 0.5 * dt / t_relax : 0.0;
+  for (std::size_t i = 1; i < edges; ++i) {
+    const double v0 = v[i];
+    const double v1 = t_relax > 0.0 ? (v0 * (1.0 - h) + a[i] * dt) / (1.0 + h) : v0 + a[i] * dt;
+    v[i] = v1;
+    v_bar[i] = 0.5 * (v0 + v1);
+    r[i] = r0[i] + v_bar[i] * dt;
+  }
+}
+
+// The corrector's zone loop: the work of zone i from P^{n+1/2} on its edges' areas at t^{n+1/2}
+// (as edge_acceleration_loop has them) times the edges' displacements, and rho^{n+1} (eq 11).
+ONION_MULTIVERSION
+void correct_zones_loop(const double* __restrict r_half, const double* __restrict r,
+                        const double* __restrict v_bar, const double* __restrict dm,
+                        const double* __restrict p_half, const double* __restrict q_half,
+                        double* __restrict work, double* __restrict viscous_work,
+                        double* __restrict rho, std::size_t n, double dt) {
+  constexpr double four_thirds_pi = 4.0 * pi / 3.0;
   for (std::size_t i = 0; i < n; ++i) {
     const double area_in = 4.0 * pi * (r_half[i] * r_half[i]);
     const double area_out = 4.0 * pi * (r_half[i + 1] * r_half[i + 1]);
     const double dv = (area_out * v_bar[i + 1] - area_in * v_bar[i]) * dt / dm[i];
     work[i] = -((p_half[i] + q_half[i]) * dv);
     viscous_work[i] = -(q_half[i] * dv);
-  }
-}
-
-ONION_MULTIVERSION
-void density_loop(const double* __restrict r, const double* __restrict dm, double* __restrict rho,
-                  std::size_t n) {
-  constexpr double four_thirds_pi = 4.0 * pi / 3.0;
-  for (std::size_t i = 0; i < n; ++i)
     rho[i] = dm[i] / (four_thirds_pi * (r[i + 1] * r[i + 1] * r[i + 1] - r[i] * r[i] * r[i]));
+  }
 }
 
 }  // namespace
 
 void compatible_predict(GasState& gas, const SchemeParams& params, double dt, ZoneWork& work,
                         CompatibleScratch& s) {
-  if (gas.zones() == 0) return;
+  const std::size_t n = gas.zones();
+  if (n == 0) return;
   s.r0.assign(gas.r.begin(), gas.r.end());
   s.v0.assign(gas.v.begin(), gas.v.end());
-  s.p0.assign(gas.p.begin(), gas.p.end());
   drift(gas, 0.5 * dt);
-  update_zones_work(gas, params, work);  // work.rho_old keeps rho^n
-  const double gm1 = params.gamma - 1.0;
-  for (std::size_t i = 0; i < gas.zones(); ++i)
-    gas.p[i] = gm1 * gas.rho[i] * (gas.u[i] + work.work[i]);
+  work.rho_old.resize(n);
+  work.work.resize(n);
+  work.viscous_work.resize(n);
+  s.p_half.resize(n);
+  predict_zones_loop(gas.r.data(), gas.v.data(), gas.dm.data(), gas.rho.data(), gas.p.data(),
+                     gas.u.data(), gas.q.data(), s.p_half.data(), work.rho_old.data(), n,
+                     params.gamma - 1.0, params.c_q);
 }
 
 void compatible_correct(GasState& gas, const SchemeParams& params, double dt, ZoneWork& work,
                         CompatibleScratch& s) {
   const std::size_t n = gas.zones();
   if (n == 0) return;
-  edge_acceleration(gas, params, gas.accel);  // eq (9) at t^{n+1/2}
+  edge_acceleration_loop(gas.r.data(), gas.m.data(), gas.dm_edge.data(), s.p_half.data(),
+                         gas.q.data(), gas.accel.data(), n, params.gravity ? 1.0 : 0.0,
+                         params.p_ext, 0, gas.edges());  // eq (9) at t^{n+1/2}
   s.r_half.assign(gas.r.begin(), gas.r.end());
-  std::copy(s.r0.begin(), s.r0.end(), gas.r.begin());
-  kick(gas, dt, params.t_relax);
   s.v_bar.resize(gas.edges());
-  for (std::size_t i = 0; i < gas.edges(); ++i) s.v_bar[i] = 0.5 * (s.v0[i] + gas.v[i]);
-  compatible_work_loop(s.r_half.data(), s.v_bar.data(), gas.dm.data(), gas.p.data(), gas.q.data(),
-                       work.work.data(), work.viscous_work.data(), n, dt);
-  for (std::size_t i = 1; i < gas.edges(); ++i) gas.r[i] += s.v_bar[i] * dt;
-  density_loop(gas.r.data(), gas.dm.data(), gas.rho.data(), n);
-  std::copy(s.p0.begin(), s.p0.end(), gas.p.begin());
+  kick_average_drift_loop(gas.accel.data(), s.r0.data(), gas.v.data(), s.v_bar.data(), gas.r.data(),
+                          gas.edges(), dt, params.t_relax);
+  correct_zones_loop(s.r_half.data(), gas.r.data(), s.v_bar.data(), gas.dm.data(), s.p_half.data(),
+                     gas.q.data(), work.work.data(), work.viscous_work.data(), gas.rho.data(), n,
+                     dt);
 }
 
 void undo_compatible_step(GasState& gas, const CompatibleScratch& s) {

@@ -11,9 +11,11 @@ own turnaround radius and time as in Fig 3.
 What the errors are: the profiles approach the solution as the seed's mass becomes a smaller
 part of the collapsed mass (as tau^(-2/3)): the rms error of ln M over 0.1 <= lambda <= 1
 (away from the shock, |lambda/lambda_s - 1| > 0.1) falls from 4.0% at tau = 1000 to 1.2% at
-5000 and is then the same at N_g = 500, 1000 and 2000 (1.23%, 1.17%, 1.13%): what is left at
-tau = 5000 is the seed's memory, not resolution. The pressure inside the shock is the part
-that resolution limits (2.2%, 1.6%, 1.2% at N_g = 500, 1000, 2000, tau = 5000). So:
+5000 and is then nearly the same at N_g = 500, 1000 and 2000 (1.23%, 1.17%, 1.13%). Not the
+seed's memory, as this text once said, but eq (14)'s first-order time error (the steps, set by
+eq 19 at the centre, do not shrink with N_g): the compatible update at N_g = 1000 has 0.53%.
+The pressure inside the shock is the part that resolution limits (2.2%, 1.6%, 1.2% at N_g =
+500, 1000, 2000, tau = 5000; compatible, N_g = 1000: 0.8%). So:
 
 Checks (N_g = 1000 unless stated):
 - the errors of D and M at tau = 5000 are less than half those at tau = 1000 (the approach
@@ -30,6 +32,9 @@ Checks (N_g = 1000 unless stated):
   the run (the snapshot cadence, 20 t_i, limits how well r'_ta and t_ta are found: a parabola
   through the three snapshots around the maximum);
 - the total energy is conserved to better than 0.2% (the paper's figure).
+The same run at N_g = 1000 with [scheme] energy_update = "compatible" (issue 19): its rms
+errors at tau = 5000 no larger than eq (14)'s, and its energy error reported and checked
+against the same 0.2%.
 """
 import os
 import subprocess
@@ -87,9 +92,10 @@ def profiles(snap, t):
     return p
 
 
-def run_profiles(n, every):
-    folder = ov.run(args.onion, toml, os.path.join(args.out, f"n{n}"),
-                    [f"initial.n_shells={n}", f"output.snapshot_every={every}"])
+def run_profiles(n, every, update="paper"):
+    folder = ov.run(args.onion, toml, os.path.join(args.out, f"{update}_n{n}"),
+                    [f"initial.n_shells={n}", f"output.snapshot_every={every}",
+                     f"scheme.energy_update={update}"])
     run = ov.Run(folder)
     keep = [k for k, t in enumerate(run.times) if t > 999 and abs(t / 1000 - round(t / 1000)) < 0.01]
     return run, [profiles(run.snapshot(k), run.times[k]) for k in keep]
@@ -98,6 +104,7 @@ def run_profiles(n, every):
 run, fig4 = run_profiles(1000, 20)
 studies = {n: run_profiles(n, 1000)[1] for n in (500, 2000)}
 studies[1000] = fig4
+compatible_run, compatible = run_profiles(1000, 1000, "compatible")
 for n in (500, 1000, 2000):
     for p in studies[n]:
         e = p["err"]
@@ -138,6 +145,17 @@ for i in range(1, r_all.shape[1]):
 c.true("shells turning around at tau = 400-800", len(shells) > 10, f"{len(shells)} shells")
 c.less("Fig 3: max |r/r'_ta - similarity| from t = 0.3 t_ta on", worst, 0.03)
 c.less("energy error (paper: 0.2%)", run.summary["energy_error"], 2e-3)
+for p in compatible:
+    e = p["err"]
+    print(f"compatible, N_g = 1000, tau = {p['t']:6.0f}: shock at {p['lam_shock']:.4f} "
+          f"({p['lam_shock'] / LAMBDA_S - 1:+.3f}); rms errors V {e['V']:.4f}, ln D {e['D']:.4f}, "
+          f"ln P {e['P']:.4f}, ln M {e['M']:.4f}")
+print(f"energy error: paper {run.summary['energy_error']:.3e}, "
+      f"compatible {compatible_run.summary['energy_error']:.3e}")
+for q in "VDPM":
+    c.less(f"compatible: rms error of {q} at tau = 5000 over the paper update's",
+           compatible[-1]["err"][q] / last["err"][q], 1.0)
+c.less("compatible: energy error (paper: 0.2%)", compatible_run.summary["energy_error"], 2e-3)
 
 fig, ax = plt.subplots(2, 3, figsize=(15, 8.5))
 ax = ax.ravel()
@@ -169,9 +187,12 @@ ax[4].set_title(f"Fig 3: {len(shells)} shells turning around at tau = 400-800 (5
 ax[4].legend(fontsize=8)
 for q, m in zip("VDPM", "osd^"):
     ax[5].semilogy([p["t"] for p in fig4], [p["err"][q] for p in fig4], m + "-", label=q if q == "V" else f"ln {q}")
+for q, m in zip("VDPM", "osd^"):
+    ax[5].semilogy([p["t"] for p in compatible], [p["err"][q] for p in compatible], m + "--", mfc="none",
+                   color=ax[5].get_lines()["VDPM".index(q)].get_color(), label=f"{q}, compatible")
 ax[5].set_xlabel(r"$\tau$")
 ax[5].set_ylabel(r"rms error, $0.1 < \lambda < 1$ off the shock")
-ax[5].legend(fontsize=8)
+ax[5].legend(fontsize=7, ncol=2)
 fig.suptitle(f"Bertschinger (1985), gamma = 5/3, N_g = 1000: lambda_s = {LAMBDA_S:.6f}")
 fig.tight_layout()
 path = os.path.join(args.out, "bertschinger.png")

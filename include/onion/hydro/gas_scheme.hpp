@@ -81,7 +81,7 @@ void drift(GasState& gas, double dt_next, Range edges = {});              // eq 
 // What the compatible update keeps between its stages: the edges at t^n and the predictor's
 // positions (scratch; sized by it).
 struct CompatibleScratch {
-  std::vector<double> r0, v0, p0, r_half, v_bar;
+  std::vector<double> r0, v0, r_half, v_bar, p_half;
 };
 
 // [scheme] energy_update = "compatible": the gas from t^n to t^{n+1} = t^n + dt with r, v and u
