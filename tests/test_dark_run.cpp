@@ -133,10 +133,17 @@ TEST_CASE("a warm top hat: u from [tophat] temperature through [gas] mu") {
 TEST_CASE("a pure dark-matter top hat runs through collapse and crossing, conserving energy") {
   Options o = tophat_options(0, 500, 0.0);
   o.run.t_end = 60.0;  // the top hat collapses at t = 37 and its shells cross and rebound
+  SUBCASE("eq (14)'s leapfrog") {
+    o.scheme.energy_update = EnergyUpdate::paper;
+  }
+  SUBCASE("the compatible update's drift-kick-drift") {
+    o.scheme.energy_update = EnergyUpdate::compatible;
+  }
+  const hydro::SchemeParams scheme = problems::scheme_params(o);
   Simulation sim(o);
   const State& s = sim.state();
   CHECK(s.gas.edges() == 0);
-  const analysis::Energies e0 = analysis::energies(s, true);
+  const analysis::Energies e0 = analysis::energies(s, scheme);
   const double scale = e0.kinetic + std::abs(e0.potential);
   double worst = 0.0;
   long dark_limited = 0;
@@ -144,7 +151,7 @@ TEST_CASE("a pure dark-matter top hat runs through collapse and crossing, conser
     const hydro::Timestep dt = sim.step();
     dark_limited += dt.limiter == hydro::Limiter::dark_dynamical;
     REQUIRE_NOTHROW(check_dark_invariants(s));
-    worst = std::max(worst, std::abs(analysis::energies(s, true).total() - e0.total()) / scale);
+    worst = std::max(worst, std::abs(analysis::energies(s, scheme).total() - e0.total()) / scale);
   }
   CHECK(dark_limited == s.step);  // only dark shells set the step
   CHECK(sorted_by_radius(s.dark));

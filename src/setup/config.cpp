@@ -69,7 +69,7 @@ std::vector<KeySpec> make_registry() {
     scheme.key(&S::c_vel, "c_vel", above(0), "-", "c_v, eq 22", "timestep factor of the time for neighbouring edges to meet"),
     scheme.key(&S::c_acc, "c_acc", above(0), "-", "", "timestep factor of the time in which the edges' accelerations close a zone, (dr / -(a_k+1 - a_k))^(1/2): onion's addition to eqs 19-22, for zones at rest between very different pressures"),
     scheme.key(&S::dt_max, "dt_max", at_least(0), "code time", "", "upper bound on the timestep; 0: none"),
-    scheme.choice(&S::energy_update, "energy_update", energy_update_names, "-", "eq 14", "paper: eq (14) as printed, first order in time; compatible: a midpoint step whose internal-energy change comes from the same forces and edge displacements as the kinetic energy's, so that without gravity and cooling the total energy is conserved to round-off; dark shells by drift-kick-drift"),
+    scheme.choice(&S::energy_update, "energy_update", energy_update_names, "-", "eq 14", "paper: eq (14) as printed, first order in time; compatible: a midpoint step whose internal-energy change comes from the same forces and edge displacements as the kinetic energy's, so that without gravity and cooling the total energy is conserved to round-off; dark shells by drift-kick-drift. The examples and the paper's validations set paper"),
 
     boundary.key(&B::r_min, "r_min", at_least(0), "code length", "", "radius of the rigid inner wall"),
     boundary.choice(&B::outer, "outer", outer_boundary_names, "-", "", "outer boundary: free surface (p = 0 outside) or external pressure p_ext"),

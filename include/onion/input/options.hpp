@@ -74,7 +74,7 @@ struct SchemeOptions {
   double c_vel = 0.05;     // c_v, eq (22)
   double c_acc = 0.2;      // onion's: hydro::acceleration_timestep
   double dt_max = 0.0;     // upper bound on dt, code time; 0: none
-  EnergyUpdate energy_update = EnergyUpdate::paper;
+  EnergyUpdate energy_update = EnergyUpdate::compatible;
 };
 
 // The gas's outer boundary: a free surface (p = 0 outside) or an external pressure p_ext.
