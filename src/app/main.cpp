@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include <fmt/format.h>
@@ -19,6 +20,7 @@
 #include "onion/core/error.hpp"
 #include "onion/energy/parcel.hpp"
 #include "onion/io/checkpoint.hpp"
+#include "onion/io/folder_lock.hpp"
 #include "onion/io/json.hpp"
 #include "onion/io/text_file.hpp"
 #include "onion/problems/polytrope.hpp"
@@ -39,11 +41,19 @@ void report(const onion::RunSummary& s, const std::filesystem::path& dir, bool q
                s.steps, s.t, s.wall_seconds, s.energy_error, dir.string());
 }
 
+// Two runs writing into one folder would interleave their snapshots and history; a sweep's
+// runs lock their own folders below the sweep's.
+onion::FolderLock run_lock(const std::filesystem::path& dir) {
+  return {dir, "run.lock", "run"};
+}
+
 int run_command(const std::string& input, const std::string& out,
                 const std::vector<std::string>& sets, bool quiet) {
   onion::Options opts = onion::load_options(input, sets);
   if (quiet) opts.output.progress = false;
   const std::filesystem::path dir = out.empty() ? opts.output.dir : out;
+  std::filesystem::create_directories(dir);
+  const onion::FolderLock lock = run_lock(dir);
   onion::Simulation sim(std::move(opts));
   report(sim.run(dir), dir, quiet);
   return 0;
@@ -54,6 +64,10 @@ int run_command(const std::string& input, const std::string& out,
 // physics (setup/config.hpp changes_physics).
 int restart_command(const std::filesystem::path& dir, const std::string& input,
                     const std::vector<std::string>& sets, bool quiet) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec))
+    throw onion::InputError(fmt::format("cannot restart {}: no such folder", dir.string()));
+  const onion::FolderLock lock = run_lock(dir);
   const onion::Checkpoint cp = onion::read_checkpoint(dir / "checkpoint.h5");
   // The resolved input of the checkpoint, where the user can read it.
   const std::filesystem::path saved_file = dir / "checkpoint.toml";

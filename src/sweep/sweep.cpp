@@ -2,15 +2,9 @@
 // the others a few at a time as child processes and keeps OUT/results.csv up to date.
 #include "onion/sweep/sweep.hpp"
 
-#include <fcntl.h>
-#include <sys/file.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <csignal>
-#include <cstring>
 #include <deque>
 #include <map>
 #include <string>
@@ -21,6 +15,7 @@
 #include <fmt/ranges.h>
 
 #include "onion/core/error.hpp"
+#include "onion/io/folder_lock.hpp"
 #include "onion/io/text_file.hpp"
 #include "onion/problems/problem.hpp"
 #include "processes.hpp"
@@ -142,32 +137,6 @@ std::string tasks_text(const fs::path& input_from_out, const fs::path& out,
   return text;
 }
 
-// ---------------------------------------------------------------------------------------------
-// The folder
-
-// One sweep at a time per output folder: two would run the same tasks into the same folders.
-// flock is released by the kernel however the sweep ends, SIGKILL included.
-class FolderLock {
- public:
-  explicit FolderLock(const fs::path& out) {
-    const fs::path file = out / "sweep.lock";
-    fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0)
-      throw InputError(fmt::format("cannot open '{}': {}", file.string(), std::strerror(errno)));
-    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-      ::close(fd_);
-      throw InputError(
-          fmt::format("{}: another onion sweep is running in this folder", out.string()));
-    }
-  }
-  ~FolderLock() { ::close(fd_); }
-  FolderLock(const FolderLock&) = delete;
-  FolderLock& operator=(const FolderLock&) = delete;
-
- private:
-  int fd_ = -1;
-};
-
 std::string duration(double seconds) {
   if (seconds < 1.0) return "< 1 s";
   if (seconds < 90.0) return fmt::format("{:.0f} s", seconds);
@@ -202,7 +171,8 @@ class Sweep {
 
   int execute() {
     fs::create_directories(sweep_.out / "runs");
-    const FolderLock lock(sweep_.out);
+    // Two sweeps in one folder would run the same tasks into the same folders.
+    const FolderLock lock(sweep_.out, "sweep.lock", "sweep");
     plan();
     input_from_out_ = fs::relative(sweep_.input, sweep_.out);
     write_text_atomic(sweep_.out / "tasks.txt", tasks_text(input_from_out_, sweep_.out, runs_));
