@@ -26,19 +26,29 @@
 #include "onion/problems/polytrope.hpp"
 #include "onion/setup/config.hpp"
 #include "onion/sim/simulation.hpp"
+#include "onion/sim/stop_request.hpp"
 #include "onion/sweep/sweep.hpp"
 
 namespace {
 
-// Exit codes: 0 success, 1 numerical failure of a run, 2 bad input or command line.
+// Exit codes: 0 success, 1 numerical failure of a run, 2 bad input or command line, 128 + N a
+// run ended early by signal N (report).
 constexpr int exit_numerical = 1;
 constexpr int exit_input = 2;
 
-void report(const onion::RunSummary& s, const std::filesystem::path& dir, bool quiet) {
+// The run's last line; its exit code: 0, or 128 + the signal that interrupted it (as a shell
+// reports a process killed by that signal, which the run would otherwise have been).
+int report(const onion::RunSummary& s, const std::filesystem::path& dir, bool quiet) {
+  if (s.status == "interrupted") {
+    fmt::print(stderr, "onion: {}; outputs in {} (onion run --restart {} continues)\n", s.note,
+               dir.string(), dir.string());
+    return 128 + onion::sim::stop_signal();
+  }
   if (!quiet)
     fmt::print(stderr,
                "onion: {} steps to t = {:.6g} in {:.2f} s; energy error {:.3g}; outputs in {}\n",
                s.steps, s.t, s.wall_seconds, s.energy_error, dir.string());
+  return 0;
 }
 
 // Two runs writing into one folder would interleave their snapshots and history; a sweep's
@@ -49,14 +59,14 @@ onion::FolderLock run_lock(const std::filesystem::path& dir) {
 
 int run_command(const std::string& input, const std::string& out,
                 const std::vector<std::string>& sets, bool quiet) {
+  onion::sim::catch_stop_signals();
   onion::Options opts = onion::load_options(input, sets);
   if (quiet) opts.output.progress = false;
   const std::filesystem::path dir = out.empty() ? opts.output.dir : out;
   std::filesystem::create_directories(dir);
   const onion::FolderLock lock = run_lock(dir);
   onion::Simulation sim(std::move(opts));
-  report(sim.run(dir), dir, quiet);
-  return 0;
+  return report(sim.run(dir), dir, quiet);
 }
 
 // Continues the run in `dir` from its checkpoint. The options are the checkpoint's, or those
@@ -68,6 +78,7 @@ int restart_command(const std::filesystem::path& dir, const std::string& input,
   if (!std::filesystem::is_directory(dir, ec))
     throw onion::InputError(fmt::format("cannot restart {}: no such folder", dir.string()));
   const onion::FolderLock lock = run_lock(dir);
+  onion::sim::catch_stop_signals();
   const onion::Checkpoint cp = onion::read_checkpoint(dir / "checkpoint.h5");
   // The resolved input of the checkpoint, where the user can read it.
   const std::filesystem::path saved_file = dir / "checkpoint.toml";
@@ -90,8 +101,7 @@ int restart_command(const std::filesystem::path& dir, const std::string& input,
     throw onion::InputError(
         fmt::format("cannot restart {}: run.t_end = {} is not after the checkpoint's t = {}",
                     dir.string(), t_end, sim.state().t));
-  report(sim.run(dir), dir, quiet);
-  return 0;
+  return report(sim.run(dir), dir, quiet);
 }
 
 // The radial modes of the relaxed polytrope of an input file, as JSON on stdout.

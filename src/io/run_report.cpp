@@ -187,6 +187,7 @@ nlohmann::ordered_json summary_json(const SummaryInputs& in) {
   s["onion_version"] = std::string(ONION_VERSION);
   s["status"] = summary.status;
   if (!summary.failure.empty()) s["failure"] = summary.failure;
+  if (!summary.note.empty()) s["note"] = summary.note;
   s["inputs"] = inputs_json(in.options, in.input_file);
   const bool cooling = !in.integrator.empty();
   s["cooling"] = cooling;

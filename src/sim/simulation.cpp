@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <stdexcept>
+#include <system_error>
 
 #include <fmt/format.h>
 
@@ -19,6 +21,7 @@
 #include "onion/sim/invariants.hpp"
 #include "onion/sim/phase_clock.hpp"
 #include "onion/sim/progress.hpp"
+#include "onion/sim/stop_request.hpp"
 
 namespace onion {
 
@@ -255,8 +258,21 @@ void Simulation::record_history(const hydro::Timestep& dt) {
   out_->append_history(io::history_row(point));
 }
 
+// A new run owns its folder: an earlier run's checkpoint left there could be restarted into
+// a mix of both runs, and its summary would describe this run if it were killed.
+void Simulation::remove_earlier_run(const std::filesystem::path& out_dir) {
+  for (const char* file : {"checkpoint.h5", "checkpoint.toml", "summary.json"}) {
+    std::error_code ec;
+    std::filesystem::remove(out_dir / file, ec);
+    if (ec)
+      throw std::runtime_error(
+          fmt::format("cannot remove '{}': {}", (out_dir / file).string(), ec.message()));
+  }
+}
+
 RunSummary Simulation::run(const std::filesystem::path& out_dir) {
   const double every = opts_.output.snapshot_every;
+  if (!resumed_) remove_earlier_run(out_dir);
   out_ = std::make_unique<RunOutput>(
       resumed_ ? RunOutput::resume(out_dir, to_toml(opts_), ONION_VERSION, output_position_)
                : RunOutput(out_dir, to_toml(opts_), ONION_VERSION));
@@ -279,6 +295,11 @@ RunSummary Simulation::run(const std::filesystem::path& out_dir) {
     return (steps > 0 && state_.step % steps == 0) ||
            (wall > 0.0 && progress.wall_seconds() - last_checkpoint_wall >= wall);
   };
+  auto checkpoint = [&] {
+    wall_before_ += progress.wall_seconds() - last_checkpoint_wall;
+    last_checkpoint_wall = progress.wall_seconds();
+    save_checkpoint(out_dir);
+  };
   try {
     while (more_steps()) {
       last = step();
@@ -289,12 +310,17 @@ RunSummary Simulation::run(const std::filesystem::path& out_dir) {
         write_snapshot();
         while (next_snapshot_ <= state_.t) next_snapshot_ += every;
       }
-      if (more_steps() && checkpoint_due()) {
-        wall_before_ += progress.wall_seconds() - last_checkpoint_wall;
-        last_checkpoint_wall = progress.wall_seconds();
-        save_checkpoint(out_dir);
-      }
+      if (more_steps() && checkpoint_due()) checkpoint();
       progress.update(state_.t, state_.step, last.dt, limiter_name(last.limiter), redshift());
+      if (const int signal = sim::stop_signal(); signal != 0 && more_steps()) {
+        // A checkpoint here lets --restart (and a resumed sweep) lose nothing of the run.
+        if (opts_.output.checkpoint_every > 0.0 || opts_.output.checkpoint_every_steps > 0)
+          checkpoint();
+        summary_.status = "interrupted";
+        summary_.note = fmt::format("interrupted by {} at step {}, t = {:.10g}",
+                                    sim::signal_name(signal), state_.step, state_.t);
+        break;
+      }
     }
   } catch (const NumericalError& e) {
     summary_.status = "failed";
@@ -311,7 +337,7 @@ RunSummary Simulation::run(const std::filesystem::path& out_dir) {
   summary_.entropy_change =
       gas_mass > 0.0 ? (analysis::entropy(state_.gas, scheme_.gamma) - s0_) / gas_mass : 0.0;
   write_summary(out_dir);
-  if (summary_.status != "ok") throw NumericalError(summary_.failure);
+  if (summary_.status == "failed") throw NumericalError(summary_.failure);
   return summary_;
 }
 

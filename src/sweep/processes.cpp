@@ -27,6 +27,7 @@ ChildProcesses::ChildProcesses() : parent_(::getpid()) {
   sigaddset(&blocked_, SIGCHLD);
   sigaddset(&blocked_, SIGINT);
   sigaddset(&blocked_, SIGTERM);
+  sigaddset(&blocked_, SIGHUP);
   if (sigprocmask(SIG_BLOCK, &blocked_, &old_mask_) != 0)
     throw std::runtime_error(fmt::format("cannot block signals: {}", std::strerror(errno)));
   struct sigaction chld {};
@@ -95,6 +96,7 @@ std::variant<Exited, Interrupted> ChildProcesses::wait() {
   sigemptyset(&stop);
   sigaddset(&stop, SIGINT);
   sigaddset(&stop, SIGTERM);
+  sigaddset(&stop, SIGHUP);
   const timespec now{0, 0};
   for (;;) {
     if (const int sig = sigtimedwait(&stop, nullptr, &now); sig > 0) return Interrupted{sig};
@@ -102,7 +104,7 @@ std::variant<Exited, Interrupted> ChildProcesses::wait() {
     // Asleep until a signal of the blocked set arrives; SIGCHLD means look again (several
     // exits may have merged into one signal, and an exit may already have been reaped).
     const int sig = sigwaitinfo(&blocked_, nullptr);
-    if (sig == SIGINT || sig == SIGTERM) return Interrupted{sig};
+    if (sig != SIGCHLD) return Interrupted{sig};
   }
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // The child processes of a sweep: started with fork/execv, reaped with waitpid, and a wait that
-// also returns when the sweep itself is asked to stop (SIGINT, SIGTERM).
+// also returns when the sweep itself is asked to stop (SIGINT, SIGTERM, SIGHUP).
 #include <sys/types.h>
 
 #include <csignal>
@@ -22,7 +22,7 @@ struct Interrupted {
   int signal;
 };
 
-// While one exists, SIGCHLD, SIGINT and SIGTERM are blocked in this process and taken only
+// While one exists, SIGCHLD, SIGINT, SIGTERM and SIGHUP are blocked in this process and taken only
 // by wait(), so that none is lost between a check and a sleep. Children start with the
 // signal mask the process had before, and die with it (PR_SET_PDEATHSIG): a sweep killed
 // with SIGKILL leaves no run behind that would write into a folder the next sweep reuses.
@@ -41,7 +41,7 @@ class ChildProcesses {
   pid_t start(const std::filesystem::path& executable, const std::vector<std::string>& argv,
               const std::filesystem::path& cwd, const std::filesystem::path& log);
 
-  // The next child to exit, or the next SIGINT or SIGTERM, whichever comes first; a stop
+  // The next child to exit, or the next SIGINT, SIGTERM or SIGHUP, whichever comes first; a stop
   // request that is already pending wins over exits, so that children killed by the same
   // Ctrl-C are not mistaken for failed runs. Needs a child running (std::logic_error).
   std::variant<Exited, Interrupted> wait();

@@ -18,6 +18,7 @@
 #include "onion/io/folder_lock.hpp"
 #include "onion/io/text_file.hpp"
 #include "onion/problems/problem.hpp"
+#include "onion/sim/stop_request.hpp"
 #include "processes.hpp"
 
 namespace onion::sweep {
@@ -81,10 +82,12 @@ struct Task {
 };
 
 // A run finished earlier is kept if it ran the same input; a run that failed stays failed
-// unless asked to retry; a run cut short continues from its checkpoint if it wrote one.
+// unless asked to retry; a run cut short (killed, or interrupted by a signal) continues from
+// its checkpoint if it wrote one.
 Start plan_start(const fs::path& dir, const std::string& expected, bool retry_failed,
                  ResultRow& row) {
-  const std::optional<RunRecord> record = read_run_record(dir / "summary.json");
+  std::optional<RunRecord> record = read_run_record(dir / "summary.json");
+  if (record && record->status == "interrupted") record.reset();
   if (record && recorded_config(dir / "run.h5") == expected) {
     if (record->status == "ok" || !retry_failed) {
       row = {record->status == "ok" ? "ok" : "failed", "kept", record};
@@ -289,7 +292,7 @@ class Sweep {
       fmt::print(stderr,
                  "onion: sweep: stopped by {} with {} of {} runs finished (kept); the same "
                  "command resumes\n",
-                 stopped_by == SIGINT ? "SIGINT" : "SIGTERM", finished_, runs_.size());
+                 sim::signal_name(stopped_by), finished_, runs_.size());
       return 128 + stopped_by;
     }
     std::size_t failed = 0;

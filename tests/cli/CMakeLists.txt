@@ -6,7 +6,7 @@ add_test(NAME cli.bad_options
          COMMAND ${ONION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bad_options.py --onion $<TARGET_FILE:onion>
                  --out ${CMAKE_CURRENT_BINARY_DIR}/bad_options)
 set_tests_properties(cli.bad_options PROPERTIES LABELS cli)
-# A run's folder: two runs into one (issue 22).
+# A run's folder: two runs into one, stop signals, an earlier run's checkpoint (issue 22).
 add_test(NAME cli.run_folder
          COMMAND ${ONION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_folder.py --onion $<TARGET_FILE:onion>
                  --out ${CMAKE_CURRENT_BINARY_DIR}/run_folder)

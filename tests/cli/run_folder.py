@@ -1,10 +1,11 @@
-"""A run's folder, case by case (issue 22): what `onion run` does with a folder that another
-run is writing into. Each case sets up its folder, runs onion and checks the exit code, the one
-line on stderr and what the folder holds afterwards.
+"""A run's folder, case by case (issue 22): another run writing into it, a stop signal, an
+earlier run's checkpoint left in it. Each case sets up its folder, runs onion and checks the
+exit code, the one line on stderr and what the folder holds afterwards.
 
 usage: run_folder.py --onion ONION --out DIR
 """
 import argparse
+import json
 import os
 import shutil
 import signal
@@ -12,11 +13,17 @@ import subprocess
 import sys
 import time
 
+import h5py
+
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+sys.path.insert(0, os.path.join(ROOT, "tests", "determinism"))
+from check import compare_runs  # noqa: E402
 POLYTROPE = os.path.join(ROOT, "examples", "polytrope.toml")
 # Long enough to be still running when the case acts on it (about a minute; every case kills
 # it or stops it within a second or two).
 LONG = ["--set", "run.t_end=1000", "--set", "polytrope.relax_time=0"]
+# Short runs: a fraction of a second.
+SHORT = ["--set", "polytrope.relax_time=0", "--set", "initial.n_shells=100"]
 
 
 def onion_run(onion, argv, timeout=60):
@@ -58,12 +65,77 @@ def second_run_refused(onion, out):
         first.wait()
     if why:
         return why
-    code, lines, _ = onion_run(onion, ["run", POLYTROPE, "--out", out, "--quiet",
+    code, lines, _ = onion_run(onion, ["run", POLYTROPE, "--out", out, "--quiet", *SHORT,
                                        "--set", "run.t_end=0.1"])
     return "" if code == 0 else f"a run after the first was killed: exit {code}, {lines!r}"
 
 
-CASES = [second_run_refused]
+def read_summary(out):
+    with open(os.path.join(out, "summary.json")) as f:
+        return json.load(f)
+
+
+def interrupted(onion, out, sig, *extra):
+    """A long run stopped by `sig` once under way: '' if it ends as an interrupted run should
+    (exit 128 + sig, one line naming the signal, summary.json "interrupted", run.h5 with its
+    last snapshot at the summary's time), else why not."""
+    run = start_long_run(onion, out, *extra)
+    time.sleep(0.3)
+    run.send_signal(sig)
+    _, stderr = run.communicate(timeout=30)
+    lines = stderr.strip().splitlines()
+    name = signal.Signals(sig).name
+    if run.returncode != 128 + sig or len(lines) != 1 or f"interrupted by {name}" not in lines[0]:
+        return f"exit {run.returncode}, stderr {lines!r}"
+    summary = read_summary(out)
+    with h5py.File(os.path.join(out, "run.h5"), "r") as f:
+        last = f["snapshots"][sorted(f["snapshots"])[-1]].attrs["t"]
+        rows = len(f["history"]["t"][()])
+    if summary["status"] != "interrupted" or last != summary["t"] or rows == 0:
+        return f"summary {summary['status']} at t = {summary['t']}, last snapshot t = {last}"
+    return ""
+
+
+def sigterm_then_restart(onion, out):
+    """SIGTERM, then --restart: the run ends bit-identical to one never interrupted."""
+    whole = out + "-whole"
+    sets = ["--set", "run.t_end=15", *SHORT]
+    why = interrupted(onion, out, signal.SIGTERM, *sets)
+    if why:
+        return why
+    code, lines, _ = onion_run(onion, ["run", "--restart", out, "--quiet"])
+    if code != 0:
+        return f"restart: exit {code}, {lines!r}"
+    code, lines, _ = onion_run(onion, ["run", POLYTROPE, "--out", whole, "--quiet", *LONG, *sets])
+    differences = compare_runs(whole, out) if code == 0 else [f"exit {code}, {lines!r}"]
+    return "; ".join(differences[:5])
+
+
+def sigint(onion, out):
+    return interrupted(onion, out, signal.SIGINT)
+
+
+def sighup(onion, out):
+    return interrupted(onion, out, signal.SIGHUP)
+
+
+def stale_checkpoint_removed(onion, out):
+    """A new run in a folder holding an earlier run's checkpoint removes it, so that --restart
+    cannot continue the earlier run into the new one's outputs."""
+    code, lines, _ = onion_run(onion, ["run", POLYTROPE, "--out", out, "--quiet", *SHORT,
+                                       "--set", "run.t_end=1", "--set",
+                                       "output.checkpoint_every_steps=100"])
+    if code != 0 or not os.path.exists(os.path.join(out, "checkpoint.h5")):
+        return f"the first run: exit {code}, {lines!r}, checkpoint.h5 written: " + \
+            str(os.path.exists(os.path.join(out, "checkpoint.h5")))
+    code, lines, _ = onion_run(onion, ["run", POLYTROPE, "--out", out, "--quiet", *SHORT,
+                                       "--set", "run.t_end=0.5", "--set", "output.checkpoint_every=0"])
+    if code != 0:
+        return f"the second run: exit {code}, {lines!r}"
+    return refused(*onion_run(onion, ["run", "--restart", out, "--quiet"]), "no such checkpoint file")
+
+
+CASES = [second_run_refused, sigterm_then_restart, sigint, sighup, stale_checkpoint_removed]
 
 
 def main():

@@ -3,10 +3,11 @@
 The same grid (examples/polytrope.toml, 4 amplitudes x 2 shell numbers) is swept
 (a) one run at a time, (b) three at a time, and (c) two at a time, killed with SIGKILL (the
 whole process group, as a batch system or the OOM killer would) once a few runs have
-finished, then resumed. The three results.csv must be identical apart from wall_seconds and
-origin (the bookkeeping of what was kept), every run folder bit-identical (run.h5 and
-summary.json, tests/determinism/check.py), and the resumed sweep must have kept the runs
-that had finished and run the others.
+finished, then resumed, and (d) two at a time, stopped by SIGTERM, then resumed. The four
+results.csv must be identical apart from wall_seconds and origin (the bookkeeping of what was
+kept), every run folder bit-identical (run.h5 and summary.json, tests/determinism/check.py),
+and the resumed sweep must have kept the runs that had finished, continued those interrupted
+and run the others.
 usage: sweep_test.py --onion ONION --out DIR
 """
 import argparse
@@ -73,7 +74,7 @@ def main():
     sweep_file = os.path.join(args.out, "grid.toml")
     with open(sweep_file, "w") as f:
         f.write(SWEEP.format(input=os.path.abspath(os.path.join(root, "examples", "polytrope.toml"))))
-    outs = {k: os.path.join(args.out, k) for k in ("a", "b", "c")}
+    outs = {k: os.path.join(args.out, k) for k in ("a", "b", "c", "d")}
     failures = []
 
     for name, jobs in (("a", 1), ("b", 3)):
@@ -112,10 +113,35 @@ def main():
     if origins.count("kept") != before:
         failures.append(f"(c) resumed: {origins.count('kept')} runs kept, {before} had finished")
 
+    # (d): SIGTERM to the sweep alone: it stops its runs, each of which ends its step and
+    # writes its summary ("interrupted") and a checkpoint; the resumed sweep continues them.
+    proc = sweep(args.onion, sweep_file, outs["d"], 2)
+    while proc.poll() is None and finished(outs["d"]) < 2:
+        time.sleep(0.02)
+    time.sleep(0.2)
+    proc.send_signal(signal.SIGTERM)
+    code = proc.wait()
+    statuses = []
+    for name in os.listdir(os.path.join(outs["d"], "runs")):
+        try:
+            with open(os.path.join(outs["d"], "runs", name, "summary.json")) as f:
+                statuses.append(json.load(f)["status"])
+        except OSError:
+            pass
+    print(f"(d) jobs = 2: SIGTERM -> exit {code}; runs: " +
+          ", ".join(f"{statuses.count(s)} {s}" for s in ("ok", "interrupted")))
+    if code != 143 or statuses.count("interrupted") == 0:
+        failures.append(f"(d) SIGTERM: exit code {code}, {statuses.count('interrupted')} runs interrupted")
+    code = sweep(args.onion, sweep_file, outs["d"], 2).wait()
+    origins = [row["origin"] for row in read_rows(outs["d"])]
+    print(f"(d) resumed: exit {code}; " + ", ".join(f"{origins.count(o)} {o}" for o in ("kept", "restarted", "ran")))
+    if code != 0 or origins.count("restarted") != statuses.count("interrupted"):
+        failures.append(f"(d) resumed: exit code {code}, {origins.count('restarted')} runs restarted")
+
     rows = {k: read_rows(out) for k, out in outs.items()}
     if len(rows["a"]) != RUNS or any(row["status"] != "ok" for row in rows["a"]):
         failures.append("(a) results.csv: not every run ok")
-    for k in ("b", "c"):
+    for k in ("b", "c", "d"):
         if comparable(rows[k]) != comparable(rows["a"]):
             failures.append(f"results.csv of ({k}) differs from (a)")
         for row in rows["a"]:

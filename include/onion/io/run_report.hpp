@@ -26,8 +26,9 @@ namespace onion {
 
 // What a finished (or failed) run reports; also the content of summary.json.
 struct RunSummary {
-  std::string status = "ok";  // "ok" or "failed"
+  std::string status = "ok";  // "ok", "failed" or "interrupted"
   std::string failure;        // the message of a numerical failure
+  std::string note;           // why a run that did not fail ended early, if it did
   long steps = 0;
   double t = 0.0;
   double wall_seconds = 0.0;

@@ -43,7 +43,9 @@ class Simulation {
   Simulation& operator=(const Simulation&) = delete;
 
   // Runs to [run] t_end (or max_steps), writing out_dir/run.h5 and out_dir/summary.json.
-  // A numerical failure writes a last snapshot and the summary first, then is rethrown.
+  // A numerical failure writes a last snapshot and the summary first, then is rethrown. A stop
+  // signal (sim/stop_request.hpp) ends the run after its step the same way, with a checkpoint
+  // if the run writes them, and returns the summary with status "interrupted".
   RunSummary run(const std::filesystem::path& out_dir);
 
   // One step of the loop, without output: for tests and benchmarks.
@@ -63,6 +65,7 @@ class Simulation {
   void record_history(const hydro::Timestep& dt);
   void check_invariants() const;
   void write_summary(const std::filesystem::path& out_dir) const;
+  static void remove_earlier_run(const std::filesystem::path& out_dir);
   // The gas's energy over a step: the work of eq (14) (the integrators add cooling here).
   void advance_energy(GasState& gas, const hydro::ZoneWork& work, double dt);
   void track_shells();
