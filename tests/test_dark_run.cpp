@@ -18,6 +18,7 @@
 #include "onion/setup/config.hpp"
 #include "onion/sim/invariants.hpp"
 #include "onion/sim/simulation.hpp"
+#include "scratch_dir.hpp"
 
 using namespace onion;
 
@@ -191,6 +192,21 @@ TEST_CASE("an absorbing run keeps the mass and the interior mass of every surviv
   // Cold collapse without crossing (§3.3): every shell keeps its interior mass.
   for (std::size_t j = 0; j < s.dark.size(); ++j)
     CHECK(s.dark.m_int[j] == doctest::Approx(m_int0[s.dark.id[j]]).epsilon(1e-12));
+}
+
+TEST_CASE("a pure dark run whose shells are all absorbed ends there, ok, and says so") {
+  Options o = tophat_options(0, 50, 0.0);
+  o.problem<problems::TophatOptions>().r_outer = o.problem<problems::TophatOptions>().radius;
+  o.dark.centre = CentreRule::absorb;
+  o.dark.r_c = 0.2;
+  o.run.t_end = 1000.0;  // the top hat has collapsed at t = 37; no dt_max bounds the empty run
+  const testing::ScratchDir dir("absorbed", "unused");
+  Simulation sim(o);
+  const RunSummary summary = sim.run(dir.path());
+  CHECK(summary.status == "ok");
+  CHECK(summary.note.starts_with("all shells absorbed"));
+  CHECK(sim.state().dark.size() == 0);
+  CHECK(summary.t < 50.0);
 }
 
 TEST_CASE("a mixed top hat: dark shells cross the gas, energy is conserved") {

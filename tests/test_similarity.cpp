@@ -279,8 +279,9 @@ TEST_CASE("shell trajectory: the cycloid to the shock, then settling (TW95 Fig 3
   CHECK(csv.str().rfind("t_over_tta,r_over_rta\n", 0) == 0);
 }
 
-TEST_CASE("bad input: gamma <= 4/3, lambda_min, brackets, t range; lambda below lambda_min") {
-  for (double gamma : {0.5, 1.0, 1.2, 4.0 / 3.0, std::nan("")}) {
+TEST_CASE(
+    "bad input: gamma <= 4/3 or > 100, lambda_min, brackets, t range; lambda below lambda_min") {
+  for (double gamma : {0.5, 1.0, 1.2, 4.0 / 3.0, 100.5, 1e300, std::nan("")}) {
     CAPTURE(gamma);
     SimilarityOptions o;
     o.gamma = gamma;

@@ -287,10 +287,14 @@ void check(bool ok, const std::string& what) {
 }
 
 void validate(const SimilarityOptions& o) {
+  // No ideal gas has gamma > 3 (gamma = 1 + 2/f with f >= 1 degrees of freedom), but the
+  // solution is well defined beyond: it is found at 100 (lambda_s = 0.97) and the integration
+  // of the post-shock flow fails at 1e10.
   check(
-      o.gamma > 4.0 / 3.0 && std::isfinite(o.gamma),
-      fmt::format("gamma = {}: must be > 4/3 (for gamma <= 4/3 no self-similar flow comes to "
-                  "rest at the centre: the gas falls into a central point mass, Bertschinger 1985)",
+      o.gamma > 4.0 / 3.0 && o.gamma <= 100.0,
+      fmt::format("gamma = {}: must be in (4/3, 100] (for gamma <= 4/3 no self-similar flow comes "
+                  "to rest at the centre: the gas falls into a central point mass, Bertschinger "
+                  "1985)",
                   o.gamma));
   check(o.lambda_min >= lambda_min_floor && o.lambda_min < 1.0,
         fmt::format("lambda_min = {}: must be in [1e-6, 1)", o.lambda_min));

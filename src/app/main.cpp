@@ -46,8 +46,9 @@ int report(const onion::RunSummary& s, const std::filesystem::path& dir, bool qu
   }
   if (!quiet)
     fmt::print(stderr,
-               "onion: {} steps to t = {:.6g} in {:.2f} s; energy error {:.3g}; outputs in {}\n",
-               s.steps, s.t, s.wall_seconds, s.energy_error, dir.string());
+               "onion: {} steps to t = {:.6g} in {:.2f} s{}; energy error {:.3g}; outputs in {}\n",
+               s.steps, s.t, s.wall_seconds, s.note.empty() ? "" : " (" + s.note + ")",
+               s.energy_error, dir.string());
   return 0;
 }
 
@@ -195,6 +196,26 @@ int similarity_command(double gamma, const std::string& out, const std::string& 
   return 0;
 }
 
+// The halos of `onion white-frenk`. Masses from 1 to 1e20 M_sun span every halo there is
+// (the richest clusters have 1e15); at 1e300 the virial radius overflows. At most 1e5 rows:
+// a step of 1e-12 dex would ask for 1e13. No halo forms before recombination (z ~ 1100).
+void check_white_frenk_range(const onion::analysis::WhiteFrenkHalo& halo, double from, double to,
+                             double step) {
+  constexpr double max_log10_mass = 20.0, max_rows = 1e5, max_z = 1000.0;
+  auto refuse = [](const std::string& what) { throw onion::InputError("white-frenk: " + what); };
+  if (!(from >= 0.0 && to <= max_log10_mass && to >= from))
+    refuse(
+        fmt::format("--from {} --to {}: need 0 <= --from <= --to <= {}", from, to, max_log10_mass));
+  if (!(step > 0.0) || !((to - from) / step < max_rows))
+    refuse(
+        fmt::format("--step {}: must be > 0 and give at most {} masses from --from {} to --to {}",
+                    step, max_rows, from, to));
+  if (!(halo.z > -1.0 && halo.z <= max_z))
+    refuse(fmt::format("--z {}: must be in (-1, {}]", halo.z, max_z));
+  if (!(halo.gas_fraction > 0.0 && halo.gas_fraction <= 1.0))
+    refuse(fmt::format("--omega-b {}: must be in (0, 1]", halo.gas_fraction));
+}
+
 // White & Frenk's cooled gas over a range of halo masses (TW95 Fig 12), with the [cooling]
 // and [gas] keys of an input file (or the defaults) but without a UV background.
 int white_frenk_command(const std::string& input, const std::vector<std::string>& sets,
@@ -205,11 +226,7 @@ int white_frenk_command(const std::string& input, const std::vector<std::string>
   if (opts.cooling.uvb != onion::UvbKind::none)
     throw onion::InputError(
         "white-frenk: [cooling] uvb must be \"none\" (t_cool ~ r^2 holds only without it)");
-  if (!(step > 0.0) || !(to >= from))
-    throw onion::InputError("white-frenk: need --step > 0 and --to >= --from");
-  if (!(halo.gas_fraction > 0.0 && halo.gas_fraction <= 1.0))
-    throw onion::InputError(
-        fmt::format("white-frenk: --omega-b {}: must be in (0, 1]", halo.gas_fraction));
+  check_white_frenk_range(halo, from, to, step);
   halo.hubble0_km_s_Mpc = opts.cosmology.h0;
   const auto cooling = onion::cooling::make_cooling_model(opts.cooling, opts.gas.gamma);
   std::ostringstream csv;
@@ -294,7 +311,8 @@ int main(int argc, char** argv) {
   CLI::App* similarity = app.add_subcommand(
       "similarity",
       "Bertschinger's self-similar shocked infall: V, D, P, M against lambda (CSV; TW95 Figs 3-4)");
-  similarity->add_option("--gamma", similarity_gamma, "adiabatic index, > 4/3 (default 5/3)");
+  similarity->add_option("--gamma", similarity_gamma,
+                         "adiabatic index, in (4/3, 100] (default 5/3)");
   similarity->add_option("--out", out, "profile CSV (default: stdout)");
   similarity->add_option("--trajectory", trajectory_out,
                          "CSV of one shell's r/r'_ta against t/t_ta (Fig 3)");

@@ -46,10 +46,13 @@ std::string uvb_details(const CoolingOptions& c) {
 }  // namespace
 
 void write_cooling_curve(std::ostream& out, const CoolingCurveRequest& r) {
-  check(r.n_H > 0.0 && std::isfinite(r.n_H), fmt::format("--nH {}: must be finite and > 0", r.n_H));
+  check(r.n_H >= min_n_H && r.n_H <= max_n_H,
+        fmt::format("--nH {}: must be in [{:g}, {:g}]", r.n_H, min_n_H, max_n_H));
   check(r.z > -1.0 && std::isfinite(r.z), fmt::format("--z {}: must be finite and > -1", r.z));
-  check(r.t_min > 0.0 && r.t_max > r.t_min && std::isfinite(r.t_max),
-        fmt::format("--t-min {} --t-max {}: need 0 < t-min < t-max", r.t_min, r.t_max));
+  // The cosmic microwave background alone keeps gas above 1 K (2.7 K today).
+  check(r.t_min >= 1.0 && r.t_max > r.t_min && r.t_max <= max_temperature_K,
+        fmt::format("--t-min {} --t-max {}: need 1 <= t-min < t-max <= {:g}", r.t_min, r.t_max,
+                    max_temperature_K));
   check(r.points_per_dex >= 1.0 && r.points_per_dex <= 1e5,
         fmt::format("--points-per-dex {}: must be in [1, 100000]", r.points_per_dex));
 

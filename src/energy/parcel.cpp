@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "onion/cooling/cooling_curve.hpp"
 #include "onion/cooling/cooling_model.hpp"
 #include "onion/cooling/primordial_gas.hpp"
 #include "onion/core/constants.hpp"
@@ -27,8 +28,11 @@ void check(bool ok, const std::string& what) {
 }
 
 void check_request(const ParcelRequest& r) {
-  check(r.n_H > 0.0 && std::isfinite(r.n_H), fmt::format("--nH {}: must be finite and > 0", r.n_H));
-  check(r.T0 > 0.0 && std::isfinite(r.T0), fmt::format("--T0 {}: must be finite and > 0", r.T0));
+  using cooling::max_n_H, cooling::min_n_H, cooling::max_temperature_K;
+  check(r.n_H >= min_n_H && r.n_H <= max_n_H,
+        fmt::format("--nH {}: must be in [{:g}, {:g}]", r.n_H, min_n_H, max_n_H));
+  check(r.T0 > 0.0 && r.T0 <= max_temperature_K,
+        fmt::format("--T0 {}: must be in (0, {:g}]", r.T0, max_temperature_K));
   check(r.T_end > 0.0 && r.T_end < r.T0,
         fmt::format("--T-end {}: must be in (0, T0 = {})", r.T_end, r.T0));
   check(r.t_stop >= 0.0 && std::isfinite(r.t_stop),

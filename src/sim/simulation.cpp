@@ -302,6 +302,13 @@ RunSummary Simulation::run(const std::filesystem::path& out_dir) {
   };
   try {
     while (more_steps()) {
+      if (state_.gas.zones() == 0 && state_.dark.size() == 0) {
+        // Nothing bounds the timestep of an empty run, and nothing would change.
+        summary_.note =
+            fmt::format("all shells absorbed or removed at the wall by step {}, t = {:.10g}",
+                        state_.step, state_.t);
+        break;
+      }
       last = step();
       check_invariants();
       const sim::PhaseClock clock(summary_.wall_parts.output);

@@ -25,7 +25,29 @@ CASES = [
     (["run", "x.toml", "--bogus"], "--bogus"),
     (["sweep", "f.toml", "--jobs", "0"], "--jobs"),
     (["cooling-curve", "--nH", "abc"], "abc"),
+    # Values the commands could not compute with (issue 22, item 10): a hang, overflows.
+    (["white-frenk", "--step", "1e-12"], "--step 1e-12: must be > 0 and give at most 100000"),
+    (["white-frenk", "--from", "300", "--to", "300"], "--from 300 --to 300: need 0 <= --from"),
+    (["cooling-curve", "--t-max", "1e300"], "--t-max 1e+300: need 1 <= t-min < t-max <= 1e+12"),
+    (["cooling-curve", "--t-min", "1e-300"], "--t-min 1e-300"),
+    (["cooling-curve", "--nH", "1e-300"], "--nH 1e-300: must be in [1e-12, 1e+12]"),
+    (["parcel", "--T0", "1e300"], "--T0 1e+300: must be in (0, 1e+12]"),
+    (["parcel", "--nH", "1e300"], "--nH 1e+300: must be in [1e-12, 1e+12]"),
+    (["similarity", "--gamma", "1e300"], "gamma = 1e+300: must be in (4/3, 100]"),
+    (["cooling-curve", "--uvb", "{table8}"], "8 columns; a TREECOOL row has 7"),
 ]
+
+
+def write_files(out):
+    """The broken input files the cases name, by their {name} in CASES."""
+    files = {"table8": os.path.join(out, "treecool8.txt")}
+    with open(os.path.join(ROOT, "fuzz", "seeds", "treecool.txt")) as f:
+        rows = f.read().splitlines()
+    first = next(i for i, row in enumerate(rows) if row and not row.startswith("#"))
+    rows[first] += " 1.0"  # an eighth column
+    with open(files["table8"], "w") as f:
+        f.write("\n".join(rows) + "\n")
+    return files
 
 
 def main():
@@ -41,6 +63,8 @@ def main():
                     "--set", "output.snapshot_every=0"], check=True, capture_output=True)
     cases = CASES + [(["run", "--restart", ckpt, "--set", "run.t_end=0.5", "--quiet"],
                       "run.t_end = 0.5 is not after the checkpoint's t = ")]
+    files = write_files(args.out)
+    cases = [([arg.format(**files) for arg in argv], text) for argv, text in cases]
     failed = 0
     for argv, text in cases:
         p = subprocess.run([args.onion, *argv], capture_output=True, text=True, timeout=60)

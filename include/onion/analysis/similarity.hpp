@@ -36,7 +36,7 @@ struct ShellPoint {
 };
 
 struct SimilarityOptions {
-  double gamma = 5.0 / 3.0;  // > 4/3: softer gas never comes to rest (see SimilaritySolution)
+  double gamma = 5.0 / 3.0;  // in (4/3, 100]: softer gas never comes to rest (SimilaritySolution)
   // Innermost profile point, >= 1e-6. The regular solution is unstable to inward
   // integration, so the last bit of lambda_s grows inward into the profile, as lambda^-p with
   // p ≈ 1.5 (gamma = 5/3) to 2.5 (gamma = 5): at 1e-4, D, P, M and V/lambda (against 8/9)

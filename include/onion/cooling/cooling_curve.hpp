@@ -9,6 +9,14 @@
 // every process and the heating, all divided by n_H^2, the net rate and the cooling time.
 namespace onion::cooling {
 
+// The temperatures and densities cooling-curve and parcel (energy/parcel.hpp) accept. The rates
+// are fits for optically thin atomic gas: past kT = m_e c^2 (6e9 K) they are extrapolations,
+// allowed up to 1e12 K to show their asymptotes (validation/cooled_mass/fig11.py reads to
+// 1e11 K); at 1e300 K u overflows. 1e-12 to 1e12 cm^-3 spans the intergalactic medium to far
+// past where molecules and opacity, which the rates lack, take over; at 1e-300 rho underflows.
+inline constexpr double max_temperature_K = 1e12;
+inline constexpr double min_n_H = 1e-12, max_n_H = 1e12;  // cm^-3
+
 struct CoolingCurveRequest {
   double n_H = 1.0;  // cm^-3
   double z = 0.0;
