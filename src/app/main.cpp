@@ -52,6 +52,14 @@ int report(const onion::RunSummary& s, const std::filesystem::path& dir, bool qu
   return 0;
 }
 
+// A stop signal ends the run after a step once it is stepping; before (the set-up, such as a
+// polytrope's relaxation, may take minutes) it ends the process at once, as nothing is
+// written yet.
+int run_and_report(onion::Simulation& sim, const std::filesystem::path& dir, bool quiet) {
+  onion::sim::catch_stop_signals();
+  return report(sim.run(dir), dir, quiet);
+}
+
 // Two runs writing into one folder would interleave their snapshots and history; a sweep's
 // runs lock their own folders below the sweep's.
 onion::FolderLock run_lock(const std::filesystem::path& dir) {
@@ -60,14 +68,13 @@ onion::FolderLock run_lock(const std::filesystem::path& dir) {
 
 int run_command(const std::string& input, const std::string& out,
                 const std::vector<std::string>& sets, bool quiet) {
-  onion::sim::catch_stop_signals();
   onion::Options opts = onion::load_options(input, sets);
   if (quiet) opts.output.progress = false;
   const std::filesystem::path dir = out.empty() ? opts.output.dir : out;
   std::filesystem::create_directories(dir);
   const onion::FolderLock lock = run_lock(dir);
   onion::Simulation sim(std::move(opts));
-  return report(sim.run(dir), dir, quiet);
+  return run_and_report(sim, dir, quiet);
 }
 
 // Continues the run in `dir` from its checkpoint. The options are the checkpoint's, or those
@@ -79,7 +86,6 @@ int restart_command(const std::filesystem::path& dir, const std::string& input,
   if (!std::filesystem::is_directory(dir, ec))
     throw onion::InputError(fmt::format("cannot restart {}: no such folder", dir.string()));
   const onion::FolderLock lock = run_lock(dir);
-  onion::sim::catch_stop_signals();
   const onion::Checkpoint cp = onion::read_checkpoint(dir / "checkpoint.h5");
   // The resolved input of the checkpoint, where the user can read it.
   const std::filesystem::path saved_file = dir / "checkpoint.toml";
@@ -102,7 +108,7 @@ int restart_command(const std::filesystem::path& dir, const std::string& input,
     throw onion::InputError(
         fmt::format("cannot restart {}: run.t_end = {} is not after the checkpoint's t = {}",
                     dir.string(), t_end, sim.state().t));
-  return report(sim.run(dir), dir, quiet);
+  return run_and_report(sim, dir, quiet);
 }
 
 // The radial modes of the relaxed polytrope of an input file, as JSON on stdout.

@@ -119,6 +119,23 @@ def sighup(onion, out):
     return interrupted(onion, out, signal.SIGHUP)
 
 
+def sigterm_during_setup(onion, out):
+    """A SIGTERM before the run steps (here in a polytrope's endless relaxation) ends it at once,
+    as nothing is written yet to end cleanly."""
+    run = subprocess.Popen([onion, "run", POLYTROPE, "--out", out, "--quiet",
+                            "--set", "polytrope.relax_time=1e9"],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    time.sleep(0.5)
+    run.send_signal(signal.SIGTERM)
+    try:
+        run.wait(timeout=10)
+    except subprocess.TimeoutExpired:
+        run.kill()
+        run.wait()
+        return "still running 10 s after SIGTERM"
+    return "" if run.returncode == -signal.SIGTERM else f"exit {run.returncode}"
+
+
 def stale_checkpoint_removed(onion, out):
     """A new run in a folder holding an earlier run's checkpoint removes it, so that --restart
     cannot continue the earlier run into the new one's outputs."""
@@ -135,7 +152,8 @@ def stale_checkpoint_removed(onion, out):
     return refused(*onion_run(onion, ["run", "--restart", out, "--quiet"]), "no such checkpoint file")
 
 
-CASES = [second_run_refused, sigterm_then_restart, sigint, sighup, stale_checkpoint_removed]
+CASES = [second_run_refused, sigterm_then_restart, sigint, sighup, sigterm_during_setup,
+         stale_checkpoint_removed]
 
 
 def main():
