@@ -71,7 +71,7 @@ int run_command(const std::string& input, const std::string& out,
   onion::Options opts = onion::load_options(input, sets);
   if (quiet) opts.output.progress = false;
   const std::filesystem::path dir = out.empty() ? opts.output.dir : out;
-  std::filesystem::create_directories(dir);
+  onion::create_folder(dir);
   const onion::FolderLock lock = run_lock(dir);
   onion::Simulation sim(std::move(opts));
   return run_and_report(sim, dir, quiet);

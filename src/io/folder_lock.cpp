@@ -6,12 +6,21 @@
 
 #include <cerrno>
 #include <cstring>
+#include <system_error>
 
 #include <fmt/format.h>
 
 #include "onion/core/error.hpp"
 
 namespace onion {
+
+void create_folder(const std::filesystem::path& folder) {
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec)
+    throw InputError(
+        fmt::format("cannot create the folder '{}': {}", folder.string(), ec.message()));
+}
 
 FolderLock::FolderLock(const std::filesystem::path& folder, const std::string& name,
                        const std::string& what) {

@@ -54,7 +54,8 @@ class Peak final : public Problem {
     return {
       s.key(&PK::n, "n", above(-3), "-", "n, eq 37", "index of the power spectrum P(k) = A k^n exp(-k^2 R_f^2)"),
       s.key(&PK::nu, "nu", above(0), "-", "nu, eq 36", "peak height in units of the rms fluctuation"),
-      s.key(&PK::filter_mass, "filter_mass", above(0), "M_sun", "M_f, eq 39", "mass inside 2 R_f"),
+      // filter_mass: up to 1e20 M_sun, past any halo there is; at 1e300 the mass unit overflows.
+      s.key(&PK::filter_mass, "filter_mass", between(excl(0), incl(1e20)), "M_sun", "M_f, eq 39", "mass inside 2 R_f"),
       s.key(&PK::z_c, "z_c", at_least(0), "-", "z_c", "redshift at which the 2 R_f shell would reach r = 0 without pressure"),
       s.key(&PK::delta_p, "delta_p", between(excl(0), excl(1)), "-", "delta_p, eq 41", "initial central contrast; fixes the initial redshift z_i"),
       s.key(&PK::mass, "mass", above(1), "M_f", "", "total (gas + dark) mass simulated, in shells of equal mass"),

@@ -1,6 +1,7 @@
 #include "onion/setup/config.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -345,6 +346,25 @@ void apply(Options& options, const KeySpec& key, KeyValue value, const std::stri
 // ---------------------------------------------------------------------------------------------
 // The input file
 
+// No input file is nearly this large (the examples have a few kB); reading /dev/zero or a
+// run's HDF5 output by mistake stops here rather than when memory runs out.
+constexpr std::size_t max_input_bytes = 16 << 20;
+
+std::string read_input_text(std::ifstream& in, const std::string& name) {
+  std::string text;
+  std::array<char, 65536> buffer{};
+  while (in.read(buffer.data(), buffer.size()) || in.gcount() > 0) {
+    text.append(buffer.data(), static_cast<std::size_t>(in.gcount()));
+    if (text.size() > max_input_bytes)
+      fail(
+          fmt::format("{}: larger than an input file may be ({} MB)", name, max_input_bytes >> 20));
+  }
+  if (in.bad())
+    fail(fmt::format("cannot read input file '{}': {}", name,
+                     std::generic_category().message(errno)));
+  return text;
+}
+
 toml::value parse_file(const fs::path& file) {
   const std::string name = file.string();
   std::error_code ignored;
@@ -358,9 +378,7 @@ toml::value parse_file(const fs::path& file) {
   if (!in)
     fail(fmt::format("cannot open input file '{}': {}", name,
                      std::generic_category().message(errno)));
-  std::ostringstream whole;
-  whole << in.rdbuf();
-  return input_text::parse_document(whole.str(), name);
+  return input_text::parse_document(read_input_text(in, name), name);
 }
 
 // No section has nearly this many keys. toml11 finds a value's line by counting the file's

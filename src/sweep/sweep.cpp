@@ -173,7 +173,7 @@ class Sweep {
   }
 
   int execute() {
-    fs::create_directories(sweep_.out / "runs");
+    create_folder(sweep_.out / "runs");
     // Two sweeps in one folder would run the same tasks into the same folders.
     const FolderLock lock(sweep_.out, "sweep.lock", "sweep");
     plan();

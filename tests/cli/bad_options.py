@@ -6,13 +6,18 @@ A restart whose run.t_end is not after its checkpoint's time is refused the same
 usage: bad_options.py --onion ONION --out DIR
 """
 import argparse
+import contextlib
 import os
+import resource
 import subprocess
 import sys
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+POLYTROPE = os.path.join(ROOT, "examples", "polytrope.toml")
+COLLAPSE = os.path.join(ROOT, "examples", "collapse.toml")
 
-# (arguments, text the one line must contain)
+# (arguments, text the one line must contain[, limit of the address space in bytes]); {name} in
+# them is a file of write_files.
 CASES = [
     (["parcel", "--mode", "adiabatic"], "--mode adiabatic: must be isochoric or isobaric"),
     (["parcel", "--nH", "-1"], "--nH -1"),
@@ -35,12 +40,27 @@ CASES = [
     (["parcel", "--nH", "1e300"], "--nH 1e+300: must be in [1e-12, 1e+12]"),
     (["similarity", "--gamma", "1e300"], "gamma = 1e+300: must be in (4/3, 100]"),
     (["cooling-curve", "--uvb", "{table8}"], "8 columns; a TREECOOL row has 7"),
+    (["white-frenk", "--z", "-2"], "--z -2: must be in (-1, 1000]"),
+    # Output folders that cannot be made, and values with no key in the message before
+    # (issue 22, item 8).
+    (["run", POLYTROPE, "--out", "{file}"], "cannot create the folder '{file}': Not a directory"),
+    (["run", POLYTROPE, "--out", "{file}/run"], "cannot create the folder '{file}/run'"),
+    (["run", POLYTROPE, "--out", "{long}"], "File name too long"),
+    (["sweep", "{sweep}", "--out", "{file}"], "cannot create the folder '{file}/runs'"),
+    (["run", COLLAPSE, "--set", "peak.filter_mass=1e300"],
+     "--set peak.filter_mass=1e300: must be in (0, 1e+20]"),
+    (["run", "/dev/zero"], "/dev/zero: larger than an input file may be", 1 << 30),  # under 1 GiB of memory
 ]
 
 
 def write_files(out):
-    """The broken input files the cases name, by their {name} in CASES."""
-    files = {"table8": os.path.join(out, "treecool8.txt")}
+    """The files and paths the cases name, by their {name} in CASES."""
+    files = {"table8": os.path.join(out, "treecool8.txt"), "file": os.path.join(out, "a-file"),
+             "long": os.path.join(out, "x" * 300), "sweep": os.path.join(out, "sweep.toml")}
+    with open(files["file"], "w") as f:
+        f.write("not a folder\n")
+    with open(files["sweep"], "w") as f:
+        f.write(f'[sweep]\ninput = "{POLYTROPE}"\n[sweep.vary]\n"polytrope.amplitude" = [0.01]\n')
     with open(os.path.join(ROOT, "fuzz", "seeds", "treecool.txt")) as f:
         rows = f.read().splitlines()
     first = next(i for i, row in enumerate(rows) if row and not row.startswith("#"))
@@ -56,7 +76,7 @@ def main():
     ap.add_argument("--out", required=True)
     args = ap.parse_args()
     # A checkpoint at t > 1 to restart from with an end before it.
-    polytrope = os.path.join(ROOT, "examples", "polytrope.toml")
+    polytrope = POLYTROPE
     ckpt = os.path.join(args.out, "past-end")
     subprocess.run([args.onion, "run", polytrope, "--quiet", "--out", ckpt,
                     "--set", "run.t_end=2", "--set", "output.checkpoint_every_steps=200",
@@ -64,16 +84,51 @@ def main():
     cases = CASES + [(["run", "--restart", ckpt, "--set", "run.t_end=0.5", "--quiet"],
                       "run.t_end = 0.5 is not after the checkpoint's t = ")]
     files = write_files(args.out)
-    cases = [([arg.format(**files) for arg in argv], text) for argv, text in cases]
+    cases = [([arg.format(**files) for arg in argv], text.format(**files), *limit)
+             for argv, text, *limit in cases]
+    with read_only_folder(args.out) as ro:
+        if ro:
+            cases += [(["run", POLYTROPE, "--out", os.path.join(ro, "run")],
+                       "Read-only file system"),
+                      (["run", POLYTROPE, "--out", ro], f"cannot open '{ro}/run.lock'")]
+        failed = run_cases(args.onion, cases)
+    sys.exit(1 if failed else 0)
+
+
+@contextlib.contextmanager
+def read_only_folder(out):
+    """A read-only filesystem (a tmpfs mounted ro), or None with a message where this process
+    may not mount one (not root)."""
+    folder = os.path.join(out, "read-only")
+    os.makedirs(folder, exist_ok=True)
+    mounted = os.geteuid() == 0 and subprocess.run(
+        ["mount", "-t", "tmpfs", "-o", "ro,size=64k", "tmpfs", folder], capture_output=True).returncode == 0
+    if not mounted:
+        print("skipped: the read-only filesystem cases (mounting a tmpfs needs root)")
+    try:
+        yield folder if mounted else None
+    finally:
+        if mounted:
+            subprocess.run(["umount", folder], check=True)
+
+
+def limited(address_space):
+    def apply():
+        resource.setrlimit(resource.RLIMIT_AS, (address_space, address_space))
+    return apply
+
+
+def run_cases(onion, cases):
     failed = 0
-    for argv, text in cases:
-        p = subprocess.run([args.onion, *argv], capture_output=True, text=True, timeout=60)
+    for argv, text, *limit in cases:
+        p = subprocess.run([onion, *argv], capture_output=True, text=True, timeout=60,
+                           preexec_fn=limited(limit[0]) if limit else None)
         lines = p.stderr.strip().splitlines()
         ok = p.returncode == 2 and len(lines) == 1 and text in lines[0] and not p.stdout
         print(("ok   " if ok else "FAIL ") + " ".join(argv) + f": exit {p.returncode}, "
               + repr(p.stderr.strip()))
         failed += not ok
-    sys.exit(1 if failed else 0)
+    return failed
 
 
 if __name__ == "__main__":

@@ -9,6 +9,11 @@ namespace onion {
 // their files. The kernel releases the lock however the process ends, SIGKILL included, so a
 // lock file left behind never blocks the next run. The folder must exist. Throws InputError
 // "FOLDER: another onion WHAT is running in this folder" if another process holds the lock.
+// Creates `folder` and its parents if they do not exist. One that cannot be created (a file
+// in the way, a name too long, a read-only filesystem) is bad input: InputError "cannot
+// create the folder 'FOLDER': REASON".
+void create_folder(const std::filesystem::path& folder);
+
 class FolderLock {
  public:
   FolderLock(const std::filesystem::path& folder, const std::string& name, const std::string& what);
