@@ -83,7 +83,7 @@ TEST_CASE("every key can be set and read back through its binding") {
   CHECK(std::get<long>(find_key("initial", "n_shells")->default_value()) == 500);
   CHECK(find_key("boundary", "outer")->kind == KeyKind::choice);
   CHECK(find_key("table", "file")->kind == KeyKind::path);
-  CHECK(describe_allowed(*find_key("polytrope", "index")) == "in [0, 5)");
+  CHECK(describe_allowed(*find_key("polytrope", "index")) == "in (0, 5)");
   CHECK(describe_allowed(*find_key("gas", "gamma")) == "> 1");
   CHECK(describe_allowed(*find_key("initial", "n_shells")) == "in [0, 100000000]");
   CHECK(describe_allowed(*find_key("initial", "profile")) ==
@@ -168,7 +168,7 @@ TEST_CASE("a value out of range names what is allowed") {
   check_message(error_for("[gas]\n\ngamma = 0.5\n"),
                 {"input.toml:3: [gas] gamma = 0.5: must be > 1"});
   check_message(error_for("[polytrope]\nindex = 5\n"),
-                {"[polytrope] index = 5: must be in [0, 5)"});
+                {"[polytrope] index = 5: must be in (0, 5)"});
   check_message(error_for("[polytrope]\namplitude = 0.6\n"),
                 {"[polytrope] amplitude = 0.6: must be in [0, 0.5]"});
   check_message(error_for("[initial]\nn_shells = 1\n"),

@@ -229,6 +229,57 @@ void relax(State& state, const Options& opts, double t_relax, double duration) {
 
 namespace {
 
+// The sampled polytrope is in equilibrium for a gas of gamma = 1 + 1/n only; another gas holds
+// (gamma - 1) n of the pressure it needs. Its modes need that equilibrium; the relaxation
+// finds the gas's own one, shrinking the star about as many times as that fraction is below 1,
+// with the Courant step shrinking faster still: far below 1 it never ends.
+void check_equilibrium(const PolytropeOptions& po, double gamma, const std::string& origin) {
+  const double gamma_n = 1.0 + 1.0 / po.index;
+  if (std::abs(gamma - gamma_n) <= 1e-12 * gamma_n) return;
+  const std::string which = fmt::format("[polytrope] index = {} with [gas] gamma = {}",
+                                        keys::format_real(po.index), keys::format_real(gamma));
+  if (po.relax_time == 0.0 && po.mode > 0)
+    throw InputError(fmt::format(
+        "{}: {}, relax_time = 0 and mode = {}: the modes need the sampled equilibrium, which "
+        "holds for gamma = 1 + 1/index = {:.6g} only; set that gamma, or relax_time > 0",
+        origin, which, po.mode, gamma_n));
+  const double pressure_fraction = (gamma - 1.0) * po.index;
+  if (po.relax_time > 0.0 && pressure_fraction < 0.1)
+    throw InputError(fmt::format(
+        "{}: {}: the gas holds {:.3g} of the pressure the polytrope needs, and relaxing would "
+        "shrink it about {:.3g}-fold (at most 10); use gamma = 1 + 1/index = {:.6g}",
+        origin, which, pressure_fraction, 1.0 / pressure_fraction, gamma_n));
+}
+
+// A mode of large amplitude on few shells can move an edge past its neighbour (the
+// displacement inside a high overtone is many times the surface's).
+void check_mode_applied(const PolytropeOptions& po, long n_shells, const GasState& gas,
+                        const std::string& origin) {
+  for (std::size_t i = 0; i < gas.zones(); ++i)
+    if (!(gas.r[i + 1] > gas.r[i]) || !(gas.rho[i] > 0.0))
+      throw InputError(fmt::format(
+          "{}: [polytrope] mode = {} with amplitude = {} on [initial] n_shells = {}: the mode "
+          "moves edge {} past its neighbour; lower the amplitude or use more shells",
+          origin, po.mode, keys::format_real(po.amplitude), n_shells, i + 1));
+}
+
+// radial_modes of the input's polytrope; where it has none (the eigensolver fails, or the
+// relaxed state is not a stable equilibrium), the message names the keys that made it.
+std::vector<RadialMode> modes_of_input(const GasState& equilibrium,
+                                       const hydro::SchemeParams& params, const Options& opts,
+                                       std::size_t count) {
+  try {
+    return radial_modes(equilibrium, params, count);
+  } catch (const std::runtime_error& e) {
+    const PolytropeOptions& po = opts.problem<PolytropeOptions>();
+    throw InputError(fmt::format(
+        "{}: [polytrope] index = {}, relax_time = {} with [gas] gamma = {}: no radial modes "
+        "({})",
+        opts.source_file, keys::format_real(po.index), keys::format_real(po.relax_time),
+        keys::format_real(opts.gas.gamma), e.what()));
+  }
+}
+
 class Polytrope final : public Problem {
  public:
   [[nodiscard]] std::string_view name() const override { return "polytrope"; }
@@ -239,7 +290,7 @@ class Polytrope final : public Problem {
     const auto s = problem_section<P>("polytrope");
     // clang-format off
     return {
-      s.key(&P::index, "index", between(incl(0), excl(5)), "-", "n_p", "polytropic index"),
+      s.key(&P::index, "index", between(excl(0), excl(5)), "-", "n_p", "polytropic index"),
       s.key(&P::mass, "mass", above(0), "code mass", "", "total mass"),
       s.key(&P::radius, "radius", above(0), "code length", "", "outer radius"),
       s.key(&P::mode, "mode", between(incl(0), incl(20)), "-", "", "radial mode to excite: 0 none, 1 fundamental, 2 first overtone, ..."),
@@ -251,11 +302,12 @@ class Polytrope final : public Problem {
   }
 
   void check(const Options& opts, const std::string& origin) const override {
-    const double radius = opts.problem<PolytropeOptions>().radius;
-    if (opts.boundary.r_min >= radius)
+    const PolytropeOptions& po = opts.problem<PolytropeOptions>();
+    if (opts.boundary.r_min >= po.radius)
       throw InputError(fmt::format("{}: [boundary] r_min = {} must be < [polytrope] radius = {}",
                                    origin, keys::format_real(opts.boundary.r_min),
-                                   keys::format_real(radius)));
+                                   keys::format_real(po.radius)));
+    check_equilibrium(po, opts.gas.gamma, origin);
   }
 
   void build(const Options& opts, State& state) const override {
@@ -273,8 +325,9 @@ class Polytrope final : public Problem {
     complete_state(state, params);
     if (po.relax_time > 0.0) relax(state, opts, po.t_relax, po.relax_time);
     if (po.mode > 0) {
-      const auto modes = radial_modes(state.gas, params, static_cast<std::size_t>(po.mode));
+      const auto modes = modes_of_input(state.gas, params, opts, static_cast<std::size_t>(po.mode));
       apply_mode(modes.back(), po.amplitude * po.radius, opts.gas.gamma, state.gas);
+      check_mode_applied(po, opts.initial.n_shells, state.gas, opts.source_file);
     }
   }
 };
@@ -291,7 +344,7 @@ std::vector<RadialMode> polytrope_modes(const Options& opts, std::size_t count) 
   equilibrium.initial.profile = "polytrope";
   equilibrium.problem<PolytropeOptions>().mode = 0;
   const State state = initial_state(equilibrium);
-  return radial_modes(state.gas, scheme_params(equilibrium), count);
+  return modes_of_input(state.gas, scheme_params(equilibrium), equilibrium, count);
 }
 
 }  // namespace onion::problems

@@ -50,6 +50,17 @@ CASES = [
     (["run", COLLAPSE, "--set", "peak.filter_mass=1e300"],
      "--set peak.filter_mass=1e300: must be in (0, 1e+20]"),
     (["run", "/dev/zero"], "/dev/zero: larger than an input file may be", 1 << 30),  # under 1 GiB of memory
+    # Polytropes with no equilibrium to start from (issue 22, items 8 and 9).
+    (["run", POLYTROPE, "--set", "polytrope.relax_time=0", "--set", "gas.gamma=1.4"],
+     "[gas] gamma = 1.4, relax_time = 0 and mode = 1: the modes need the sampled equilibrium"),
+    (["run", POLYTROPE, "--set", "polytrope.index=0.01"],
+     "[polytrope] index = 0.01 with [gas] gamma = 1.6666666666666667: the gas holds 0.00667"),
+    (["run", POLYTROPE, "--set", "polytrope.index=0", "--set", "polytrope.mode=0"],
+     "--set polytrope.index=0: must be in (0, 5)"),
+    (["run", POLYTROPE, "--set", "polytrope.mode=20", "--set", "polytrope.amplitude=0.1",
+      "--set", "initial.n_shells=50", "--set", "polytrope.relax_time=0"],
+     "[polytrope] mode = 20 with amplitude = 0.1 on [initial] n_shells = 50: the mode moves edge"),
+    (["run", POLYTROPE, "--set", "polytrope.index=3"], "no radial modes"),
 ]
 
 
