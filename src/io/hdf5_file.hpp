@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include <string_view>
 #include <system_error>
 #include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 #include <hdf5.h>
@@ -50,39 +52,76 @@ inline std::string hdf5_reason() {
     return 0;
   };
   H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, take_innermost, &reason);
+  std::replace(reason.begin(), reason.end(), '\n', ' ');  // a file driver's text has newlines
   return reason;
 }
 
-// Writes one HDF5 file so that a kill at any moment leaves either the previous version or the
-// new one, never a torn file: the file is built under a temporary name, closed, fsync'ed and
-// renamed over the final name (rename is atomic within a directory), then the directory is
-// fsync'ed so the rename itself survives a crash.
+// Writes `image` to `path` and syncs it; on any failure removes it and throws, naming it.
+inline void write_bytes(const fs::path& path, std::span<const char> image) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  int error = fd < 0 ? errno : 0;
+  for (std::size_t done = 0; error == 0 && done < image.size();) {
+    const ssize_t n = ::write(fd, image.data() + done, image.size() - done);
+    if (n < 0 && errno != EINTR) error = errno;
+    if (n > 0) done += static_cast<std::size_t>(n);
+  }
+  if (error == 0 && ::fsync(fd) != 0) error = errno;
+  if (fd >= 0 && ::close(fd) != 0 && error == 0) error = errno;
+  if (error != 0) {
+    ::unlink(path.c_str());
+    throw std::runtime_error(
+        fmt::format("cannot write '{}': {}", path.string(), std::strerror(error)));
+  }
+}
+
+// The bytes of an HDF5 file that `fill` builds in memory (the core driver, no backing
+// store): HDF5 itself never writes to disk, so a full disk cannot fail it halfway, when it
+// leaves a file open that it later crashes closing at exit.
+template <class Fill>
+std::vector<char> file_image(const fs::path& name, Fill&& fill) {
+  auto fail_with = [&](std::string_view what) {
+    throw std::runtime_error(fmt::format("cannot {} '{}': {}", what, name.string(), hdf5_reason()));
+  };
+  const Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  if (access.get() < 0 || H5Pset_fapl_core(access.get(), 1 << 16, false) < 0) fail_with("create");
+  const hid_t id = H5Fcreate(name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get());
+  if (id < 0) fail_with("create");
+  std::vector<char> image;
+  {
+    const Handle file(id, H5Fclose);
+    fill(file.get(), name);
+    if (H5Fflush(id, H5F_SCOPE_LOCAL) < 0) fail_with("write");
+    const ssize_t size = H5Fget_file_image(id, nullptr, 0);
+    if (size < 0) fail_with("write");
+    image.resize(static_cast<std::size_t>(size));
+    if (H5Fget_file_image(id, image.data(), image.size()) != size) fail_with("write");
+  }
+  return image;
+}
+
+// Writes one HDF5 file so that a kill, or a full disk, at any moment leaves either the
+// previous version or the new one, never a torn file: the file is built in memory, written
+// under a temporary name and fsync'ed, every call checked, then renamed over the final name
+// (rename is atomic within a directory), then the directory is fsync'ed so the rename itself
+// survives a crash.
 template <class Fill>
 void write_file_atomically(const fs::path& path, Fill&& fill) {
   const fs::path tmp = path.string() + ".tmp";
-  {
-    const hid_t id = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    if (id < 0)
-      throw std::runtime_error(fmt::format("cannot create '{}': {}", tmp.string(), hdf5_reason()));
-    const Handle file(id, H5Fclose);
-    fill(file.get(), tmp);
-  }
-  auto sync = [&](const fs::path& what, int flags) {
-    const int fd = ::open(what.c_str(), flags);
-    if (fd < 0 || ::fsync(fd) != 0) {
-      const int err = errno;
-      if (fd >= 0) ::close(fd);
-      throw std::runtime_error(
-          fmt::format("cannot sync '{}': {}", what.string(), std::strerror(err)));
-    }
-    ::close(fd);
-  };
-  sync(tmp, O_RDONLY);
+  write_bytes(tmp, file_image(tmp, std::forward<Fill>(fill)));
   std::error_code ec;
   fs::rename(tmp, path, ec);
-  if (ec)
+  if (ec) {
+    ::unlink(tmp.c_str());
     throw std::runtime_error(fmt::format("cannot rename '{}': {}", tmp.string(), ec.message()));
-  sync(path.parent_path().empty() ? fs::path(".") : path.parent_path(), O_RDONLY | O_DIRECTORY);
+  }
+  const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0 || ::fsync(fd) != 0) {
+    const int err = errno;
+    if (fd >= 0) ::close(fd);
+    throw std::runtime_error(fmt::format("cannot sync '{}': {}", dir.string(), std::strerror(err)));
+  }
+  ::close(fd);
 }
 
 [[noreturn]] inline void fail(const fs::path& path, std::string_view what) {

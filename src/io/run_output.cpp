@@ -74,6 +74,7 @@ struct RunOutput::Impl {
   std::vector<std::vector<double>> pending_rows;  // one vector per column
   std::vector<hsize_t> segment_rows;              // rows in each history segment on disk
   bool history_started = false;  // no more declarations once a row has been appended
+  bool failed = false;           // a write failed: the destructor does not try again
   std::vector<StoredField> shells;
 
   [[nodiscard]] fs::path index_path() const { return dir / "run.h5"; }
@@ -88,16 +89,31 @@ struct RunOutput::Impl {
     return c.codes.empty() ? H5T_IEEE_F64LE : H5T_STD_I32LE;
   }
 
+  // Runs `write`, remembering a failure.
+  template <class Write>
+  void guarded(Write&& write) {
+    try {
+      write();
+    } catch (...) {
+      failed = true;
+      throw;
+    }
+  }
+
   void write_segment() {
     if (columns.empty() || pending_rows.front().empty()) return;
+    guarded([&] { write_segment_file(); });
+    segment_rows.push_back(pending_rows.front().size());
+    for (auto& column : pending_rows) column.clear();
+  }
+
+  void write_segment_file() const {
     write_file_atomically(
         dir / segment_file(segment_rows.size()), [&](hid_t file, const fs::path& p) {
           const H5Writer w{p};
           for (std::size_t c = 0; c < columns.size(); ++c)
             w.vector_dataset(file, columns[c].name, pending_rows[c], column_type(columns[c]));
         });
-    segment_rows.push_back(pending_rows.front().size());
-    for (auto& column : pending_rows) column.clear();
   }
 
   // /history/<name>: a virtual dataset over the column's data in every segment.
@@ -126,7 +142,11 @@ struct RunOutput::Impl {
     if (!c.codes.empty()) w.string_attribute(set.get(), "codes", c.codes);
   }
 
-  void write_index() const {
+  void write_index() {
+    guarded([&] { write_index_file(); });
+  }
+
+  void write_index_file() const {
     write_file_atomically(index_path(), [&](hid_t file, const fs::path& p) {
       const H5Writer w{p};
       w.string_attribute(file, "onion_version", version);
@@ -172,7 +192,8 @@ RunOutput::RunOutput(RunOutput&&) noexcept = default;
 RunOutput& RunOutput::operator=(RunOutput&&) noexcept = default;
 
 RunOutput::~RunOutput() {
-  if (!impl_) return;
+  // After a failed write the run has reported it; a second attempt would only repeat it.
+  if (!impl_ || impl_->failed) return;
   try {
     flush_history();
   } catch (const std::exception& e) {
@@ -182,6 +203,15 @@ RunOutput::~RunOutput() {
 
 void RunOutput::write_snapshot(double t, std::optional<double> z,
                                const std::vector<FieldGroup>& groups) {
+  impl_->guarded([&] { write_snapshot_file(t, z, groups); });
+  ++impl_->snapshots;
+  // The history up to this snapshot goes to disk with it, so a killed run keeps both.
+  impl_->write_segment();
+  impl_->write_index();
+}
+
+void RunOutput::write_snapshot_file(double t, std::optional<double> z,
+                                    const std::vector<FieldGroup>& groups) const {
   write_file_atomically(impl_->dir / Impl::snapshot_file(impl_->snapshots),
                         [&](hid_t file, const fs::path& p) {
                           const H5Writer w{p};
@@ -193,10 +223,6 @@ void RunOutput::write_snapshot(double t, std::optional<double> z,
                               w.field(group.get(), f.name, f.data, f.units);
                           }
                         });
-  ++impl_->snapshots;
-  // The history up to this snapshot goes to disk with it, so a killed run keeps both.
-  impl_->write_segment();
-  impl_->write_index();
 }
 
 void RunOutput::declare_history(const std::vector<std::pair<std::string, std::string>>& columns) {

@@ -11,3 +11,9 @@ add_test(NAME cli.run_folder
          COMMAND ${ONION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_folder.py --onion $<TARGET_FILE:onion>
                  --out ${CMAKE_CURRENT_BINARY_DIR}/run_folder)
 set_tests_properties(cli.run_folder PROPERTIES LABELS cli)
+# A run on a full disk (a 300 kB tmpfs, as root; skipped otherwise): one line, exit 1, outputs
+# intact, a restart bit-identical once there is space (issue 22).
+add_test(NAME cli.full_disk
+         COMMAND ${ONION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.py --onion $<TARGET_FILE:onion>
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/full_disk)
+set_tests_properties(cli.full_disk PROPERTIES LABELS cli)

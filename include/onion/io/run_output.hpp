@@ -77,6 +77,8 @@ class RunOutput {
  private:
   RunOutput() = default;
   void declare_column(const std::string& name, const std::string& units, const std::string& codes);
+  void write_snapshot_file(double t, std::optional<double> z,
+                           const std::vector<FieldGroup>& groups) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
