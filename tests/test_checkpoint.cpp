@@ -104,3 +104,25 @@ TEST_CASE("missing, foreign and incomplete checkpoints are one-line input errors
   CHECK_THROWS_WITH_AS(unpack_state(read_checkpoint(file)), doctest::Contains("no scalar t"),
                        InputError);
 }
+
+TEST_CASE("a checkpoint with a flipped bit in its data is refused, naming the file and dataset") {
+  // A value whose 8 bytes occur once in the file, to find the data by.
+  const double marker = 1234.5678901234567;
+  Checkpoint cp;
+  cp.arrays["gas.r"] = std::vector<double>(100, 0.5);
+  cp.arrays["gas.r"][42] = marker;
+  cp.scalars["x"] = 2.0;
+  const fs::path file = scratch("flipped.h5");
+  write_checkpoint(file, cp);
+  std::string bytes(fs::file_size(file), '\0');
+  std::ifstream(file, std::ios::binary)
+      .read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  char pattern[sizeof marker];
+  std::memcpy(pattern, &marker, sizeof marker);
+  const std::size_t at = bytes.find(std::string(pattern, sizeof marker));
+  REQUIRE(at != std::string::npos);
+  bytes[at] = static_cast<char>(bytes[at] ^ 1);  // the last bit of the mantissa: 1e-13 off
+  std::ofstream(file, std::ios::binary) << bytes;
+  const std::string expected = file.string() + "': dataset gas.r unreadable or damaged";
+  CHECK_THROWS_WITH_AS(read_checkpoint(file), doctest::Contains(expected.c_str()), InputError);
+}

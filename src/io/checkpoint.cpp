@@ -13,13 +13,14 @@ namespace {
 
 constexpr const char* format_tag = "onion checkpoint 1";
 
-std::vector<double> read_vector(hid_t dataset) {
+std::vector<double> read_vector(hid_t dataset, const std::string& name) {
   const Handle space(H5Dget_space(dataset), H5Sclose);
   const hssize_t n = H5Sget_simple_extent_npoints(space.get());
   std::vector<double> values(n > 0 ? static_cast<std::size_t>(n) : 0);
   if (!values.empty() &&
       H5Dread(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
-    throw std::runtime_error("unreadable dataset");
+    throw std::runtime_error(
+        fmt::format("dataset {} unreadable or damaged (its checksum does not match)", name));
   return values;
 }
 
@@ -71,11 +72,13 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& check
     w.string_dataset(h5, "config", checkpoint.config_toml);
     w.string_dataset(h5, "source_file", checkpoint.source_file);
     const Handle arrays = w.create_group(h5, "arrays");
+    // Checksums: a damaged checkpoint is refused on restart rather than continued from.
     for (const auto& [name, values] : checkpoint.arrays)
-      w.vector_dataset(arrays.get(), name, values, H5T_IEEE_F64LE);
+      w.vector_dataset(arrays.get(), name, values, H5T_IEEE_F64LE, true);
     const Handle scalars = w.create_group(h5, "scalars");
     for (const auto& [name, value] : checkpoint.scalars)
-      w.vector_dataset(scalars.get(), name, std::span<const double>(&value, 1), H5T_IEEE_F64LE);
+      w.vector_dataset(scalars.get(), name, std::span<const double>(&value, 1), H5T_IEEE_F64LE,
+                       true);
   });
 }
 
@@ -104,7 +107,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
       for (const std::string& name : member_names(g.get())) {
         const Handle set(H5Dopen2(g.get(), name.c_str(), H5P_DEFAULT), H5Dclose);
         if (set.get() < 0) throw std::runtime_error("unreadable " + name);
-        std::vector<double> values = read_vector(set.get());
+        std::vector<double> values = read_vector(set.get(), name);
         if (group[0] == 'a') {
           cp.arrays[name] = std::move(values);
         } else {

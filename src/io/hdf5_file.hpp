@@ -180,14 +180,22 @@ struct H5Writer {
     const char* text = value.c_str();
     check(H5Dwrite(set.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &text), what);
   }
-  // A 1-D dataset of `values` stored as `file_type` (HDF5 converts from double).
+  // A 1-D dataset of `values` stored as `file_type` (HDF5 converts from double). With
+  // `checksum`, a non-empty one carries HDF5's Fletcher32 checksum, which every read verifies
+  // (the filter needs chunks: of at most 2^16 values).
   Handle vector_dataset(hid_t parent, const std::string& name, std::span<const double> values,
-                        hid_t file_type) const {
+                        hid_t file_type, bool checksum = false) const {
     const std::string what = fmt::format("cannot write dataset {}", name);
     const hsize_t n = values.size();
     const Handle space = check(H5Screate_simple(1, &n, nullptr), H5Sclose, what);
+    const Handle props = check(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, what);
+    if (checksum && n > 0) {
+      const hsize_t chunk = std::min<hsize_t>(n, hsize_t{1} << 16);
+      check(H5Pset_chunk(props.get(), 1, &chunk), what);
+      check(H5Pset_fletcher32(props.get()), what);
+    }
     Handle set = check(H5Dcreate2(parent, name.c_str(), file_type, space.get(), H5P_DEFAULT,
-                                  H5P_DEFAULT, H5P_DEFAULT),
+                                  props.get(), H5P_DEFAULT),
                        H5Dclose, what);
     // An empty span may have no storage, and H5Dwrite rejects a null buffer.
     if (n > 0)

@@ -9,6 +9,7 @@ import argparse
 import contextlib
 import os
 import resource
+import shutil
 import subprocess
 import sys
 
@@ -64,6 +65,22 @@ CASES = [
 ]
 
 
+def damaged_copy(run, copy):
+    """A copy of the run folder `run` with one bit of its checkpoint's gas.r flipped."""
+    import h5py
+    shutil.rmtree(copy, ignore_errors=True)
+    shutil.copytree(run, copy)
+    checkpoint = os.path.join(copy, "checkpoint.h5")
+    with h5py.File(checkpoint, "r") as f:
+        at = f["arrays"]["gas.r"].id.get_chunk_info(0).byte_offset + 8 * 10
+    with open(checkpoint, "r+b") as f:
+        f.seek(at)
+        byte = f.read(1)[0]
+        f.seek(at)
+        f.write(bytes([byte ^ 1]))
+    return copy
+
+
 def write_files(out):
     """The files and paths the cases name, by their {name} in CASES."""
     files = {"table8": os.path.join(out, "treecool8.txt"), "file": os.path.join(out, "a-file"),
@@ -92,8 +109,12 @@ def main():
     subprocess.run([args.onion, "run", polytrope, "--quiet", "--out", ckpt,
                     "--set", "run.t_end=2", "--set", "output.checkpoint_every_steps=200",
                     "--set", "output.snapshot_every=0"], check=True, capture_output=True)
+    damaged = damaged_copy(ckpt, os.path.join(args.out, "damaged"))
     cases = CASES + [(["run", "--restart", ckpt, "--set", "run.t_end=0.5", "--quiet"],
-                      "run.t_end = 0.5 is not after the checkpoint's t = ")]
+                      "run.t_end = 0.5 is not after the checkpoint's t = "),
+                     (["run", "--restart", damaged, "--quiet"],
+                      f"cannot restart from '{damaged}/checkpoint.h5': dataset gas.r unreadable "
+                      "or damaged (its checksum does not match)")]
     files = write_files(args.out)
     cases = [([arg.format(**files) for arg in argv], text.format(**files), *limit)
              for argv, text, *limit in cases]
