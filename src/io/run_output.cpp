@@ -285,9 +285,16 @@ RunOutput RunOutput::resume(const fs::path& dir, const std::string& config_toml,
   impl.snapshots = position.snapshots;
   for (const double rows : position.segment_rows)
     impl.segment_rows.push_back(static_cast<hsize_t>(rows));
+  // A kept part the restart would link to must be whole: HDF5 refuses to open a truncated
+  // file (its superblock records the end).
   auto require = [&](const std::string& part) {
     if (!fs::exists(dir / part))
       throw InputError(fmt::format("cannot restart in '{}': {} is missing", dir.string(), part));
+    const hid_t file = H5Fopen((dir / part).c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (file < 0)
+      throw InputError(fmt::format("cannot restart in '{}': {} is damaged ({})", dir.string(), part,
+                                   hdf5_reason()));
+    H5Fclose(file);
   };
   for (std::size_t i = 0; i < impl.snapshots; ++i) require(Impl::snapshot_file(i));
   for (std::size_t k = 0; k < impl.segment_rows.size(); ++k) require(Impl::segment_file(k));

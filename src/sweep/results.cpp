@@ -111,6 +111,21 @@ std::optional<std::string> recorded_config(const fs::path& run_h5) {
   return value;
 }
 
+bool outputs_whole(const fs::path& dir) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  for (const char* part : {"snapshots", "history"}) {
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(dir / part, ec)) {
+      if (entry.path().extension() != ".h5") continue;
+      const hid_t id = H5Fopen(entry.path().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+      if (id < 0) return false;
+      H5Fclose(id);
+    }
+    if (ec) return false;
+  }
+  return true;
+}
+
 std::string results_csv(const std::vector<Axis>& axes, const std::vector<Run>& runs,
                         const std::vector<ResultRow>& rows, bool with_z) {
   std::string out = "name";

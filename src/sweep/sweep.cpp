@@ -81,14 +81,15 @@ struct Task {
   fs::path dir;  // OUT/runs/<name>
 };
 
-// A run finished earlier is kept if it ran the same input; a run that failed stays failed
-// unless asked to retry; a run cut short (killed, or interrupted by a signal) continues from
-// its checkpoint if it wrote one.
+// A run finished earlier is kept if it ran the same input and its outputs are whole; a run
+// that failed stays failed unless asked to retry; a run cut short (killed, or interrupted by
+// a signal) continues from its checkpoint if it wrote one.
 Start plan_start(const fs::path& dir, const std::string& expected, bool retry_failed,
                  ResultRow& row) {
   std::optional<RunRecord> record = read_run_record(dir / "summary.json");
   if (record && record->status == "interrupted") record.reset();
   if (record && recorded_config(dir / "run.h5") == expected) {
+    if (!outputs_whole(dir)) return Start::fresh;
     if (record->status == "ok" || !retry_failed) {
       row = {record->status == "ok" ? "ok" : "failed", "kept", record};
       return Start::keep;

@@ -7,7 +7,7 @@ finished, then resumed, and (d) two at a time, stopped by SIGTERM, then resumed.
 results.csv must be identical apart from wall_seconds and origin (the bookkeeping of what was
 kept), every run folder bit-identical (run.h5 and summary.json, tests/determinism/check.py),
 and the resumed sweep must have kept the runs that had finished, continued those interrupted
-and run the others.
+and run the others; (e) a finished run whose snapshot is then truncated is run again.
 usage: sweep_test.py --onion ONION --out DIR
 """
 import argparse
@@ -151,6 +151,18 @@ def main():
         with open(os.path.join(outs[k], "tasks.txt")) as fk, open(os.path.join(outs["a"], "tasks.txt")) as fa:
             if fk.read() != fa.read():
                 failures.append(f"tasks.txt of ({k}) differs from (a)")
+
+    # (e): a finished run of (a) with a truncated snapshot is run again, not kept.
+    first = rows["a"][0]["name"]
+    snapshot = os.path.join(outs["a"], "runs", first, "snapshots", "000001.h5")
+    os.truncate(snapshot, os.path.getsize(snapshot) // 2)
+    code = sweep(args.onion, sweep_file, outs["a"], 3).wait()
+    origins = [row["origin"] for row in read_rows(outs["a"])]
+    print(f"(e) a truncated snapshot: exit {code}; " + ", ".join(f"{origins.count(o)} {o}" for o in ("kept", "ran")))
+    if code != 0 or origins[0] != "ran" or origins.count("kept") != RUNS - 1:
+        failures.append(f"(e) exit code {code}, origins {origins}")
+    failures += [f"(e) {first}: {d}" for d in compare_runs(os.path.join(outs["a"], "runs", first),
+                                                           os.path.join(outs["b"], "runs", first))]
 
     for failure in failures:
         print("FAILED:", failure)
