@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include <fmt/format.h>
@@ -19,24 +20,50 @@
 #include "onion/core/error.hpp"
 #include "onion/energy/parcel.hpp"
 #include "onion/io/checkpoint.hpp"
+#include "onion/io/folder_lock.hpp"
 #include "onion/io/json.hpp"
 #include "onion/io/text_file.hpp"
 #include "onion/problems/polytrope.hpp"
 #include "onion/setup/config.hpp"
 #include "onion/sim/simulation.hpp"
+#include "onion/sim/stop_request.hpp"
 #include "onion/sweep/sweep.hpp"
 
 namespace {
 
-// Exit codes: 0 success, 1 numerical failure of a run, 2 bad input or command line.
+// Exit codes: 0 success, 1 numerical failure of a run, 2 bad input or command line, 128 + N a
+// run ended early by signal N (report).
 constexpr int exit_numerical = 1;
 constexpr int exit_input = 2;
 
-void report(const onion::RunSummary& s, const std::filesystem::path& dir, bool quiet) {
+// The run's last line; its exit code: 0, or 128 + the signal that interrupted it (as a shell
+// reports a process killed by that signal, which the run would otherwise have been).
+int report(const onion::RunSummary& s, const std::filesystem::path& dir, bool quiet) {
+  if (s.status == "interrupted") {
+    fmt::print(stderr, "onion: {}; outputs in {} (onion run --restart {} continues)\n", s.note,
+               dir.string(), dir.string());
+    return 128 + onion::sim::stop_signal();
+  }
   if (!quiet)
     fmt::print(stderr,
-               "onion: {} steps to t = {:.6g} in {:.2f} s; energy error {:.3g}; outputs in {}\n",
-               s.steps, s.t, s.wall_seconds, s.energy_error, dir.string());
+               "onion: {} steps to t = {:.6g} in {:.2f} s{}; energy error {:.3g}; outputs in {}\n",
+               s.steps, s.t, s.wall_seconds, s.note.empty() ? "" : " (" + s.note + ")",
+               s.energy_error, dir.string());
+  return 0;
+}
+
+// A stop signal ends the run after a step once it is stepping; before (the set-up, such as a
+// polytrope's relaxation, may take minutes) it ends the process at once, as nothing is
+// written yet.
+int run_and_report(onion::Simulation& sim, const std::filesystem::path& dir, bool quiet) {
+  onion::sim::catch_stop_signals();
+  return report(sim.run(dir), dir, quiet);
+}
+
+// Two runs writing into one folder would interleave their snapshots and history; a sweep's
+// runs lock their own folders below the sweep's.
+onion::FolderLock run_lock(const std::filesystem::path& dir) {
+  return {dir, "run.lock", "run"};
 }
 
 int run_command(const std::string& input, const std::string& out,
@@ -44,9 +71,10 @@ int run_command(const std::string& input, const std::string& out,
   onion::Options opts = onion::load_options(input, sets);
   if (quiet) opts.output.progress = false;
   const std::filesystem::path dir = out.empty() ? opts.output.dir : out;
+  onion::create_folder(dir);
+  const onion::FolderLock lock = run_lock(dir);
   onion::Simulation sim(std::move(opts));
-  report(sim.run(dir), dir, quiet);
-  return 0;
+  return run_and_report(sim, dir, quiet);
 }
 
 // Continues the run in `dir` from its checkpoint. The options are the checkpoint's, or those
@@ -54,6 +82,10 @@ int run_command(const std::string& input, const std::string& out,
 // physics (setup/config.hpp changes_physics).
 int restart_command(const std::filesystem::path& dir, const std::string& input,
                     const std::vector<std::string>& sets, bool quiet) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec))
+    throw onion::InputError(fmt::format("cannot restart {}: no such folder", dir.string()));
+  const onion::FolderLock lock = run_lock(dir);
   const onion::Checkpoint cp = onion::read_checkpoint(dir / "checkpoint.h5");
   // The resolved input of the checkpoint, where the user can read it.
   const std::filesystem::path saved_file = dir / "checkpoint.toml";
@@ -76,8 +108,7 @@ int restart_command(const std::filesystem::path& dir, const std::string& input,
     throw onion::InputError(
         fmt::format("cannot restart {}: run.t_end = {} is not after the checkpoint's t = {}",
                     dir.string(), t_end, sim.state().t));
-  report(sim.run(dir), dir, quiet);
-  return 0;
+  return run_and_report(sim, dir, quiet);
 }
 
 // The radial modes of the relaxed polytrope of an input file, as JSON on stdout.
@@ -171,6 +202,26 @@ int similarity_command(double gamma, const std::string& out, const std::string& 
   return 0;
 }
 
+// The halos of `onion white-frenk`. Masses from 1 to 1e20 M_sun span every halo there is
+// (the richest clusters have 1e15); at 1e300 the virial radius overflows. At most 1e5 rows:
+// a step of 1e-12 dex would ask for 1e13. No halo forms before recombination (z ~ 1100).
+void check_white_frenk_range(const onion::analysis::WhiteFrenkHalo& halo, double from, double to,
+                             double step) {
+  constexpr double max_log10_mass = 20.0, max_rows = 1e5, max_z = 1000.0;
+  auto refuse = [](const std::string& what) { throw onion::InputError("white-frenk: " + what); };
+  if (!(from >= 0.0 && to <= max_log10_mass && to >= from))
+    refuse(
+        fmt::format("--from {} --to {}: need 0 <= --from <= --to <= {}", from, to, max_log10_mass));
+  if (!(step > 0.0) || !((to - from) / step < max_rows))
+    refuse(
+        fmt::format("--step {}: must be > 0 and give at most {} masses from --from {} to --to {}",
+                    step, max_rows, from, to));
+  if (!(halo.z > -1.0 && halo.z <= max_z))
+    refuse(fmt::format("--z {}: must be in (-1, {}]", halo.z, max_z));
+  if (!(halo.gas_fraction > 0.0 && halo.gas_fraction <= 1.0))
+    refuse(fmt::format("--omega-b {}: must be in (0, 1]", halo.gas_fraction));
+}
+
 // White & Frenk's cooled gas over a range of halo masses (TW95 Fig 12), with the [cooling]
 // and [gas] keys of an input file (or the defaults) but without a UV background.
 int white_frenk_command(const std::string& input, const std::vector<std::string>& sets,
@@ -181,11 +232,7 @@ int white_frenk_command(const std::string& input, const std::vector<std::string>
   if (opts.cooling.uvb != onion::UvbKind::none)
     throw onion::InputError(
         "white-frenk: [cooling] uvb must be \"none\" (t_cool ~ r^2 holds only without it)");
-  if (!(step > 0.0) || !(to >= from))
-    throw onion::InputError("white-frenk: need --step > 0 and --to >= --from");
-  if (!(halo.gas_fraction > 0.0 && halo.gas_fraction <= 1.0))
-    throw onion::InputError(
-        fmt::format("white-frenk: --omega-b {}: must be in (0, 1]", halo.gas_fraction));
+  check_white_frenk_range(halo, from, to, step);
   halo.hubble0_km_s_Mpc = opts.cosmology.h0;
   const auto cooling = onion::cooling::make_cooling_model(opts.cooling, opts.gas.gamma);
   std::ostringstream csv;
@@ -270,7 +317,8 @@ int main(int argc, char** argv) {
   CLI::App* similarity = app.add_subcommand(
       "similarity",
       "Bertschinger's self-similar shocked infall: V, D, P, M against lambda (CSV; TW95 Figs 3-4)");
-  similarity->add_option("--gamma", similarity_gamma, "adiabatic index, > 4/3 (default 5/3)");
+  similarity->add_option("--gamma", similarity_gamma,
+                         "adiabatic index, in (4/3, 100] (default 5/3)");
   similarity->add_option("--out", out, "profile CSV (default: stdout)");
   similarity->add_option("--trajectory", trajectory_out,
                          "CSV of one shell's r/r'_ta against t/t_ta (Fig 3)");

@@ -2,15 +2,9 @@
 // the others a few at a time as child processes and keeps OUT/results.csv up to date.
 #include "onion/sweep/sweep.hpp"
 
-#include <fcntl.h>
-#include <sys/file.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <csignal>
-#include <cstring>
 #include <deque>
 #include <map>
 #include <string>
@@ -21,8 +15,10 @@
 #include <fmt/ranges.h>
 
 #include "onion/core/error.hpp"
+#include "onion/io/folder_lock.hpp"
 #include "onion/io/text_file.hpp"
 #include "onion/problems/problem.hpp"
+#include "onion/sim/stop_request.hpp"
 #include "processes.hpp"
 
 namespace onion::sweep {
@@ -85,12 +81,15 @@ struct Task {
   fs::path dir;  // OUT/runs/<name>
 };
 
-// A run finished earlier is kept if it ran the same input; a run that failed stays failed
-// unless asked to retry; a run cut short continues from its checkpoint if it wrote one.
+// A run finished earlier is kept if it ran the same input and its outputs are whole; a run
+// that failed stays failed unless asked to retry; a run cut short (killed, or interrupted by
+// a signal) continues from its checkpoint if it wrote one.
 Start plan_start(const fs::path& dir, const std::string& expected, bool retry_failed,
                  ResultRow& row) {
-  const std::optional<RunRecord> record = read_run_record(dir / "summary.json");
+  std::optional<RunRecord> record = read_run_record(dir / "summary.json");
+  if (record && record->status == "interrupted") record.reset();
   if (record && recorded_config(dir / "run.h5") == expected) {
+    if (!outputs_whole(dir)) return Start::fresh;
     if (record->status == "ok" || !retry_failed) {
       row = {record->status == "ok" ? "ok" : "failed", "kept", record};
       return Start::keep;
@@ -142,32 +141,6 @@ std::string tasks_text(const fs::path& input_from_out, const fs::path& out,
   return text;
 }
 
-// ---------------------------------------------------------------------------------------------
-// The folder
-
-// One sweep at a time per output folder: two would run the same tasks into the same folders.
-// flock is released by the kernel however the sweep ends, SIGKILL included.
-class FolderLock {
- public:
-  explicit FolderLock(const fs::path& out) {
-    const fs::path file = out / "sweep.lock";
-    fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0)
-      throw InputError(fmt::format("cannot open '{}': {}", file.string(), std::strerror(errno)));
-    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-      ::close(fd_);
-      throw InputError(
-          fmt::format("{}: another onion sweep is running in this folder", out.string()));
-    }
-  }
-  ~FolderLock() { ::close(fd_); }
-  FolderLock(const FolderLock&) = delete;
-  FolderLock& operator=(const FolderLock&) = delete;
-
- private:
-  int fd_ = -1;
-};
-
 std::string duration(double seconds) {
   if (seconds < 1.0) return "< 1 s";
   if (seconds < 90.0) return fmt::format("{:.0f} s", seconds);
@@ -201,8 +174,9 @@ class Sweep {
   }
 
   int execute() {
-    fs::create_directories(sweep_.out / "runs");
-    const FolderLock lock(sweep_.out);
+    create_folder(sweep_.out / "runs");
+    // Two sweeps in one folder would run the same tasks into the same folders.
+    const FolderLock lock(sweep_.out, "sweep.lock", "sweep");
     plan();
     input_from_out_ = fs::relative(sweep_.input, sweep_.out);
     write_text_atomic(sweep_.out / "tasks.txt", tasks_text(input_from_out_, sweep_.out, runs_));
@@ -319,7 +293,7 @@ class Sweep {
       fmt::print(stderr,
                  "onion: sweep: stopped by {} with {} of {} runs finished (kept); the same "
                  "command resumes\n",
-                 stopped_by == SIGINT ? "SIGINT" : "SIGTERM", finished_, runs_.size());
+                 sim::signal_name(stopped_by), finished_, runs_.size());
       return 128 + stopped_by;
     }
     std::size_t failed = 0;
