@@ -30,11 +30,13 @@ import onion_validation as ov  # noqa: E402
 from onion_validation import np, plt  # noqa: E402
 from scipy.integrate import solve_ivp  # noqa: E402
 
-args = ov.arguments(__doc__)
+args = ov.arguments(__doc__, lambda p: p.add_argument(
+    "--sizes", default="200,400,800,1600",
+    help="zone numbers, comma-separated (docs/energy-update.md's table: 200,...,6400)"))
 here = os.path.dirname(os.path.abspath(__file__))
 toml = os.path.join(here, "sedov.toml")
 GAMMA, E, RHO0, T = 5.0 / 3.0, 1.0, 1.0, 0.7026
-sizes = [200, 400, 800, 1600]
+sizes = [int(n) for n in args.sizes.split(",")]
 
 
 def similarity(gamma):
@@ -73,18 +75,19 @@ def measure(folder):
     dr = np.diff(g["r"])
     l1 = float(np.sum(np.abs(rho - exact_density(r)) * dr) / np.sum(dr))
     return {"r": r, "rho": rho, "shock": ov.crossing_radius(r, rho, 2.5), "l1": l1,
-            "energy_error": run.summary["energy_error"], "steps": run.summary["steps"]}
+            "energy_error": run.summary["energy_error"], "steps": run.summary["steps"],
+            "wall": run.summary["wall_seconds"]}
 
 
 results = ov.runs_per_update(args.onion, toml, args.out, sizes, measure)
 
-c = ov.Checks("Sedov-Taylor blast, gamma = 5/3, E = 1, N = 200 ... 1600")
+c = ov.Checks(f"Sedov-Taylor blast, gamma = 5/3, E = 1, N = {sizes[0]} ... {sizes[-1]}")
 print(f"  similarity solution: xi_0 = {xi0:.6f}, R(t = {T}) = {R:.6f}")
 c.within("xi_0 of the similarity solution (Kamm & Timmes 2007: 1.15167)", xi0, 1.15167, 1e-4)
-print(f"  {'update':>10} {'N':>5} {'shock':>9} {'L1 rho':>9} {'energy err':>11} {'steps':>7}")
+print(f"  {'update':>10} {'N':>5} {'shock':>9} {'L1 rho':>9} {'energy err':>11} {'steps':>7} {'wall s':>7}")
 for (update, n), m in results.items():
     print(f"  {update:>10} {n:>5} {m['shock']:>9.5f} {m['l1']:>9.5f} {m['energy_error']:>11.3e} "
-          f"{m['steps']:>7}")
+          f"{m['steps']:>7} {m['wall']:>7.2f}")
 shock_err = [abs(results["compatible", n]["shock"] / R - 1) for n in sizes]
 l1 = [results["compatible", n]["l1"] for n in sizes]
 ov.check_updates(c, results, sizes, {"L1 density": l1, "shock radius": shock_err}, 1e-2)
