@@ -19,7 +19,8 @@ for target in fuzz_input_file fuzz_profile_table fuzz_uvb_table; do
   rm -rf "$corpus"  # a fresh corpus each time: the same seed then explores the same inputs
   mkdir -p "$corpus"
   case $target in
-    fuzz_input_file) cp "$src/fuzz/seeds/nested.toml" "$corpus/"
+    fuzz_input_file) cp "$src/fuzz/seeds/nested.toml" "$src/fuzz/seeds/overrides.toml" \
+                       "$src/fuzz/seeds/sizes.toml" "$corpus/"
                      find "$src/examples" "$src/validation" "$src/tests/regression" -name '*.toml' \
                        -exec cp {} "$corpus/" \; ;;
     fuzz_profile_table) find "$src/tests/regression" -name '*.txt' -exec cp {} "$corpus/" \; ;;
