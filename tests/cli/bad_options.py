@@ -162,9 +162,20 @@ def limited(address_space):
     return apply
 
 
+def runs_under_limit(onion, address_space):
+    """Whether onion starts at all under this address-space limit: a build with the address
+    sanitizer reserves terabytes of shadow memory first, and cannot."""
+    p = subprocess.run([onion, "--version"], capture_output=True, preexec_fn=limited(address_space))
+    return p.returncode == 0
+
+
 def run_cases(onion, cases):
     failed = 0
     for argv, text, *limit in cases:
+        if limit and not runs_under_limit(onion, limit[0]):
+            print("skipped " + " ".join(argv) + ": this build cannot run under a memory limit "
+                  "(the address sanitizer's shadow memory)")
+            continue
         p = subprocess.run([onion, *argv], capture_output=True, text=True, timeout=60,
                            preexec_fn=limited(limit[0]) if limit else None)
         lines = p.stderr.strip().splitlines()
