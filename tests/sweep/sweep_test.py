@@ -64,6 +64,16 @@ def finished(out):
         return 0
 
 
+def stepping(out):
+    """Whether a run of the sweep is past its set-up (its run.h5 is there) and not finished:
+    only then does a stop signal end it with an "interrupted" summary."""
+    runs = os.path.join(out, "runs")
+    if not os.path.isdir(runs):
+        return False
+    return any(os.path.exists(os.path.join(runs, name, "run.h5")) and
+               not os.path.exists(os.path.join(runs, name, "summary.json")) for name in os.listdir(runs))
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--onion", required=True)
@@ -116,9 +126,8 @@ def main():
     # (d): SIGTERM to the sweep alone: it stops its runs, each of which ends its step and
     # writes its summary ("interrupted") and a checkpoint; the resumed sweep continues them.
     proc = sweep(args.onion, sweep_file, outs["d"], 2)
-    while proc.poll() is None and finished(outs["d"]) < 2:
+    while proc.poll() is None and (finished(outs["d"]) < 2 or not stepping(outs["d"])):
         time.sleep(0.02)
-    time.sleep(0.2)
     proc.send_signal(signal.SIGTERM)
     code = proc.wait()
     statuses = []
