@@ -164,8 +164,10 @@ void Simulation::compatible_motion(double dt) {
   GasState& gas = state_.gas;
   hydro::compatible_predict(gas, scheme_, dt, work_, compatible_);
   if (has_dark_) {
-    if (integrator_) copy_dark_shells(state_.dark, dark_before_);  // for a failed step's undo
-    core_before_ = state_.core_mass;
+    if (integrator_) {  // only an energy solve can fail the step, and its undo needs t^n
+      copy_dark_shells(state_.dark, dark_before_);
+      core_before_ = state_.core_mass;
+    }
     gravity::dark_step(state_, 0.0, 0.5 * dt, centre_);
     if (!scheme_.gravity) std::fill(state_.dark.accel.begin(), state_.dark.accel.end(), 0.0);
   }
