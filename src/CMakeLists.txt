@@ -15,7 +15,7 @@ target_compile_features(onion_core PUBLIC cxx_std_20)
 # interface (onionConfig.cmake finds them again); the warning flags are for this build alone.
 target_link_libraries(onion_core
   PUBLIC fmt::fmt Eigen3::Eigen nlohmann_json::nlohmann_json onion_sanitizers
-  PRIVATE $<BUILD_INTERFACE:onion_warnings> toml11::toml11 hdf5::hdf5
+  PRIVATE $<BUILD_INTERFACE:onion_warnings> toml11::toml11 hdf5::hdf5 ZLIB::ZLIB
           SUNDIALS::arkode SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixsparse
           SUNDIALS::sunlinsolklu KLU::KLU)
 

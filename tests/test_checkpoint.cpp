@@ -8,6 +8,7 @@
 #include <string>
 
 #include <doctest/doctest.h>
+#include <hdf5.h>
 
 #include "onion/core/error.hpp"
 #include "onion/io/checkpoint.hpp"
@@ -42,6 +43,13 @@ State awkward_state() {
     for (double& x : *a) x = uni(rng) * std::pow(10.0, 40.0 * uni(rng));
   s.dark.id = {7, 8, 11, 12, 40};
   return s;
+}
+
+std::string file_bytes(const fs::path& file) {
+  std::string bytes(fs::file_size(file), '\0');
+  std::ifstream(file, std::ios::binary)
+      .read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  return bytes;
 }
 
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
@@ -114,9 +122,7 @@ TEST_CASE("a checkpoint with a flipped bit in its data is refused, naming the fi
   cp.scalars["x"] = 2.0;
   const fs::path file = scratch("flipped.h5");
   write_checkpoint(file, cp);
-  std::string bytes(fs::file_size(file), '\0');
-  std::ifstream(file, std::ios::binary)
-      .read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  std::string bytes = file_bytes(file);
   char pattern[sizeof marker];
   std::memcpy(pattern, &marker, sizeof marker);
   const std::size_t at = bytes.find(std::string(pattern, sizeof marker));
@@ -125,4 +131,37 @@ TEST_CASE("a checkpoint with a flipped bit in its data is refused, naming the fi
   std::ofstream(file, std::ios::binary) << bytes;
   const std::string expected = file.string() + "': dataset gas.r unreadable or damaged";
   CHECK_THROWS_WITH_AS(read_checkpoint(file), doctest::Contains(expected.c_str()), InputError);
+}
+
+TEST_CASE("a checkpoint whose input text was altered is refused; one without checksums is read") {
+  Checkpoint cp;
+  cp.config_toml = "[run]\nname = \"marker-of-the-config\"\n";
+  cp.source_file = "runs/marker-of-the-source.toml";
+  cp.scalars["x"] = 2.0;
+  for (const char* marker : {"marker-of-the-config", "marker-of-the-source"}) {
+    const fs::path file = scratch("strings.h5");
+    write_checkpoint(file, cp);
+    std::string bytes = file_bytes(file);
+    const std::size_t at = bytes.find(marker);
+    REQUIRE(at != std::string::npos);
+    bytes[at] = 'M';
+    std::ofstream(file, std::ios::binary) << bytes;
+    CHECK_THROWS_WITH_AS(read_checkpoint(file), doctest::Contains("damaged (its checksum"),
+                         InputError);
+  }
+  // As written before the strings had checksums.
+  const fs::path old = scratch("no-crc.h5");
+  write_checkpoint(old, cp);
+  const hid_t h5 = H5Fopen(old.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  REQUIRE(h5 >= 0);
+  for (const char* name : {"config", "source_file"}) {
+    const hid_t set = H5Dopen2(h5, name, H5P_DEFAULT);
+    REQUIRE(set >= 0);
+    CHECK(H5Adelete(set, "crc32") >= 0);
+    H5Dclose(set);
+  }
+  H5Fclose(h5);
+  const Checkpoint back = read_checkpoint(old);
+  CHECK(back.config_toml == cp.config_toml);
+  CHECK(back.source_file == cp.source_file);
 }

@@ -1,5 +1,10 @@
 #include "onion/io/checkpoint.hpp"
 
+#include <zlib.h>
+
+#include <algorithm>
+#include <cstdint>
+
 #include <fmt/format.h>
 
 #include "hdf5_file.hpp"
@@ -31,6 +36,42 @@ std::string read_string(hid_t dataset) {
     throw std::runtime_error("unreadable string");
   std::string value(text);
   H5free_memory(text);
+  return value;
+}
+
+// HDF5's checksum filters cover chunked data, not the heap that holds a variable-length string,
+// so the strings carry their own CRC-32 (zlib) in an attribute.
+constexpr const char* string_checksum = "crc32";
+
+std::uint32_t crc32_of(const std::string& text) {
+  uLong crc = crc32(0L, Z_NULL, 0);
+  for (std::size_t at = 0; at < text.size();) {
+    const auto piece = static_cast<uInt>(std::min<std::size_t>(text.size() - at, 1u << 30));
+    crc = crc32(crc, reinterpret_cast<const Bytef*>(text.data() + at), piece);
+    at += piece;
+  }
+  return static_cast<std::uint32_t>(crc);
+}
+
+void checked_string_dataset(const H5Writer& w, hid_t parent, const char* name,
+                            const std::string& value) {
+  const Handle set = w.string_dataset(parent, name, value);
+  w.u32_attribute(set.get(), string_checksum, crc32_of(value));
+}
+
+// Checkpoints written before the checksum have none and are read as they are.
+std::string read_checked_string(hid_t parent, const char* name) {
+  const Handle set(H5Dopen2(parent, name, H5P_DEFAULT), H5Dclose);
+  if (set.get() < 0) throw std::runtime_error(fmt::format("no /{}", name));
+  std::string value = read_string(set.get());
+  if (H5Aexists(set.get(), string_checksum) > 0) {
+    const Handle attr(H5Aopen(set.get(), string_checksum, H5P_DEFAULT), H5Aclose);
+    std::uint32_t stored = 0;
+    if (attr.get() < 0 || H5Aread(attr.get(), H5T_NATIVE_UINT32, &stored) < 0 ||
+        stored != crc32_of(value))
+      throw std::runtime_error(
+          fmt::format("dataset {} damaged (its checksum does not match)", name));
+  }
   return value;
 }
 
@@ -69,8 +110,8 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& check
   write_file_atomically(file, [&](hid_t h5, const fs::path& p) {
     const H5Writer w{p};
     w.string_attribute(h5, "format", format_tag);
-    w.string_dataset(h5, "config", checkpoint.config_toml);
-    w.string_dataset(h5, "source_file", checkpoint.source_file);
+    checked_string_dataset(w, h5, "config", checkpoint.config_toml);
+    checked_string_dataset(w, h5, "source_file", checkpoint.source_file);
     const Handle arrays = w.create_group(h5, "arrays");
     // Checksums: a damaged checkpoint is refused on restart rather than continued from.
     for (const auto& [name, values] : checkpoint.arrays)
@@ -95,12 +136,8 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
   Checkpoint cp;
   cp.source = file;
   try {
-    const Handle config(H5Dopen2(h5.get(), "config", H5P_DEFAULT), H5Dclose);
-    if (config.get() < 0) throw std::runtime_error("no /config");
-    cp.config_toml = read_string(config.get());
-    const Handle source(H5Dopen2(h5.get(), "source_file", H5P_DEFAULT), H5Dclose);
-    if (source.get() < 0) throw std::runtime_error("no /source_file");
-    cp.source_file = read_string(source.get());
+    cp.config_toml = read_checked_string(h5.get(), "config");
+    cp.source_file = read_checked_string(h5.get(), "source_file");
     for (const char* group : {"arrays", "scalars"}) {
       const Handle g(H5Gopen2(h5.get(), group, H5P_DEFAULT), H5Gclose);
       if (g.get() < 0) throw std::runtime_error(fmt::format("no /{}", group));

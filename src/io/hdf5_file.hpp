@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <span>
@@ -170,15 +171,24 @@ struct H5Writer {
               H5Aclose, what);
     check(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value), what);
   }
-  void string_dataset(hid_t parent, const char* name, const std::string& value) const {
+  void u32_attribute(hid_t object, const char* name, std::uint32_t value) const {
+    const std::string what = fmt::format("cannot write attribute {}", name);
+    const Handle space = scalar_space();
+    const Handle attr =
+        check(H5Acreate2(object, name, H5T_STD_U32LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+              H5Aclose, what);
+    check(H5Awrite(attr.get(), H5T_NATIVE_UINT32, &value), what);
+  }
+  Handle string_dataset(hid_t parent, const char* name, const std::string& value) const {
     const std::string what = fmt::format("cannot write dataset {}", name);
     const Handle type = string_type();
     const Handle space = scalar_space();
-    const Handle set = check(
+    Handle set = check(
         H5Dcreate2(parent, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
         H5Dclose, what);
     const char* text = value.c_str();
     check(H5Dwrite(set.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &text), what);
+    return set;
   }
   // A 1-D dataset of `values` stored as `file_type` (HDF5 converts from double). With
   // `checksum`, a non-empty one carries HDF5's Fletcher32 checksum, which every read verifies
