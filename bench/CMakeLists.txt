@@ -17,3 +17,7 @@ target_link_libraries(bench_cooling PRIVATE onion::core onion_warnings)
 add_executable(bench_dark_step bench_dark_step.cpp)
 target_include_directories(bench_dark_step PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_link_libraries(bench_dark_step PRIVATE onion::core onion_warnings)
+
+add_executable(bench_output bench_output.cpp)
+target_include_directories(bench_output PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
+target_link_libraries(bench_output PRIVATE onion::core onion_warnings)

@@ -7,6 +7,7 @@
 #include <doctest/doctest.h>
 #include <hdf5.h>
 
+#include "onion/core/error.hpp"
 #include "onion/io/run_output.hpp"
 
 using namespace onion;
@@ -245,7 +246,84 @@ TEST_CASE("a resumed output keeps what was written up to the checkpoint and drop
   const double t = 2.5;
   resumed.append_history(std::span<const double>(&t, 1));
   resumed.write_snapshot(t, std::nullopt, {{"gas", {{"r", r, "code length"}}}});
+  resumed.flush_history();
   const Reader file(dir / "run.h5");
   CHECK(file.doubles("/history/t") == std::vector<double>{0.0, 1.0, 2.5});
   CHECK(file.double_attribute("/snapshots/000002", "t") == 2.5);
+}
+
+TEST_CASE("a finished run.h5 stands alone, and a run resumed from it keeps its snapshots") {
+  const fs::path dir = fresh_dir("finished");
+  const std::vector<double> r{1.0, 2.0};
+  RunOutput::Position at;
+  {
+    RunOutput out(dir, config, "test");
+    out.declare_history({{"t", "code time"}});
+    out.declare_history_code("limiter", {"dyn", "courant"});
+    for (int k = 0; k < 4; ++k) {
+      const std::vector<double> row{static_cast<double>(k), static_cast<double>(k % 2)};
+      out.append_history(row);
+      out.write_snapshot(k, 10.0 - k, {{"gas", {{"r", r, "code length"}}}});
+      if (k == 2) at = out.checkpoint_position();
+    }
+    out.write_shells({{"m", r, "code mass"}});
+    out.finish();
+  }
+  CHECK_FALSE(fs::exists(dir / "snapshots"));
+  const fs::path alone = fresh_dir("finished-copy") / "run.h5";
+  fs::create_directories(alone.parent_path());
+  fs::copy_file(dir / "run.h5", alone);
+  {
+    const Reader file(alone);
+    CHECK(file.string_attribute("/", "layout") == "self-contained");
+    CHECK(file.string_dataset("/config") == config);
+    CHECK(file.doubles("/history/t") == std::vector<double>{0.0, 1.0, 2.0, 3.0});
+    CHECK(file.type_class("/history/limiter") == H5T_INTEGER);
+    CHECK(file.string_attribute("/history/limiter", "codes") == "0:dyn 1:courant");
+    CHECK(file.doubles("/shells/m") == r);
+    for (int k = 0; k < 4; ++k) {
+      const std::string snap = "/snapshots/00000" + std::to_string(k);
+      CHECK(file.doubles(snap + "/gas/r") == r);
+      CHECK(file.string_attribute(snap + "/gas/r", "units") == "code length");
+      CHECK(file.double_attribute(snap, "t") == k);
+      CHECK(file.double_attribute(snap, "z") == 10.0 - k);
+    }
+  }
+  // Restarted from the checkpoint at the third snapshot, as --restart of a finished run with
+  // a later t_end would be.
+  RunOutput resumed = RunOutput::resume(dir, config, "test", at);
+  resumed.declare_history({{"t", "code time"}});
+  resumed.declare_history_code("limiter", {"dyn", "courant"});
+  const std::vector<double> row{2.5, 1.0};
+  resumed.append_history(row);
+  resumed.write_snapshot(2.5, 7.5, {{"gas", {{"r", r, "code length"}}}});
+  resumed.flush_history();
+  {
+    const Reader file(dir / "run.h5");
+    CHECK(file.doubles("/history/t") == std::vector<double>{0.0, 1.0, 2.0, 2.5});
+    CHECK(file.doubles("/history/limiter") == std::vector<double>{0.0, 1.0, 0.0, 1.0});
+    CHECK(file.double_attribute("/snapshots/000001", "t") == 1.0);
+    CHECK(file.double_attribute("/snapshots/000003", "t") == 2.5);
+    CHECK_FALSE(file.exists("/snapshots/000004"));
+  }
+  resumed.finish();
+  CHECK_FALSE(fs::exists(dir / "snapshots"));
+  const Reader file(dir / "run.h5");
+  CHECK(file.double_attribute("/snapshots/000002", "t") == 2.0);
+  CHECK(file.double_attribute("/snapshots/000003", "t") == 2.5);
+}
+
+TEST_CASE("a restart refuses a truncated snapshot of a run that did not finish") {
+  const fs::path dir = fresh_dir("truncated");
+  const std::vector<double> r(1000, 1.0);
+  RunOutput::Position at;
+  {
+    RunOutput out(dir, config, "test");
+    out.write_snapshot(0.0, std::nullopt, {{"gas", {{"r", r, "code length"}}}});
+    at = out.checkpoint_position();
+  }  // killed: the index and its parts stay
+  const fs::path part = dir / "snapshots" / "000000.h5";
+  fs::resize_file(part, fs::file_size(part) / 2);
+  CHECK_THROWS_WITH_AS(RunOutput::resume(dir, config, "test", at),
+                       doctest::Contains("snapshots/000000.h5 is damaged"), InputError);
 }

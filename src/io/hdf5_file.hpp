@@ -57,8 +57,36 @@ inline std::string hdf5_reason() {
   return reason;
 }
 
-// Writes `image` to `path` and syncs it; on any failure removes it and throws, naming it.
-inline void write_bytes(const fs::path& path, std::span<const char> image) {
+// Whether a write reaches the disk before it returns (fsync of the file and its directory)
+// or only the page cache, which a killed process cannot lose but a power cut can.
+enum class Sync { now, later };
+
+inline void sync_path(const fs::path& path, int flags) {
+  const int fd = ::open(path.c_str(), flags | O_CLOEXEC);
+  if (fd < 0 || ::fsync(fd) != 0) {
+    const int err = errno;
+    if (fd >= 0) ::close(fd);
+    throw std::runtime_error(
+        fmt::format("cannot sync '{}': {}", path.string(), std::strerror(err)));
+  }
+  ::close(fd);
+}
+
+inline void sync_directory_of(const fs::path& path) {
+  sync_path(path.parent_path().empty() ? fs::path(".") : path.parent_path(),
+            O_RDONLY | O_DIRECTORY);
+}
+
+// Files written with Sync::later, synced now (with their directories).
+inline void sync_files(const std::vector<fs::path>& files) {
+  for (const fs::path& file : files) sync_path(file, O_RDONLY);
+  for (std::size_t i = 0; i < files.size(); ++i)
+    if (i == 0 || files[i].parent_path() != files[i - 1].parent_path()) sync_directory_of(files[i]);
+}
+
+// Writes `image` to `path` (and syncs it if `sync` is Sync::now); on any failure removes it
+// and throws, naming it.
+inline void write_bytes(const fs::path& path, std::span<const char> image, Sync sync) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   int error = fd < 0 ? errno : 0;
   for (std::size_t done = 0; error == 0 && done < image.size();) {
@@ -66,7 +94,7 @@ inline void write_bytes(const fs::path& path, std::span<const char> image) {
     if (n < 0 && errno != EINTR) error = errno;
     if (n > 0) done += static_cast<std::size_t>(n);
   }
-  if (error == 0 && ::fsync(fd) != 0) error = errno;
+  if (error == 0 && sync == Sync::now && ::fsync(fd) != 0) error = errno;
   if (fd >= 0 && ::close(fd) != 0 && error == 0) error = errno;
   if (error != 0) {
     ::unlink(path.c_str());
@@ -102,27 +130,20 @@ std::vector<char> file_image(const fs::path& name, Fill&& fill) {
 
 // Writes one HDF5 file so that a kill, or a full disk, at any moment leaves either the
 // previous version or the new one, never a torn file: the file is built in memory, written
-// under a temporary name and fsync'ed, every call checked, then renamed over the final name
-// (rename is atomic within a directory), then the directory is fsync'ed so the rename itself
-// survives a crash.
+// under a temporary name, every call checked, then renamed over the final name (rename is
+// atomic within a directory). With Sync::now the file is fsync'ed before the rename and the
+// directory after it, so that the new version also survives a power cut.
 template <class Fill>
-void write_file_atomically(const fs::path& path, Fill&& fill) {
+void write_file_atomically(const fs::path& path, Fill&& fill, Sync sync = Sync::now) {
   const fs::path tmp = path.string() + ".tmp";
-  write_bytes(tmp, file_image(tmp, std::forward<Fill>(fill)));
+  write_bytes(tmp, file_image(tmp, std::forward<Fill>(fill)), sync);
   std::error_code ec;
   fs::rename(tmp, path, ec);
   if (ec) {
     ::unlink(tmp.c_str());
     throw std::runtime_error(fmt::format("cannot rename '{}': {}", tmp.string(), ec.message()));
   }
-  const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0 || ::fsync(fd) != 0) {
-    const int err = errno;
-    if (fd >= 0) ::close(fd);
-    throw std::runtime_error(fmt::format("cannot sync '{}': {}", dir.string(), std::strerror(err)));
-  }
-  ::close(fd);
+  if (sync == Sync::now) sync_directory_of(path);
 }
 
 [[noreturn]] inline void fail(const fs::path& path, std::string_view what) {

@@ -371,9 +371,12 @@ RunSummary Simulation::run(const std::filesystem::path& out_dir) {
     summary_.failure = e.what();
   }
   progress.finish();
-  if (state_.step % opts_.output.history_every != 0) record_history(last);
-  write_snapshot();
-  out_->flush_history();
+  {
+    const sim::PhaseClock clock(summary_.wall_parts.output);
+    if (state_.step % opts_.output.history_every != 0) record_history(last);
+    write_snapshot();
+    out_->finish();
+  }
   summary_.steps = state_.step;
   summary_.t = state_.t;
   summary_.wall_seconds = wall_before_ + progress.wall_seconds() - last_checkpoint_wall;

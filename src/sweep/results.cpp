@@ -113,14 +113,18 @@ std::optional<std::string> recorded_config(const fs::path& run_h5) {
 
 bool outputs_whole(const fs::path& dir) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  auto opens = [](const fs::path& file) {
+    const hid_t id = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (id >= 0) H5Fclose(id);
+    return id >= 0;
+  };
+  if (!opens(dir / "run.h5")) return false;
+  // The parts of a run that did not finish (and the history files of earlier versions).
   for (const char* part : {"snapshots", "history"}) {
     std::error_code ec;
-    for (const auto& entry : fs::directory_iterator(dir / part, ec)) {
-      if (entry.path().extension() != ".h5") continue;
-      const hid_t id = H5Fopen(entry.path().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-      if (id < 0) return false;
-      H5Fclose(id);
-    }
+    if (!fs::exists(dir / part, ec)) continue;
+    for (const auto& entry : fs::directory_iterator(dir / part, ec))
+      if (entry.path().extension() == ".h5" && !opens(entry.path())) return false;
     if (ec) return false;
   }
   return true;

@@ -119,14 +119,14 @@ def main():
                     "--set", "run.t_end=2", "--set", "output.checkpoint_every_steps=200",
                     "--set", "output.snapshot_every=0"], check=True, capture_output=True)
     damaged = damaged_copy(ckpt, os.path.join(args.out, "damaged"))
-    truncated = truncated_copy(ckpt, os.path.join(args.out, "truncated"), "snapshots/000000.h5")
+    truncated = truncated_copy(ckpt, os.path.join(args.out, "truncated"), "run.h5")
     cases = CASES + [(["run", "--restart", ckpt, "--set", "run.t_end=0.5", "--quiet"],
                       "run.t_end = 0.5 is not after the checkpoint's t = "),
                      (["run", "--restart", damaged, "--quiet"],
                       f"cannot restart from '{damaged}/checkpoint.h5': dataset gas.r unreadable "
                       "or damaged (its checksum does not match)"),
                      (["run", "--restart", truncated, "--quiet"],
-                      f"cannot restart in '{truncated}': snapshots/000000.h5 is damaged")]
+                      f"cannot restart in '{truncated}': run.h5 is missing or damaged")]
     files = write_files(args.out)
     cases = [([arg.format(**files) for arg in argv], text.format(**files), *limit)
              for argv, text, *limit in cases]

@@ -99,7 +99,7 @@ def interrupted(onion, out, sig, *extra):
 def sigterm_then_restart(onion, out):
     """SIGTERM, then --restart: the run ends bit-identical to one never interrupted."""
     whole = out + "-whole"
-    sets = ["--set", "run.t_end=15", *SHORT]
+    sets = ["--set", "run.t_end=150", *SHORT]
     why = interrupted(onion, out, signal.SIGTERM, *sets)
     if why:
         return why

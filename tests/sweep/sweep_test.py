@@ -161,13 +161,13 @@ def main():
             if fk.read() != fa.read():
                 failures.append(f"tasks.txt of ({k}) differs from (a)")
 
-    # (e): a finished run of (a) with a truncated snapshot is run again, not kept.
+    # (e): a finished run of (a) with a truncated run.h5 is run again, not kept.
     first = rows["a"][0]["name"]
-    snapshot = os.path.join(outs["a"], "runs", first, "snapshots", "000001.h5")
+    snapshot = os.path.join(outs["a"], "runs", first, "run.h5")
     os.truncate(snapshot, os.path.getsize(snapshot) // 2)
     code = sweep(args.onion, sweep_file, outs["a"], 3).wait()
     origins = [row["origin"] for row in read_rows(outs["a"])]
-    print(f"(e) a truncated snapshot: exit {code}; " + ", ".join(f"{origins.count(o)} {o}" for o in ("kept", "ran")))
+    print(f"(e) a truncated run.h5: exit {code}; " + ", ".join(f"{origins.count(o)} {o}" for o in ("kept", "ran")))
     if code != 0 or origins[0] != "ran" or origins.count("kept") != RUNS - 1:
         failures.append(f"(e) exit code {code}, origins {origins}")
     failures += [f"(e) {first}: {d}" for d in compare_runs(os.path.join(outs["a"], "runs", first),

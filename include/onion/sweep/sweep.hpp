@@ -90,8 +90,8 @@ std::optional<RunRecord> read_run_record(const std::filesystem::path& summary_js
 // The resolved input a run recorded (/config of its run.h5); nothing if unreadable.
 std::optional<std::string> recorded_config(const std::filesystem::path& run_h5);
 
-// Whether every snapshot and history file in the run folder `dir` opens (HDF5 refuses a
-// truncated one): a finished run with a damaged part is not kept.
+// Whether run.h5 and any part files in the run folder `dir` open (HDF5 refuses a truncated
+// file): a finished run with a damaged output is not kept.
 bool outputs_whole(const std::filesystem::path& dir);
 
 // One row of results.csv. `origin`: "ran" (from scratch by this sweep), "restarted" (from its
