@@ -162,6 +162,8 @@ hydro::Timestep Simulation::step() {
 // first half drift.
 void Simulation::compatible_motion(double dt) {
   GasState& gas = state_.gas;
+  const bool crossings = has_dark_ && scheme_.gravity;
+  if (crossings) crossing_kicks_.find(state_, dt, centre_);
   hydro::compatible_predict(gas, scheme_, dt, work_, compatible_);
   if (has_dark_) {
     if (integrator_) {  // only an energy solve can fail the step, and its undo needs t^n
@@ -171,6 +173,7 @@ void Simulation::compatible_motion(double dt) {
     gravity::dark_step(state_, 0.0, 0.5 * dt, centre_);
     if (!scheme_.gravity) std::fill(state_.dark.accel.begin(), state_.dark.accel.end(), 0.0);
   }
+  if (crossings) crossing_kicks_.correct(state_);
   hydro::compatible_correct(gas, scheme_, dt, work_, compatible_);
   if (has_dark_) {
     gravity::dark_step(state_, dt, 0.5 * dt, centre_);

@@ -17,6 +17,7 @@
 #include "onion/core/units.hpp"
 #include "onion/core/zone_registry.hpp"
 #include "onion/energy/integrator.hpp"
+#include "onion/gravity/crossings.hpp"
 #include "onion/gravity/shells.hpp"
 #include "onion/hydro/gas_scheme.hpp"
 #include "onion/hydro/timestep.hpp"
@@ -103,14 +104,15 @@ class Simulation {
   boundary::ZoneTemperatures temperatures_;  // of the step's end
   // The gas zones the wall's rules remove and reorder, with their ids at t = 0 and E_frozen.
   std::optional<boundary::WallZones> wall_;
-  hydro::ZoneWork work_;                 // rho^n and the work of eq (14) of the last step
-  hydro::CompatibleScratch compatible_;  // with [scheme] energy_update = "compatible"
-  DarkShells dark_before_;               // the dark shells at t^n of a compatible step (scratch)
-  double core_before_ = 0.0;             // and the core's mass
-  std::vector<double> u_before_;         // u^n of the step being taken (scratch)
-  std::vector<double> zone_radiated_;    // specific energy each zone radiated in the last step
-  analysis::ShellEvents events_;         // shock, cooling and freezing of every gas shell
-  std::vector<double> dm0_;              // gas zone masses by index at t = 0
+  hydro::ZoneWork work_;                   // rho^n and the work of eq (14) of the last step
+  hydro::CompatibleScratch compatible_;    // with [scheme] energy_update = "compatible"
+  gravity::CrossingKicks crossing_kicks_;  // the same, with dark shells and gravity
+  DarkShells dark_before_;                 // the dark shells at t^n of a compatible step (scratch)
+  double core_before_ = 0.0;               // and the core's mass
+  std::vector<double> u_before_;           // u^n of the step being taken (scratch)
+  std::vector<double> zone_radiated_;      // specific energy each zone radiated in the last step
+  analysis::ShellEvents events_;           // shock, cooling and freezing of every gas shell
+  std::vector<double> dm0_;                // gas zone masses by index at t = 0
   analysis::Energies e0_;
   double s0_ = 0.0;
   double energy_scale_ = 1.0;
