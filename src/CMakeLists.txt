@@ -9,6 +9,22 @@ set_target_properties(onion_core PROPERTIES EXPORT_NAME core)
 target_include_directories(onion_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_definitions(onion_core PUBLIC ONION_VERSION="${PROJECT_VERSION}")
+# What `onion --version` and every output say about the build (core/build_info.hpp): the git
+# commit, found at every build, and the configuration, fixed at configure time.
+set(ONION_GIT_COMMIT_CPP ${CMAKE_CURRENT_BINARY_DIR}/git_commit.cpp)
+add_custom_target(onion_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${ONION_GIT_COMMIT_CPP}
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_commit.cmake
+  BYPRODUCTS ${ONION_GIT_COMMIT_CPP} VERBATIM)
+target_sources(onion_core PRIVATE ${ONION_GIT_COMMIT_CPP})
+add_dependencies(onion_core onion_git_commit)
+if(ONION_SANITIZE)
+  set(_onion_sanitizers "${ONION_SANITIZE}")
+else()
+  set(_onion_sanitizers "none")
+endif()
+set_source_files_properties(core/build_info.cpp PROPERTIES COMPILE_DEFINITIONS
+  "ONION_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";ONION_COMPILER=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\";ONION_SANITIZERS=\"${_onion_sanitizers}\"")
 # The public headers are C++20 (std::span and the like): a consumer compiles them as such.
 target_compile_features(onion_core PUBLIC cxx_std_20)
 # onion_core is static, so its private dependencies are link-only parts of its exported

@@ -153,7 +153,8 @@ TEST_CASE(
                                                "limiter_steps",
                                                "core_mass",
                                                "dark_shells",
-                                               "shell_masses"});
+                                               "shell_masses",
+                                               "build"});
   CHECK(s["integrator"] == "adiabatic");
   CHECK(s["inputs"]["input_file"] == "in.toml");
   CHECK(s["frozen_zones"] == 1);
@@ -173,5 +174,6 @@ TEST_CASE(
   CHECK(keys[3] == "failure");
   CHECK(s["integrator"] == "explicit");
   CHECK(s["solver_stats"]["advances"] == 7);
-  CHECK(keys.back() == "z");
+  CHECK(keys[keys.size() - 2] == "z");
+  CHECK(keys.back() == "build");
 }

@@ -2,7 +2,7 @@
 """Runs the same inputs with two onion binaries and says whether their outputs are the same bits.
 
 For a change that must not move a number (a refactoring): every dataset and attribute of run.h5
-and of each snapshot file (the resolved input in /config key by key: a key only the new binary
+(the resolved input in /config key by key, but for [output] dir: a key only the new binary
 knows is listed, not counted), and every value of summary.json except the wall-clock ones must be
 identical, NaN matching NaN.
 The cases cover each rule at the inner wall (freezing, accretion, the cushion, the lapse),
@@ -50,7 +50,8 @@ CASES = {
     "mixed-tophat": (os.path.join(root, "tests", "regression", "mixed_tophat.toml"), []),
     "table-collapse": (os.path.join(root, "tests", "regression", "table_collapse.toml"), []),
 }
-WALL_KEYS = {"wall_seconds", "wall_seconds_parts"}
+# Not what a run computed: how long it took, and which build wrote it.
+WALL_KEYS = {"wall_seconds", "wall_seconds_parts", "build"}
 
 
 def run(onion, toml, sets, out):
@@ -69,24 +70,28 @@ def same(a, b):
 
 
 def h5_differences(path_a, path_b):
+    """Every dataset and attribute below the root, reached by name (so that the external links
+    of an index, and the groups of a finished run.h5, compare alike); the root's attributes say
+    which binary wrote the file and when, not what it computed."""
     out = []
     with h5py.File(path_a, "r") as fa, h5py.File(path_b, "r") as fb:
-        def visit(name, obj):
-            if name not in fb:
-                out.append(f"{name} missing")
-                return
-            other = fb[name]
-            for k, v in obj.attrs.items():
-                if k not in other.attrs or not same(v, other.attrs[k]):
+        def walk(name, a, b):
+            for k, v in a.attrs.items():
+                if name and (k not in b.attrs or not same(v, b.attrs[k])):
                     out.append(f"{name}@{k}")
-            if name == "config":  # compared by config_differences
+            if isinstance(a, h5py.Dataset):
+                if name != "config" and not same(a[()], b[()]):  # config: config_differences
+                    out.append(name)
                 return
-            if isinstance(obj, h5py.Dataset) and not same(obj[()], other[()]):
-                out.append(name)
-        fa.visititems(visit)
-        extra = []
-        fb.visit(lambda name: extra.append(name) if name not in fa else None)
-        out += [f"{n} extra" for n in extra]
+            for key in sorted(set(a.keys()) | set(b.keys())):
+                path = f"{name}/{key}" if name else key
+                if key not in b:
+                    out.append(f"{path} missing")
+                elif key not in a:
+                    out.append(f"{path} extra")
+                else:
+                    walk(path, a[key], b[key])
+        walk("", fa, fb)
     return out
 
 
@@ -101,24 +106,10 @@ def config_differences(path_a, path_b):
             raw = f["config"][()]
             texts.append(raw.decode() if isinstance(raw, bytes) else str(raw))
     a, b = (flatten(tomllib.loads(t)) for t in texts)
+    for keys in (a, b):
+        keys.pop("output.dir", None)  # where each binary wrote its run
     diffs = [f"config {k}: {a[k]!r} != {b.get(k)!r}" for k in sorted(a) if a[k] != b.get(k)]
     return diffs, sorted(set(b) - set(a))
-
-
-def snapshot_differences(dir_a, dir_b):
-    """/snapshots/* in run.h5 are external links, which h5py's visititems does not follow: each
-    snapshot file is compared on its own, its root attributes (t, z) included."""
-    names = [sorted(os.listdir(os.path.join(d, "snapshots"))) for d in (dir_a, dir_b)]
-    if names[0] != names[1]:
-        return [f"snapshots {len(names[0])} != {len(names[1])}"]
-    out = []
-    for name in names[0]:
-        a, b = (os.path.join(d, "snapshots", name) for d in (dir_a, dir_b))
-        with h5py.File(a, "r") as fa, h5py.File(b, "r") as fb:
-            if set(fa.attrs) != set(fb.attrs) or any(not same(v, fb.attrs[k]) for k, v in fa.attrs.items()):
-                out.append(f"snapshots/{name}@")
-        out += [f"snapshots/{name}/{d}" for d in h5_differences(a, b)]
-    return out
 
 
 def json_differences(a, b, path=""):
@@ -159,7 +150,6 @@ def main():
         diffs += h5_differences(*(os.path.join(d, "run.h5") for d in dirs))
         config_diffs, new_keys = config_differences(*(os.path.join(d, "run.h5") for d in dirs))
         diffs += config_diffs
-        diffs += snapshot_differences(*dirs)
         summaries = []
         for d in dirs:
             with open(os.path.join(d, "summary.json")) as f:

@@ -16,6 +16,7 @@
 #include "onion/analysis/similarity.hpp"
 #include "onion/analysis/white_frenk.hpp"
 #include "onion/cooling/cooling_curve.hpp"
+#include "onion/core/build_info.hpp"
 #include "onion/core/constants.hpp"
 #include "onion/core/error.hpp"
 #include "onion/energy/parcel.hpp"
@@ -71,9 +72,11 @@ int run_command(const std::string& input, const std::string& out,
   onion::Options opts = onion::load_options(input, sets);
   if (quiet) opts.output.progress = false;
   const std::filesystem::path dir = out.empty() ? opts.output.dir : out;
+  opts.output.dir = dir.string();  // /config records where the run went
+  onion::Simulation sim(std::move(opts));
+  sim.check_makes_a_step();  // before anything is written
   onion::create_folder(dir);
   const onion::FolderLock lock = run_lock(dir);
-  onion::Simulation sim(std::move(opts));
   return run_and_report(sim, dir, quiet);
 }
 
@@ -101,6 +104,7 @@ int restart_command(const std::filesystem::path& dir, const std::string& input,
         dir.string(), differences.front(),
         differences.size() > 1 ? fmt::format(" and {} more", differences.size() - 1) : ""));
   if (quiet) opts.output.progress = false;
+  opts.output.dir = dir.string();
   const double t_end = opts.run.t_end;
   onion::Simulation sim(std::move(opts), cp);
   // A run already past its end would stop at once and say nothing (issue 22).
@@ -247,7 +251,12 @@ int main(int argc, char** argv) {
   CLI::App app{
       "onion: spherical collapse of gas and dark matter, shell by shell "
       "(Thoul & Weinberg 1995 and beyond)"};
-  app.set_version_flag("--version", std::string("onion ") + ONION_VERSION);
+  const onion::BuildInfo& build = onion::build_info();
+  app.set_version_flag(
+      "--version", fmt::format("onion {}\ngit commit: {}\nbuild: {}, {}, sanitizers {}\n"
+                               "libraries: {}, CLI11 {}",
+                               build.version, build.git_commit, build.build_type, build.compiler,
+                               build.sanitizers, onion::library_versions(), CLI11_VERSION));
   app.require_subcommand(1);
 
   std::string input, out;
@@ -259,14 +268,16 @@ int main(int argc, char** argv) {
   run->add_option("--restart", restart,
                   "continue the run in this output folder from its checkpoint.h5");
   run->add_option("--out", out, "output directory (default: [output] dir)");
-  run->add_option("--set", sets, "override a key: --set section.key=value (repeatable)");
+  run->add_option("--set", sets, "override a key: --set section.key=value (repeatable)")
+      ->allow_extra_args(false);
   run->add_flag("--quiet", quiet, "no progress line");
 
   long count = 2;
   CLI::App* modes =
       app.add_subcommand("modes", "radial modes of the relaxed polytrope of an input file (JSON)");
   modes->add_option("input", input, "input file (TOML)")->required();
-  modes->add_option("--set", sets, "override a key: --set section.key=value (repeatable)");
+  modes->add_option("--set", sets, "override a key: --set section.key=value (repeatable)")
+      ->allow_extra_args(false);
   modes->add_option("--count", count, "number of modes")->check(CLI::Range(1, 50));
 
   CLI::App* keys = app.add_subcommand("keys", "print every input key as a markdown table");
@@ -284,7 +295,8 @@ int main(int argc, char** argv) {
   cooling_curve->add_option("--points-per-dex", curve.points_per_dex,
                             "temperatures per decade (default 100)");
   cooling_curve->add_option("--config", config, "input file whose [cooling] and [gas] keys to use");
-  cooling_curve->add_option("--set", sets, "override a key: --set cooling.key=value (repeatable)");
+  cooling_curve->add_option("--set", sets, "override a key: --set cooling.key=value (repeatable)")
+      ->allow_extra_args(false);
   cooling_curve->add_option("--out", out, "CSV file (default: stdout)");
 
   onion::energy::ParcelRequest parcel_request;
@@ -309,7 +321,8 @@ int main(int argc, char** argv) {
   parcel->add_option("--z", parcel_request.z, "redshift (default 0)");
   parcel->add_option("--config", config,
                      "input file whose [cooling], [gas], [scheme] and [units] keys to use");
-  parcel->add_option("--set", sets, "override a key: --set section.key=value (repeatable)");
+  parcel->add_option("--set", sets, "override a key: --set section.key=value (repeatable)")
+      ->allow_extra_args(false);
   parcel->add_option("--out", out, "CSV file (default: stdout)");
 
   double similarity_gamma = 5.0 / 3.0;
@@ -335,7 +348,8 @@ int main(int argc, char** argv) {
   white_frenk->add_option("--omega-b", halo.gas_fraction, "gas fraction f_g = Omega_b (default 1)");
   white_frenk->add_option("--config", config,
                           "input file whose [cooling], [gas] and [cosmology] h0 keys to use");
-  white_frenk->add_option("--set", sets, "override a key: --set section.key=value (repeatable)");
+  white_frenk->add_option("--set", sets, "override a key: --set section.key=value (repeatable)")
+      ->allow_extra_args(false);
   white_frenk->add_option("--out", out, "CSV file (default: stdout)");
 
   onion::sweep::SweepCommand sweep_command;

@@ -97,12 +97,13 @@ void write_cooling_curve(std::ostream& out, const CoolingCurveRequest& r) {
   for (const auto& c : columns) header += (header.empty() ? "" : ",") + c;
   out << header << '\n';
 
-  const double decades = std::log10(r.t_max / r.t_min);
-  const auto n = static_cast<std::size_t>(std::ceil(decades * r.points_per_dex)) + 1;
+  // Exactly 1/points_per_dex dex apart from t_min, up to the last point at or below t_max
+  // (t_max itself where the decades are a whole number of steps, to rounding).
+  const double steps = std::log10(r.t_max / r.t_min) * r.points_per_dex;
+  const auto n = static_cast<std::size_t>(std::floor(steps + 1e-9)) + 1;
   const double n2 = r.n_H * r.n_H;
   for (std::size_t i = 0; i < n; ++i) {
-    const double T =
-        r.t_min * std::pow(10.0, decades * static_cast<double>(i) / static_cast<double>(n - 1));
+    const double T = r.t_min * std::pow(10.0, static_cast<double>(i) / r.points_per_dex);
     const ThermalState s = gas.at_temperature(rho, T);
     const NetRate d = gas.net_rate(rho, s.u);
     std::vector<double> row = {s.T,

@@ -17,6 +17,7 @@
 #include <cctype>
 
 #include "hdf5_file.hpp"
+#include "onion/core/build_info.hpp"
 #include "onion/core/error.hpp"
 
 namespace onion {
@@ -178,6 +179,12 @@ struct RunOutput::Impl {
   // Everything but the snapshots, for the index and the finished file alike.
   void write_common(const H5Writer& w, hid_t file, const char* layout) const {
     w.string_attribute(file, "onion_version", version);
+    const BuildInfo& build = build_info();
+    w.string_attribute(file, "git_commit", build.git_commit);
+    w.string_attribute(
+        file, "build",
+        fmt::format("{}, {}, sanitizers {}", build.build_type, build.compiler, build.sanitizers));
+    w.string_attribute(file, "libraries", library_versions());
     w.string_attribute(file, "created", created);
     w.string_attribute(file, "layout", layout);
     w.string_dataset(file, "config", config);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "onion/core/build_info.hpp"
 #include "onion/core/constants.hpp"
 #include "onion/problems/problem.hpp"
 
@@ -221,6 +222,12 @@ nlohmann::ordered_json summary_json(const SummaryInputs& in) {
   if (in.z) s["z"] = *in.z;
   const nlohmann::ordered_json derived = problems::of(in.options).summary(in.options);
   for (const auto& [key, value] : derived.items()) s[key] = value;
+  const BuildInfo& build = build_info();
+  s["build"] = {{"git_commit", build.git_commit},
+                {"build_type", build.build_type},
+                {"compiler", build.compiler},
+                {"sanitizers", build.sanitizers},
+                {"libraries", library_versions()}};
   return s;
 }
 

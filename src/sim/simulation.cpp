@@ -310,8 +310,19 @@ void Simulation::remove_earlier_run(const std::filesystem::path& out_dir) {
   }
 }
 
+// A run that would make no step is a mistake in its input (a t_end in other units than the
+// problem's clock, which starts at its own t_i), not a finished run.
+void Simulation::check_makes_a_step() const {
+  if (!resumed_ && !(state_.t < opts_.run.t_end))
+    throw InputError(fmt::format(
+        "run.t_end = {:.10g} is not after the start of the run, t = {:.10g} (code time; {})",
+        opts_.run.t_end, state_.t,
+        state_.t > 0.0 ? "the problem's clock starts there" : "the clock starts at 0"));
+}
+
 RunSummary Simulation::run(const std::filesystem::path& out_dir) {
   const double every = opts_.output.snapshot_every;
+  check_makes_a_step();
   if (!resumed_) remove_earlier_run(out_dir);
   out_ = std::make_unique<RunOutput>(
       resumed_ ? RunOutput::resume(out_dir, to_toml(opts_), ONION_VERSION, output_position_)

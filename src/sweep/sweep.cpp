@@ -65,9 +65,10 @@ Options run_options(const SweepFile& sweep, const Run& run) {
 }
 
 // The resolved input the run records in run.h5 /config when the sweep runs it: the sweep
-// runs it with --quiet, which turns the progress line off.
-std::string expected_config(Options options) {
+// runs it with --quiet, which turns the progress line off, and --out runs/<name> from OUT.
+std::string expected_config(Options options, const Run& run) {
   options.output.progress = false;
+  options.output.dir = (fs::path("runs") / run.name).string();
   return to_toml(options);
 }
 
@@ -239,8 +240,9 @@ class Sweep {
   void plan() {
     for (std::size_t i = 0; i < runs_.size(); ++i) {
       tasks_[i].dir = sweep_.out / "runs" / runs_[i].name;
-      tasks_[i].start = plan_start(tasks_[i].dir, expected_config(run_options(sweep_, runs_[i])),
-                                   command_.retry_failed, rows_[i]);
+      tasks_[i].start =
+          plan_start(tasks_[i].dir, expected_config(run_options(sweep_, runs_[i]), runs_[i]),
+                     command_.retry_failed, rows_[i]);
     }
   }
 

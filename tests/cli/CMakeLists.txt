@@ -17,3 +17,10 @@ add_test(NAME cli.full_disk
          COMMAND ${ONION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.py --onion $<TARGET_FILE:onion>
                  --out ${CMAKE_CURRENT_BINARY_DIR}/full_disk)
 set_tests_properties(cli.full_disk PROPERTIES LABELS cli)
+# What a user meets around a run (issue 21): a finished run.h5 read alone, a killed run's
+# index failing loudly without its parts, the build and --out recorded, --set before the input
+# file, the spacing of cooling-curve's temperatures.
+add_test(NAME cli.user_cases
+         COMMAND ${ONION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/user_cases.py --onion $<TARGET_FILE:onion>
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/user_cases)
+set_tests_properties(cli.user_cases PROPERTIES LABELS cli)

@@ -16,6 +16,7 @@ import sys
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
 POLYTROPE = os.path.join(ROOT, "examples", "polytrope.toml")
 COLLAPSE = os.path.join(ROOT, "examples", "collapse.toml")
+MIXED_TOPHAT = os.path.join(ROOT, "tests", "regression", "mixed_tophat.toml")
 
 # (arguments, text the one line must contain[, limit of the address space in bytes]); {name} in
 # them is a file of write_files.
@@ -62,6 +63,9 @@ CASES = [
       "--set", "initial.n_shells=50", "--set", "polytrope.relax_time=0"],
      "[polytrope] mode = 20 with amplitude = 0.1 on [initial] n_shells = 50: the mode moves edge"),
     (["run", POLYTROPE, "--set", "polytrope.index=3"], "no radial modes"),
+    # A run that would make no step (issue 21): a top hat's clock starts at t_i = 1.
+    (["run", MIXED_TOPHAT, "--set", "run.t_end=0.5"],
+     "run.t_end = 0.5 is not after the start of the run, t = 1 (code time; the problem's clock"),
 ]
 
 

@@ -1,8 +1,8 @@
 """Determinism: the same input run twice gives bit-identical outputs.
 
 Compares every dataset and attribute of the two run.h5 files bit for bit, except the root
-attribute `created` (a wall-clock date), and summary.json except `wall_seconds` and
-`wall_seconds_parts`.
+attribute `created` (a wall-clock date) and, in /config, `[output] dir` (where each run was
+written), and summary.json except `wall_seconds` and `wall_seconds_parts`.
 usage: check.py --onion ONION --input FILE.toml --out DIR [--set ...]
 """
 import argparse
@@ -10,6 +10,7 @@ import json
 import os
 import subprocess
 import sys
+import tomllib
 
 import h5py
 import numpy as np
@@ -28,6 +29,13 @@ def compare_runs(run_a, run_b):
     return differences
 
 
+def _config_without_dir(dataset):
+    raw = dataset[()]
+    config = tomllib.loads(raw.decode() if isinstance(raw, bytes) else str(raw))
+    config.get("output", {}).pop("dir", None)
+    return config
+
+
 def _compare(name, a, b, differences):
     for key in sorted(set(a.attrs) | set(b.attrs)):
         if name == "/" and key == "created":
@@ -36,6 +44,10 @@ def _compare(name, a, b, differences):
         if not np.array_equal(np.asarray(va), np.asarray(vb)):
             differences.append(f"attribute {name}@{key}")
     if isinstance(a, h5py.Dataset):
+        if name == "/config":
+            if _config_without_dir(a) != _config_without_dir(b):
+                differences.append("dataset /config")
+            return
         x, y = a[()], b[()]
         same = (x.tobytes() == y.tobytes()) if isinstance(x, np.ndarray) else (x == y)
         if not same:

@@ -7,7 +7,7 @@ finished, then resumed, and (d) two at a time, stopped by SIGTERM, then resumed.
 results.csv must be identical apart from wall_seconds and origin (the bookkeeping of what was
 kept), every run folder bit-identical (run.h5 and summary.json, tests/determinism/check.py),
 and the resumed sweep must have kept the runs that had finished, continued those interrupted
-and run the others; (e) a finished run whose snapshot is then truncated is run again.
+and run the others; (e) a finished run whose run.h5 is then truncated is run again.
 usage: sweep_test.py --onion ONION --out DIR
 """
 import argparse
@@ -20,20 +20,23 @@ import subprocess
 import sys
 import time
 
+import h5py
+
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.join(here, "..", "..")
 sys.path.insert(0, os.path.join(here, "..", "determinism"))
 from check import compare_runs  # noqa: E402
 
-# Each run takes about half a second; checkpoints every 500 steps give the runs cut short by
-# the kill a checkpoint to continue from.
+# Each run takes about a second; checkpoints every 2000 steps (some 12 to 24 a run) give the
+# runs cut short by the kill a checkpoint to continue from.
+T_END = 50.0
 SWEEP = """[sweep]
 input = "{input}"
 
 [sweep.set]
-"run.t_end" = 8.0
+"run.t_end" = 50.0
 "polytrope.relax_time" = 10.0
-"output.checkpoint_every_steps" = 500
+"output.checkpoint_every_steps" = 2000
 
 [sweep.vary]
 "polytrope.amplitude" = {{ from = 0.01, to = 0.04, step = 0.01 }}
@@ -64,14 +67,27 @@ def finished(out):
         return 0
 
 
+def checkpoint_time(folder):
+    try:
+        with h5py.File(os.path.join(folder, "checkpoint.h5"), "r") as f:
+            return float(f["scalars"]["t"][0])
+    except (OSError, KeyError):
+        return None
+
+
 def stepping(out):
-    """Whether a run of the sweep is past its set-up (its run.h5 is there) and not finished:
-    only then does a stop signal end it with an "interrupted" summary."""
+    """Whether a run of the sweep is past its set-up and far from its end (a checkpoint before
+    0.8 t_end, no summary yet): only then does a stop signal surely end it with an
+    "interrupted" summary, not find it writing its last outputs."""
     runs = os.path.join(out, "runs")
     if not os.path.isdir(runs):
         return False
-    return any(os.path.exists(os.path.join(runs, name, "run.h5")) and
-               not os.path.exists(os.path.join(runs, name, "summary.json")) for name in os.listdir(runs))
+    for name in os.listdir(runs):
+        folder = os.path.join(runs, name)
+        t = checkpoint_time(folder)
+        if t is not None and t < 0.8 * T_END and not os.path.exists(os.path.join(folder, "summary.json")):
+            return True
+    return False
 
 
 def main():

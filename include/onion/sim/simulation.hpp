@@ -43,10 +43,13 @@ class Simulation {
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
+  // Throws InputError if a fresh run would make no step (run.t_end not after its start).
+  void check_makes_a_step() const;
   // Runs to [run] t_end (or max_steps), writing out_dir/run.h5 and out_dir/summary.json.
   // A numerical failure writes a last snapshot and the summary first, then is rethrown. A stop
   // signal (sim/stop_request.hpp) ends the run after its step the same way, with a checkpoint
-  // if the run writes them, and returns the summary with status "interrupted".
+  // if the run writes them, and returns the summary with status "interrupted". Checks
+  // check_makes_a_step() first.
   RunSummary run(const std::filesystem::path& out_dir);
 
   // One step of the loop, without output: for tests and benchmarks.

@@ -1,0 +1,156 @@
+"""What a user meets around a run (issue 21), case by case: a finished run.h5 read alone after
+it is copied elsewhere, the build and the --out a run records, `--set` before the input file,
+and `onion --version`. Each case prints ok or FAIL with why.
+
+usage: user_cases.py --onion ONION --out DIR
+"""
+import argparse
+import json
+import math
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+import tomllib
+
+import h5py
+
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+POLYTROPE = os.path.join(ROOT, "examples", "polytrope.toml")
+SHORT = ["--set", "polytrope.relax_time=0", "--set", "initial.n_shells=50", "--set", "run.t_end=2"]
+
+
+def onion(args, *argv):
+    p = subprocess.run([args.onion, *argv], capture_output=True, text=True, timeout=120)
+    return p.returncode, p.stdout, p.stderr
+
+
+def version_lines(args):
+    code, out, _ = onion(args, "--version")
+    return code, dict(line.split(": ", 1) for line in out.strip().splitlines()[1:]), out
+
+
+def copied_alone(args, out):
+    """A finished run.h5 copied away from its folder holds every snapshot and the history."""
+    run = os.path.join(out, "run")
+    code, _, err = onion(args, "run", POLYTROPE, "--out", run, "--quiet", *SHORT)
+    if code != 0:
+        return f"run: exit {code}, {err!r}"
+    alone = os.path.join(out, "elsewhere", "copy.h5")
+    os.makedirs(os.path.dirname(alone), exist_ok=True)
+    shutil.copy(os.path.join(run, "run.h5"), alone)
+    shutil.rmtree(run)
+    with h5py.File(alone, "r") as f:
+        names = sorted(f["snapshots"])
+        r = [f["snapshots"][n]["gas"]["r"][()] for n in names]
+        t = f["history"]["t"][()]
+        if f.attrs["layout"] != "self-contained" or len(names) < 3 or len(t) < 10:
+            return f"layout {f.attrs['layout']!r}, {len(names)} snapshots, {len(t)} history rows"
+        if any(len(x) != 51 for x in r) or t[-1] != f["snapshots"][names[-1]].attrs["t"]:
+            return "snapshots or history incomplete"
+    return ""
+
+
+def killed_copy_fails_loudly(args, out):
+    """The index of a killed run, copied without its parts: reading a snapshot raises, the
+    history (held in the index) is whole."""
+    run = os.path.join(out, "killed")
+    proc = subprocess.Popen([args.onion, "run", POLYTROPE, "--out", run, "--quiet",
+                             "--set", "polytrope.relax_time=0", "--set", "run.t_end=1000",
+                             "--set", "output.snapshot_every=0.01"])
+    while not os.path.exists(os.path.join(run, "run.h5")):
+        time.sleep(0.02)
+    time.sleep(1.0)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    alone = os.path.join(out, "killed-copy.h5")
+    shutil.copy(os.path.join(run, "run.h5"), alone)
+    with h5py.File(alone, "r") as f:
+        if "index" not in f.attrs["layout"] or len(f["snapshots"]) == 0:
+            return f"layout {f.attrs['layout']!r}, {len(f['snapshots'])} snapshots"
+        try:
+            f["snapshots"]["000000"]["gas"]["r"][()]
+            return "a snapshot read without its file"
+        except KeyError as e:
+            if "external" not in str(e):
+                return f"unexpected error {e}"
+        if len(f["history"]["t"][()]) == 0:
+            return "no history"
+    return ""
+
+
+def provenance(args, out):
+    """run.h5 and summary.json carry what --version says; /config the --out given."""
+    code, lines, text = version_lines(args)
+    if code != 0 or not {"git commit", "build", "libraries"} <= set(lines):
+        return f"--version: exit {code}, {text!r}"
+    if f"HDF5 {h5py.version.hdf5_version}" not in lines["libraries"]:
+        return f"--version names HDF5 other than h5py's {h5py.version.hdf5_version}: {lines['libraries']}"
+    run = os.path.join(out, "provenance")
+    code, _, err = onion(args, "run", POLYTROPE, "--out", run, "--quiet", *SHORT)
+    if code != 0:
+        return f"run: exit {code}, {err!r}"
+    with h5py.File(os.path.join(run, "run.h5"), "r") as f:
+        attrs = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f.attrs.items()}
+        config = tomllib.loads(f["config"].asstr()[()])
+    with open(os.path.join(run, "summary.json")) as f:
+        build = json.load(f)["build"]
+    if attrs["git_commit"] != lines["git commit"] or build["git_commit"] != lines["git commit"]:
+        return f"git commit {attrs['git_commit']!r} / {build['git_commit']!r} != {lines['git commit']!r}"
+    if not lines["libraries"].startswith(attrs["libraries"]) or build["libraries"] != attrs["libraries"]:
+        return f"libraries {attrs['libraries']!r} / {build['libraries']!r}"
+    if not lines["build"].startswith(build["build_type"]) or attrs["build"] != lines["build"]:
+        return f"build {attrs['build']!r} != {lines['build']!r}"
+    if config["output"]["dir"] != run:
+        return f"/config output.dir = {config['output']['dir']!r}, run in {run!r}"
+    return ""
+
+
+def set_before_input(args, out):
+    """--set may come before the input file."""
+    run = os.path.join(out, "set-first")
+    code, _, err = onion(args, "run", "--set", "initial.n_shells=40", "--set", "polytrope.relax_time=0",
+                         "--set", "run.t_end=1", POLYTROPE, "--out", run, "--quiet")
+    if code != 0:
+        return f"exit {code}, {err!r}"
+    with h5py.File(os.path.join(run, "run.h5"), "r") as f:
+        zones = len(f["snapshots"]["000000"]["gas"]["rho"][()])
+    return "" if zones == 40 else f"{zones} zones, not 40"
+
+
+def cooling_curve_spacing(args, out):
+    """--points-per-dex is the spacing given: 1/20 dex from --t-min, up to --t-max."""
+    code, text, err = onion(args, "cooling-curve", "--t-min", "6309.57", "--t-max", "1e9",
+                            "--points-per-dex", "20")
+    if code != 0:
+        return f"exit {code}, {err!r}"
+    rows = [line.split(",") for line in text.strip().splitlines() if line[:1].isdigit()]
+    T = [float(row[0]) for row in rows]
+    steps = [math.log10(b / a) for a, b in zip(T, T[1:])]
+    if abs(T[0] - 6309.57) > 1e-6 * 6309.57 or T[-1] > 1e9 or max(abs(s - 0.05) for s in steps) > 1e-9:
+        return f"{len(T)} points from {T[0]} to {T[-1]}, steps {min(steps):.6f}-{max(steps):.6f} dex"
+    return "" if len(T) == 105 else f"{len(T)} points, not 105"
+
+
+CASES = [copied_alone, killed_copy_fails_loudly, provenance, set_before_input, cooling_curve_spacing]
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--onion", required=True)
+    ap.add_argument("--out", required=True)
+    args = ap.parse_args()
+    shutil.rmtree(args.out, ignore_errors=True)
+    os.makedirs(args.out)
+    failed = 0
+    for case in CASES:
+        why = case(args, os.path.join(args.out, case.__name__))
+        print(("ok   " if not why else "FAIL ") + case.__name__ + (f": {why}" if why else ""))
+        failed += bool(why)
+    sys.exit(1 if failed else 0)
+
+
+if __name__ == "__main__":
+    main()
