@@ -9,7 +9,7 @@ paper's wall imply; 32 is examples/collapse.toml's). Configurations:
   cvode        CVODE per zone, no dt_cool, no freezing, the wall accreting cooled gas
   arkode-imex  ARKODE IMEX over the zones, likewise
 each with [boundary] cushion = 1 (cooled sheets sink through the hot zone at the wall,
-README "Cooling collapses"); --paper adds `paper`, the explicit scheme with cushion = 0
+docs/physics.md, "Cooling collapses and the energy integrators"); --paper adds `paper`, the explicit scheme with cushion = 0
 (slow: the 1e15-1e17 runs take 0.7-12 million steps). Each sweep starts from an empty folder,
 so its wall time is the figure's cost. Per run: steps, wall seconds, M_c/M_s.
 

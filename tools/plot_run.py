@@ -3,9 +3,9 @@ and last gas profiles of density and internal energy.
 
 usage: python3 tools/plot_run.py RUN_DIR  (writes RUN_DIR/overview.png)
 """
+import argparse
 import json
 import os
-import sys
 
 import h5py
 import matplotlib
@@ -14,7 +14,12 @@ import numpy as np
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-folder = sys.argv[1]
+parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0].replace("\n", " "))
+parser.add_argument("run_dir", help="a run folder (run.h5 and summary.json); the figure goes there")
+folder = parser.parse_args().run_dir
+for needed in ("summary.json", "run.h5"):
+    if not os.path.isfile(os.path.join(folder, needed)):
+        parser.error(f"{folder}: no {needed} (not a finished onion run folder)")
 with open(os.path.join(folder, "summary.json")) as f:
     summary = json.load(f)
 with h5py.File(os.path.join(folder, "run.h5"), "r") as f:

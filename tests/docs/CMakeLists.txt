@@ -4,7 +4,7 @@ if(NOT ONION_PYTHON)
 endif()
 add_test(NAME docs.key_table
          COMMAND ${ONION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/key_table.py --onion $<TARGET_FILE:onion>
-                 --readme ${PROJECT_SOURCE_DIR}/README.md)
+                 --doc ${PROJECT_SOURCE_DIR}/docs/input.md)
 set_tests_properties(docs.key_table PROPERTIES LABELS docs)
 add_test(NAME docs.code_map
          COMMAND ${ONION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/code_map.py --root ${PROJECT_SOURCE_DIR})

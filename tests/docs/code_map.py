@@ -1,4 +1,4 @@
-"""The README's code map is the tree: its table names every folder of src/ (and no other), in
+"""The code map (docs/library.md) is the tree: its table names every folder of src/ (and no other), in
 the order of the layers, and no file includes a header of a folder below it in that table (an
 arrow that runs back up the layers).
 usage: code_map.py --root SOURCE_DIR
@@ -11,14 +11,14 @@ import sys
 p = argparse.ArgumentParser()
 p.add_argument("--root", required=True)
 root = pathlib.Path(p.parse_args().root)
-readme = (root / "README.md").read_text(encoding="utf-8")
+readme = (root / "docs" / "library.md").read_text(encoding="utf-8")
 section = readme[readme.index("## Code map"):]
 section = section[:section.find("\n## ", 1) if "\n## " in section[1:] else len(section)]
 layers = re.findall(r"^\| `([a-z_]+)/` \|", section, flags=re.M)
 folders = sorted(d.name for d in (root / "src").iterdir() if d.is_dir())
 problems = []
 if sorted(layers) != folders:
-    problems.append(f"README code map lists {sorted(layers)}, src/ holds {folders}")
+    problems.append(f"docs/library.md code map lists {sorted(layers)}, src/ holds {folders}")
 rank = {name: k for k, name in enumerate(layers)}
 for folder in folders:
     files = list((root / "src" / folder).rglob("*.[ch]pp")) + list((root / "include" / "onion" / folder).rglob("*.hpp"))

@@ -9,9 +9,9 @@ r_c = 0.4 R_f for N_g = 1000 implies (0.99 of the innermost shell's radius; onio
 0.389 R_f), every shell has shocked by z = 0, and M_s is the whole simulated gas mass. With
 onion's default of 32 M_f (outer shells still falling in at z = 0) the shock has reached only
 19-20 M_f by z = 0: the same runs, read against that M_s, sit 0.35-0.4 dex further right (the
-low-mass transition at M_s = 10^8.9, README). Every series here has onion's
+low-mass transition at M_s = 10^8.9, docs/cooled-mass.md). Every series here has onion's
 [boundary] cushion = 1: cooled sheets resting on the hot zone at the wall sink through it
-instead of holding the run to their Courant step for millions of steps (README, "Cooling
+instead of holding the run to their Courant step for millions of steps (docs/physics.md, "Cooling
 collapses": it changes M_c/M_s by at most 0.007 except in the regime where the paper finds M_c
 sensitive to the central boundary, 10^9.5-10^11.5, by up to 0.08). From results.csv: the
 shocked gas mass M_s and the cooled gas mass M_c at z = 0 (and M_c within one post-shock
@@ -19,7 +19,7 @@ dynamical time, §5). Fig 12 adds the White & Frenk (1991) estimate for the pure
 (`onion white-frenk`: a singular isothermal sphere of total mass M_s at the virial
 temperature, overdensity 178, cooling within the age of the universe at z = 0).
 
-The paper's findings, checked point by point (README, "Figs 11-12"):
+The paper's findings, checked point by point (docs/cooled-mass.md, "Figs 11-12"):
 1. Pure fluid: "For M_s below 10^8.5 ... M_c = 0", then "virtually all of the shocked gas
    cools": the transition, where M_c/M_s first reaches 0.5 (interpolated in log M_s between
    the runs on either side), within 0.25 dex of 10^8.5 (the paper's runs are 0.25 dex apart,
@@ -66,12 +66,12 @@ ARKODE IMEX, no freezing and the wall absorbing cold gas settled on it (pure_flu
 findings 1-3 must hold for it too, and M_c is compared with the paper's scheme mass by mass.
 White & Frenk's argument is also applied to onion's own adiabatic 8 M_f halo at z = 0 (one more
 collapse; printed and drawn, not checked), which separates the halo's structure from what the
-collapse dynamics adds (README). Label `long`: 190 collapses, about 45 minutes on 2 cores (the
+collapse dynamics adds (docs/cooled-mass.md). Label `long`: 190 collapses, about 45 minutes on 2 cores (the
 runs' own wall times summed: pure 218 s, mixed 275-344 s, z_c = 1 143 s, no freezing 328 s,
 N_g = 5000 904 s, the lapse pair 242 s and 3051 s, the scaled pair 21 s). A run
 stopped by [run] max_steps (pure_fluid_stiff.toml: 3 million, pure_fluid_ng5000_lapse.toml: 8
 million) counts as unfinished. With --freeze-lapse every series that freezes runs with
-[energy] freeze_lapse = true instead (README, "Without freezing").
+[energy] freeze_lapse = true instead (docs/cooled-mass.md, "Without freezing").
 """
 import csv
 import io

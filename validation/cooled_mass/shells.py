@@ -21,7 +21,7 @@ A  "post-shock temperature smaller than 1e4 K ... remains nearly pressure suppor
    after the shock to t0 while T rises by more than 1.5x.
    Not reproduced, and not checked: "Eventually, compression pushes the shell temperature
    above 1e4 K; the cooling time drops rapidly, and the shell collapses". In onion shell A
-   reaches only about 6,800 K by z = 0 (the same at N_g = 5000): see the README (Figs 11-12,
+   reaches only about 6,800 K by z = 0 (the same at N_g = 5000): see docs/cooled-mass.md (Figs 11-12,
    the transition mass).
 B  "collapses to r = 0 isothermally, at the free-fall rate, with no phase of pressure
    support. The post-shock evolution is extremely rapid": frozen within 2 dynamical times

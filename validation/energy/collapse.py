@@ -4,7 +4,7 @@ examples/collapse.toml (M_f = 1e12 solar masses, z_c = 2, pure fluid, N_g = 1000
 background) to z = 0 with: explicit (eq 14 with the cooling timestep) and the two stiff
 integrators (cvode, arkode-imex), each with freezing at c_f = 1e-2 and 1e-3; and the stiff
 integrators without freezing for a budget of steps, to show how far they get (cooled gas
-piles up on the wall; README "Cooling collapses"). Reported per run: steps, the share of
+piles up on the wall; docs/physics.md, "Cooling collapses and the energy integrators"). Reported per run: steps, the share of
 steps per timestep criterion, wall seconds, shocked and cooled mass at z = 0.
 
 Checks (tolerances from the paper and from the integrators' own accuracy):
