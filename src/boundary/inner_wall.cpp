@@ -69,7 +69,7 @@ void accrete_cold(WallZones& zones, const WallRules& rules) {
 // 1e4 K (787 of the 865 zones frozen at 1e12 M_sun were flagged in their infall), and then be
 // shocked to 1e8-1e9 K, with t_cool far above t_dyn. Kept, the flag freezes such gas hot once
 // it is inside 1.1 r_min, and counts it as cooled: at 1e16-1e17 M_sun that is nearly all of M_c,
-// which then grows with the number of shells (README, "Figs 11-12").
+// which then grows with the number of shells (docs/cooled-mass.md, "Figs 11-12").
 void FreezeFlags::update(WallZones& zones, const analysis::ShellEvents& events,
                          energy::EnergyIntegrator& integrator, const WallRules& rules) {
   const GasState& gas = zones.gas();

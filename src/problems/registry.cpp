@@ -1,7 +1,7 @@
 #include "onion/problems/problem.hpp"
 
 // Every problem, one line each; each is defined in its own file. Their sections appear in the
-// key registry (and `onion keys`, the README's table) in this order.
+// key registry (and `onion keys`, the table in docs/input.md) in this order.
 namespace onion::problems {
 
 const Problem& polytrope_problem();

@@ -103,7 +103,7 @@ std::vector<KeySpec> make_registry() {
     cooling.key(&C::compton, "compton", anything(), "-", "", "Compton cooling off the CMB"),
     cooling.key(&C::t_cmb, "t_cmb", above(0), "K", "", "CMB temperature at z = 0, T_CMB = t_cmb (1 + z)"),
     cooling.key(&C::he_excitation, "he_excitation", anything(), "-", "", "collisional excitation of He (2^3S, Cen 1992), absent from KWH Table 2"),
-    cooling.choice(&C::uvb, "uvb", uvb_kind_names, "-", "", "UV background: none, a power law J21 (nu/nu_L)^-alpha, a TREECOOL-layout table of the six photo rates, or a spectrum table J_nu(z) (see README, UV background)"),
+    cooling.choice(&C::uvb, "uvb", uvb_kind_names, "-", "", "UV background: none, a power law J21 (nu/nu_L)^-alpha, a TREECOOL-layout table of the six photo rates, or a spectrum table J_nu(z) (see docs/input.md, UV background files)"),
     cooling.path(&C::uvb_file, "uvb_file", "when uvb = \"table\": TREECOOL-layout table of log10(1+z) and the six photo rates; when \"spectrum\": table of J_nu against nu/nu_L and z; relative to the input file"),
     cooling.key(&C::j21, "j21", at_least(0), "1e-21 erg s^-1 cm^-2 Hz^-1 sr^-1", "J_21", "power-law background: intensity at the H Lyman limit"),
     cooling.key(&C::alpha, "alpha", above(-1), "-", "alpha", "power-law background: spectral index, J ~ nu^-alpha"),
@@ -124,7 +124,7 @@ std::vector<KeySpec> make_registry() {
     energy.key(&E::max_internal_steps, "max_internal_steps", at_least(1), "steps", "", "internal steps a stiff integrator may take per zone (cvode) or system (arkode-imex) and hydro step before the run fails"),
     energy.choice(&E::freezing, "freezing", freezing_names, "-", "", "freezing of shells whose cooling time falls below c_f t_dyn (§2.4); auto: on for explicit, off for the stiff integrators"),
     energy.key(&E::c_f, "c_f", between(excl(0), excl(1)), "-", "c_f, §2.4", "freezing threshold t_cool / t_dyn"),
-    energy.key(&E::freeze_lapse, "freeze_lapse", anything(), "-", "", "a shell flagged to freeze that has not cooled, is above 1.2e4 K and has t_cool > t_dyn (heated by its shock after the flag) loses the flag until t_cool < c_f t_dyn again; false: the flag stays, as design.md reads §2.4"),
+    energy.key(&E::freeze_lapse, "freeze_lapse", anything(), "-", "", "a shell flagged to freeze that has not cooled, is above 1.2e4 K and has t_cool > t_dyn (heated by its shock after the flag) loses the flag until t_cool < c_f t_dyn again; false: the flag stays, as onion reads §2.4"),
   };
   // clang-format on
   // The problems' sections go after [initial], which names the problem.

@@ -10,7 +10,7 @@
 
 // Every input key of a run, grouped by TOML section. Defaults here are the documented
 // defaults; the key registry in setup/config.cpp names each key, its unit, its range and its
-// meaning, and is the single source of the README's key table (`onion keys`). The sections
+// meaning, and is the single source of the key table in docs/input.md (`onion keys`). The sections
 // of the problems (the initial profiles) are defined by the problems themselves (problems/).
 namespace onion {
 

@@ -12,7 +12,8 @@
 
 // The input file: one TOML file per run, `[section] key = value`, overridden from the command
 // line by `--set section.key=value`. The key registry below is the single source of truth for
-// every key: loading, range checks, to_toml and the README's key table are all driven by it.
+// every key: loading, range checks, to_toml and the key table in docs/input.md are all driven by
+// it.
 namespace onion {
 
 // Every key, grouped by section: the sections of Options, each problem's own after [initial].
