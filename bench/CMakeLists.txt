@@ -21,3 +21,7 @@ target_link_libraries(bench_dark_step PRIVATE onion::core onion_warnings)
 add_executable(bench_output bench_output.cpp)
 target_include_directories(bench_output PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_link_libraries(bench_output PRIVATE onion::core onion_warnings)
+
+add_executable(bench_zone_solve bench_zone_solve.cpp)
+target_include_directories(bench_zone_solve PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
+target_link_libraries(bench_zone_solve PRIVATE onion::core onion_warnings)
