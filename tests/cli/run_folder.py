@@ -99,7 +99,8 @@ def interrupted(onion, out, sig, *extra):
 def sigterm_then_restart(onion, out):
     """SIGTERM, then --restart: the run ends bit-identical to one never interrupted."""
     whole = out + "-whole"
-    sets = ["--set", "run.t_end=150", *SHORT]
+    # Long enough (about 1.5 s) to be under way when the signal comes 0.3 s after it starts.
+    sets = ["--set", "run.t_end=600", *SHORT]
     why = interrupted(onion, out, signal.SIGTERM, *sets)
     if why:
         return why
