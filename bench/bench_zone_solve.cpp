@@ -71,8 +71,8 @@ ZoneSet make_zones(const cooling::CoolingModel& model, const cooling::CodeUnitSc
     if (!(net < 0.0)) continue;                              // only zones that cool
     z.rho.push_back(rho_cgs / scales.density);
     z.u.push_back(u_cgs / scales.specific_energy);
-    z.t_cool.push_back(rho_cgs * u_cgs / -net / (scales.specific_energy * scales.density /
-                                                 scales.rate));
+    z.t_cool.push_back(rho_cgs * u_cgs / -net /
+                       (scales.specific_energy * scales.density / scales.rate));
   }
   z.work.assign(n, 0.0);
   z.dm.assign(n, 1.0);

@@ -28,22 +28,35 @@
 #include "onion/setup/config.hpp"
 #include "onion/sim/simulation.hpp"
 #include "onion/sim/stop_request.hpp"
+#include "onion/sim/wall_limit.hpp"
 #include "onion/sweep/sweep.hpp"
 
 namespace {
 
-// Exit codes: 0 success, 1 numerical failure of a run, 2 bad input or command line, 128 + N a
-// run ended early by signal N (report).
+// Exit codes: 0 success, 1 numerical failure of a run, 2 bad input or command line, 3 a run
+// stopped before its --wall-limit, 128 + N a run ended early by signal N (report).
 constexpr int exit_numerical = 1;
 constexpr int exit_input = 2;
+constexpr int exit_wall_limit = 3;
 
-// The run's last line; its exit code: 0, or 128 + the signal that interrupted it (as a shell
-// reports a process killed by that signal, which the run would otherwise have been).
+// What `onion run` was asked besides the input: where, how quietly, until when.
+struct RunRequest {
+  std::string out;
+  std::vector<std::string> sets;
+  bool quiet = false;
+  bool check = false;
+  onion::sim::WallLimit wall_limit;
+};
+
+// The run's last line; its exit code: 0, 3 if it stopped at its wall-clock limit (a job
+// script then knows to submit the next part), or 128 + the signal that interrupted it (as a
+// shell reports a process killed by that signal, which the run would otherwise have been).
 int report(const onion::RunSummary& s, const std::filesystem::path& dir, bool quiet) {
   if (s.status == "interrupted") {
     fmt::print(stderr, "onion: {}; outputs in {} (onion run --restart {} continues)\n", s.note,
                dir.string(), dir.string());
-    return 128 + onion::sim::stop_signal();
+    const int signal = onion::sim::stop_signal();
+    return signal != 0 ? 128 + signal : exit_wall_limit;
   }
   if (!quiet)
     fmt::print(stderr,
@@ -56,9 +69,11 @@ int report(const onion::RunSummary& s, const std::filesystem::path& dir, bool qu
 // A stop signal ends the run after a step once it is stepping; before (the set-up, such as a
 // polytrope's relaxation, may take minutes) it ends the process at once, as nothing is
 // written yet.
-int run_and_report(onion::Simulation& sim, const std::filesystem::path& dir, bool quiet) {
+int run_and_report(onion::Simulation& sim, const std::filesystem::path& dir,
+                   const RunRequest& request) {
   onion::sim::catch_stop_signals();
-  return report(sim.run(dir), dir, quiet);
+  sim.set_wall_limit(request.wall_limit);
+  return report(sim.run(dir), dir, request.quiet);
 }
 
 // Two runs writing into one folder would interleave their snapshots and history; a sweep's
@@ -67,24 +82,33 @@ onion::FolderLock run_lock(const std::filesystem::path& dir) {
   return {dir, "run.lock", "run"};
 }
 
-int run_command(const std::string& input, const std::string& out,
-                const std::vector<std::string>& sets, bool quiet) {
-  onion::Options opts = onion::load_options(input, sets);
-  if (quiet) opts.output.progress = false;
-  const std::filesystem::path dir = out.empty() ? opts.output.dir : out;
+// With --check: the input checked as far as a run would check it before its first step (the
+// keys, then the initial state, which is built: a polytrope's relaxation included), and the
+// options printed resolved, every key with its value, as /config records them; nothing is
+// written.
+int run_command(const std::string& input, const RunRequest& request) {
+  onion::Options opts = onion::load_options(input, request.sets);
+  if (request.quiet) opts.output.progress = false;
+  const std::filesystem::path dir = request.out.empty() ? opts.output.dir : request.out;
   opts.output.dir = dir.string();  // /config records where the run went
+  const std::string resolved = request.check ? onion::to_toml(opts) : std::string();
   onion::Simulation sim(std::move(opts));
   sim.check_makes_a_step();  // before anything is written
+  if (request.check) {
+    std::cout << resolved;
+    return 0;
+  }
   onion::create_folder(dir);
   const onion::FolderLock lock = run_lock(dir);
-  return run_and_report(sim, dir, quiet);
+  return run_and_report(sim, dir, request);
 }
 
 // Continues the run in `dir` from its checkpoint. The options are the checkpoint's, or those
 // of `input` and `sets` if given, which may differ from them only in keys that do not change
 // physics (setup/config.hpp changes_physics).
 int restart_command(const std::filesystem::path& dir, const std::string& input,
-                    const std::vector<std::string>& sets, bool quiet) {
+                    const RunRequest& request) {
+  const std::vector<std::string>& sets = request.sets;
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec))
     throw onion::InputError(fmt::format("cannot restart {}: no such folder", dir.string()));
@@ -103,7 +127,7 @@ int restart_command(const std::filesystem::path& dir, const std::string& input,
         "and [output] keys",
         dir.string(), differences.front(),
         differences.size() > 1 ? fmt::format(" and {} more", differences.size() - 1) : ""));
-  if (quiet) opts.output.progress = false;
+  if (request.quiet) opts.output.progress = false;
   opts.output.dir = dir.string();
   const double t_end = opts.run.t_end;
   onion::Simulation sim(std::move(opts), cp);
@@ -112,7 +136,11 @@ int restart_command(const std::filesystem::path& dir, const std::string& input,
     throw onion::InputError(
         fmt::format("cannot restart {}: run.t_end = {} is not after the checkpoint's t = {}",
                     dir.string(), t_end, sim.state().t));
-  return run_and_report(sim, dir, quiet);
+  if (request.check) {
+    std::cout << onion::to_toml(sim.options());
+    return 0;
+  }
+  return run_and_report(sim, dir, request);
 }
 
 // The radial modes of the relaxed polytrope of an input file, as JSON on stdout.
@@ -248,6 +276,7 @@ int white_frenk_command(const std::string& input, const std::vector<std::string>
 }  // namespace
 
 int main(int argc, char** argv) {
+  const auto started = onion::sim::WallLimit::Clock::now();  // a job's clock runs from here
   CLI::App app{
       "onion: spherical collapse of gas and dark matter, shell by shell "
       "(Thoul & Weinberg 1995 and beyond)"};
@@ -271,6 +300,14 @@ int main(int argc, char** argv) {
   run->add_option("--set", sets, "override a key: --set section.key=value (repeatable)")
       ->allow_extra_args(false);
   run->add_flag("--quiet", quiet, "no progress line");
+  bool check = false;
+  run->add_flag("--check", check,
+                "check the input (building the initial state) and print it resolved, every key "
+                "with its value, as TOML; run nothing, write nothing");
+  std::string wall_limit;
+  run->add_option("--wall-limit", wall_limit,
+                  "stop with a checkpoint (exit code 3) before this much wall time from the "
+                  "start, as sbatch --time writes it (HH:MM:SS, D-HH:MM, minutes, ...)");
 
   long count = 2;
   CLI::App* modes =
@@ -290,8 +327,8 @@ int main(int argc, char** argv) {
   cooling_curve->add_option("--z", curve.z, "redshift (default 0)");
   cooling_curve->add_option(
       "--uvb", uvb_file, "UV background table (TREECOOL layout); sets [cooling] uvb = \"table\"");
-  cooling_curve->add_option("--t-min", curve.t_min, "lowest temperature, K (default 1e3)");
-  cooling_curve->add_option("--t-max", curve.t_max, "highest temperature, K (default 1e9)");
+  cooling_curve->add_option("--T-min", curve.t_min, "lowest temperature, K (default 1e3)");
+  cooling_curve->add_option("--T-max", curve.t_max, "highest temperature, K (default 1e9)");
   cooling_curve->add_option("--points-per-dex", curve.points_per_dex,
                             "temperatures per decade (default 100)");
   cooling_curve->add_option("--config", config, "input file whose [cooling] and [gas] keys to use");
@@ -303,7 +340,7 @@ int main(int argc, char** argv) {
   CLI::App* parcel = app.add_subcommand(
       "parcel", "one gas parcel cooled through an energy integrator (CSV: t, T, u, rho, ...)");
   parcel->add_option("--nH", parcel_request.n_H, "initial hydrogen density, cm^-3 (default 1)");
-  parcel->add_option("--T0", parcel_request.T0, "initial temperature, K (default 1e6)");
+  parcel->add_option("--T-start", parcel_request.T0, "initial temperature, K (default 1e6)");
   parcel->add_option("--T-end", parcel_request.T_end, "stop once T <= this, K (default 1.1e4)");
   parcel->add_option("--t-stop", parcel_request.t_stop,
                      "also stop at this time, s (default: none)");
@@ -383,14 +420,18 @@ int main(int argc, char** argv) {
     return exit_input;
   }
   try {
+    RunRequest request{out, sets, quiet, check, {}};
+    if (*run && !wall_limit.empty())
+      request.wall_limit = onion::sim::WallLimit(
+          onion::sim::parse_wall_limit(wall_limit, "--wall-limit"), started, wall_limit);
     if (*run && !restart.empty()) {
       if (!out.empty())
         throw onion::InputError("--restart continues in its own folder: drop --out");
-      return restart_command(restart, input, sets, quiet);
+      return restart_command(restart, input, request);
     }
     if (*run && input.empty())
       throw onion::InputError("run: an input file (or --restart DIR) is required");
-    if (*run) return run_command(input, out, sets, quiet);
+    if (*run) return run_command(input, request);
     if (*modes) return modes_command(input, sets, count);
     if (*cooling_curve) return cooling_curve_command(config, sets, uvb_file, out, curve);
     if (*similarity) return similarity_command(similarity_gamma, out, trajectory_out);

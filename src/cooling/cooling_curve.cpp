@@ -51,7 +51,7 @@ void write_cooling_curve(std::ostream& out, const CoolingCurveRequest& r) {
   check(r.z > -1.0 && std::isfinite(r.z), fmt::format("--z {}: must be finite and > -1", r.z));
   // The cosmic microwave background alone keeps gas above 1 K (2.7 K today).
   check(r.t_min >= 1.0 && r.t_max > r.t_min && r.t_max <= max_temperature_K,
-        fmt::format("--t-min {} --t-max {}: need 1 <= t-min < t-max <= {:g}", r.t_min, r.t_max,
+        fmt::format("--T-min {} --T-max {}: need 1 <= T-min < T-max <= {:g}", r.t_min, r.t_max,
                     max_temperature_K));
   check(r.points_per_dex >= 1.0 && r.points_per_dex <= 1e5,
         fmt::format("--points-per-dex {}: must be in [1, 100000]", r.points_per_dex));

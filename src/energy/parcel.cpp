@@ -32,9 +32,9 @@ void check_request(const ParcelRequest& r) {
   check(r.n_H >= min_n_H && r.n_H <= max_n_H,
         fmt::format("--nH {}: must be in [{:g}, {:g}]", r.n_H, min_n_H, max_n_H));
   check(r.T0 > 0.0 && r.T0 <= max_temperature_K,
-        fmt::format("--T0 {}: must be in (0, {:g}]", r.T0, max_temperature_K));
+        fmt::format("--T-start {}: must be in (0, {:g}]", r.T0, max_temperature_K));
   check(r.T_end > 0.0 && r.T_end < r.T0,
-        fmt::format("--T-end {}: must be in (0, T0 = {})", r.T_end, r.T0));
+        fmt::format("--T-end {}: must be in (0, T-start = {})", r.T_end, r.T0));
   check(r.t_stop >= 0.0 && std::isfinite(r.t_stop),
         fmt::format("--t-stop {}: must be finite and >= 0", r.t_stop));
   check(r.dt > 0.0 && std::isfinite(r.dt), fmt::format("--dt {}: must be finite and > 0", r.dt));
@@ -69,9 +69,9 @@ void write_parcel(std::ostream& out, const ParcelRequest& r) {
   double u = specific_energy_at(r, rho, r.T0);
   const double t_cool0 = model->cooling_time(rho, u);
   check(std::isfinite(t_cool0),
-        fmt::format("--T0 {}: the gas neither cools nor heats there (no cooling time)", r.T0));
+        fmt::format("--T-start {}: the gas neither cools nor heats there (no cooling time)", r.T0));
   check(model->net_rate(rho, u).rate < 0.0,
-        fmt::format("--T0 {}: the gas heats there (Gamma > Lambda); a parcel cools to --T-end",
+        fmt::format("--T-start {}: the gas heats there (Gamma > Lambda); a parcel cools to --T-end",
                     r.T0));
   const double p0 = (r.gamma - 1.0) * rho * u;
   const double dt_fixed = r.dt * t_cool0 / units.time_s();  // code time

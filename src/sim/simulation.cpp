@@ -350,9 +350,15 @@ RunSummary Simulation::run(const std::filesystem::path& out_dir) {
     wall_before_ += progress.wall_seconds() - last_checkpoint_wall;
     last_checkpoint_wall = progress.wall_seconds();
     save_checkpoint(out_dir);
+    wall_limit_.checkpoint_took(progress.wall_seconds() - last_checkpoint_wall);
+  };
+  auto stop = [&](const std::string& why) {
+    summary_.status = "interrupted";
+    summary_.note = fmt::format("{} at step {}, t = {:.10g}", why, state_.step, state_.t);
   };
   try {
     while (more_steps()) {
+      const double step_start = progress.wall_seconds();
       if (state_.gas.zones() == 0 && state_.dark.size() == 0) {
         // Nothing bounds the timestep of an empty run, and nothing would change.
         summary_.note =
@@ -374,9 +380,14 @@ RunSummary Simulation::run(const std::filesystem::path& out_dir) {
         // A checkpoint here lets --restart (and a resumed sweep) lose nothing of the run.
         if (opts_.output.checkpoint_every > 0.0 || opts_.output.checkpoint_every_steps > 0)
           checkpoint();
-        summary_.status = "interrupted";
-        summary_.note = fmt::format("interrupted by {} at step {}, t = {:.10g}",
-                                    sim::signal_name(signal), state_.step, state_.t);
+        stop("interrupted by " + sim::signal_name(signal));
+        break;
+      }
+      wall_limit_.step_took(progress.wall_seconds() - step_start);
+      if (more_steps() && wall_limit_.reached(sim::WallLimit::Clock::now(),
+                                              static_cast<long>(out_->snapshots_written()))) {
+        checkpoint();  // the limit is there to be continued from
+        stop("stopped before the wall-clock limit --wall-limit " + wall_limit_.text());
         break;
       }
     }

@@ -1,6 +1,7 @@
 """What a user meets around a run (issue 21), case by case: a finished run.h5 read alone after
 it is copied elsewhere, the build and the --out a run records, `--set` before the input file,
-and `onion --version`. Each case prints ok or FAIL with why.
+`onion --version`, `run --check`, and `run --wall-limit` with the restart that continues it.
+Each case prints ok or FAIL with why.
 
 usage: user_cases.py --onion ONION --out DIR
 """
@@ -16,6 +17,9 @@ import time
 import tomllib
 
 import h5py
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "determinism"))
+from check import compare_runs  # noqa: E402
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
 POLYTROPE = os.path.join(ROOT, "examples", "polytrope.toml")
@@ -121,8 +125,8 @@ def set_before_input(args, out):
 
 
 def cooling_curve_spacing(args, out):
-    """--points-per-dex is the spacing given: 1/20 dex from --t-min, up to --t-max."""
-    code, text, err = onion(args, "cooling-curve", "--t-min", "6309.57", "--t-max", "1e9",
+    """--points-per-dex is the spacing given: 1/20 dex from --T-min, up to --T-max."""
+    code, text, err = onion(args, "cooling-curve", "--T-min", "6309.57", "--T-max", "1e9",
                             "--points-per-dex", "20")
     if code != 0:
         return f"exit {code}, {err!r}"
@@ -134,7 +138,54 @@ def cooling_curve_spacing(args, out):
     return "" if len(T) == 105 else f"{len(T)} points, not 105"
 
 
-CASES = [copied_alone, killed_copy_fails_loudly, provenance, set_before_input, cooling_curve_spacing]
+def check_prints_resolved(args, out):
+    """run --check prints every key resolved (the --set and --out given) and writes nothing."""
+    run = os.path.join(out, "never")
+    code, text, err = onion(args, "run", "--check", POLYTROPE, "--out", run, *SHORT)
+    if code != 0 or err:
+        return f"exit {code}, stderr {err!r}"
+    config = tomllib.loads(text)
+    if config["initial"]["n_shells"] != 50 or config["output"]["dir"] != run:
+        return f"n_shells {config['initial']['n_shells']}, dir {config['output']['dir']!r}"
+    if "mode" not in config["polytrope"] or "c_q" not in config["scheme"]:
+        return "keys left at their defaults are missing"
+    if os.path.exists(run) or os.path.exists(out):
+        return "--check wrote a folder"
+    code, text, err = onion(args, "run", "--check", POLYTROPE, "--set", "gas.gamma=0.5")
+    lines = err.strip().splitlines()
+    if code != 2 or text or len(lines) != 1 or "gas.gamma=0.5: must be > 1" not in lines[0]:
+        return f"bad input under --check: exit {code}, stdout {text[:40]!r}, stderr {lines!r}"
+    return ""
+
+
+def wall_limit_then_restart(args, out):
+    """--wall-limit 0:02 ends a longer run before 2 s with a checkpoint and exit code 3;
+    --restart then finishes it, bit-identical to the run never stopped."""
+    limited, whole = os.path.join(out, "limited"), os.path.join(out, "whole")
+    # About 4 s of run (examples/polytrope.toml, 100 shells, to t = 1500).
+    sets = ["--set", "polytrope.relax_time=0", "--set", "initial.n_shells=100",
+            "--set", "run.t_end=1500"]
+    code, _, err = onion(args, "run", POLYTROPE, "--out", limited, "--quiet", *sets,
+                         "--wall-limit", "0:02")
+    lines = err.strip().splitlines()
+    if code != 3 or len(lines) != 1 or "before the wall-clock limit --wall-limit 0:02" not in lines[0]:
+        return f"exit {code}, stderr {lines!r}"
+    with open(os.path.join(limited, "summary.json")) as f:
+        summary = json.load(f)
+    if summary["status"] != "interrupted" or not summary["wall_seconds"] < 2.0:
+        return f"summary {summary['status']}, {summary['wall_seconds']} wall s"
+    if not os.path.exists(os.path.join(limited, "checkpoint.h5")):
+        return "no checkpoint"
+    code, _, err = onion(args, "run", "--restart", limited, "--quiet")
+    if code != 0:
+        return f"restart: exit {code}, {err!r}"
+    code, _, err = onion(args, "run", POLYTROPE, "--out", whole, "--quiet", *sets)
+    differences = compare_runs(whole, limited) if code == 0 else [f"exit {code}, {err!r}"]
+    return "; ".join(differences[:5])
+
+
+CASES = [copied_alone, killed_copy_fails_loudly, provenance, set_before_input, cooling_curve_spacing,
+         check_prints_resolved, wall_limit_then_restart]
 
 
 def main():

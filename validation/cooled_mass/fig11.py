@@ -199,7 +199,7 @@ def static_halo_estimate(log_m_f):
         temperature, dm = g["T"][()], g["dm"][()]  # dm in M_f, the cosmic mass unit
         t0 = ov.code_unit(f["history"]["t"].attrs["units"])  # the cosmic time unit
     m_f = run.summary["shell_masses"]["unit_msun"]
-    rows = onion_csv("cooling-curve", "--nH", "1", "--t-min", "1e3", "--t-max", "1e11")
+    rows = onion_csv("cooling-curve", "--nH", "1", "--T-min", "1e3", "--T-max", "1e11")
     log_t = np.log10([float(r["T"]) for r in rows])
     log_tc = np.log10([float(r["t_cool"]) for r in rows])  # at n_H = 1; t_cool ~ 1 / n_H at fixed T
     n_h = 0.76 * rho / 1.67262192e-24

@@ -38,7 +38,7 @@ class CoolingCurve:
     def __init__(self, onion):
         with tempfile.TemporaryDirectory() as tmp:
             path = os.path.join(tmp, "curve.csv")
-            subprocess.run([onion, "cooling-curve", "--t-min", "10", "--t-max", "1e9", "--out", path],
+            subprocess.run([onion, "cooling-curve", "--T-min", "10", "--T-max", "1e9", "--out", path],
                            check=True, capture_output=True)
             with open(path) as f:
                 rows = list(csv.DictReader(line for line in f if not line.startswith("#")))

@@ -44,8 +44,8 @@ class Curve:
 def cooling_curve(onion, out_csv, nH=1.0, z=0.0, t_min=1e3, t_max=1e9, per_dex=100, sets=(),
                   uvb_file=None):
     """Runs `onion cooling-curve` and returns the Curve it wrote."""
-    cmd = [onion, "cooling-curve", "--nH", repr(nH), "--z", repr(z), "--t-min", repr(t_min),
-           "--t-max", repr(t_max), "--points-per-dex", repr(per_dex), "--out", out_csv]
+    cmd = [onion, "cooling-curve", "--nH", repr(nH), "--z", repr(z), "--T-min", repr(t_min),
+           "--T-max", repr(t_max), "--points-per-dex", repr(per_dex), "--out", out_csv]
     if uvb_file:
         cmd += ["--uvb", uvb_file]
     for s in sets:

@@ -50,7 +50,7 @@ G = ec.GAMMA
 
 
 def run(integrator, extra, name):
-    a = ["--nH", repr(NH), "--T0", repr(T0), "--T-end", repr(T_END), "--mode", "isobaric",
+    a = ["--nH", repr(NH), "--T-start", repr(T0), "--T-end", repr(T_END), "--mode", "isobaric",
          "--integrator", integrator, "--rtol", repr(RTOL), "--atol", repr(ATOL)] + extra
     return ec.Parcel(args.onion, a, os.path.join(args.out, name))
 

@@ -66,7 +66,7 @@ def isochoric_reference(nH, per_dex):
 
 
 def run(nH, T0, integrator, extra, name):
-    a = ["--nH", repr(nH), "--T0", repr(T0), "--T-end", repr(T_END), "--integrator", integrator,
+    a = ["--nH", repr(nH), "--T-start", repr(T0), "--T-end", repr(T_END), "--integrator", integrator,
          "--rtol", repr(RTOL), "--atol", repr(ATOL)] + extra
     return ec.Parcel(args.onion, a, os.path.join(args.out, name))
 
@@ -137,7 +137,7 @@ for nH in DENSITIES:
                 if nH == 1.0 and T0 == 1e7 and X == 0.1:
                     curves[f"{integrator}, dt = 0.1 t_cool0"] = p
             # Tolerance proportionality at the longest step.
-            tight = ec.Parcel(args.onion, ["--nH", repr(nH), "--T0", repr(T0), "--integrator",
+            tight = ec.Parcel(args.onion, ["--nH", repr(nH), "--T-start", repr(T0), "--integrator",
                                            integrator, "--rtol", repr(RTOL / 100), "--atol",
                                            repr(ATOL / 100), "--dt", repr(DT[-1]), "--t-stop",
                                            repr(t_mark)],

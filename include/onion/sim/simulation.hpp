@@ -25,6 +25,7 @@
 #include "onion/io/checkpoint.hpp"
 #include "onion/io/run_output.hpp"
 #include "onion/io/run_report.hpp"
+#include "onion/sim/wall_limit.hpp"
 
 namespace onion {
 
@@ -51,6 +52,9 @@ class Simulation {
   // if the run writes them, and returns the summary with status "interrupted". Checks
   // check_makes_a_step() first.
   RunSummary run(const std::filesystem::path& out_dir);
+  // A wall-clock limit for run(): it ends the run as a stop signal does, always with a
+  // checkpoint, once the limit is near (sim/wall_limit.hpp); the summary's note says so.
+  void set_wall_limit(sim::WallLimit limit) { wall_limit_ = std::move(limit); }
 
   // One step of the loop, without output: for tests and benchmarks.
   hydro::Timestep step();
@@ -125,6 +129,7 @@ class Simulation {
   double next_snapshot_ = 0.0;
   hydro::Timestep last_{0.0, hydro::Limiter::maximum, 0};
   double wall_before_ = 0.0;  // wall seconds of the run before its last restart
+  sim::WallLimit wall_limit_;
   bool resumed_ = false;
   RunOutput::Position output_position_;  // where the output stood at the last checkpoint
   std::string source_file_;
