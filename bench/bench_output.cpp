@@ -48,13 +48,14 @@ struct Costs {
 Costs one_run(const fs::path& dir, std::size_t zones) {
   const std::vector<double> edge(zones + 1, 1.0), zone(zones, 2.0);
   std::vector<Field> gas;
-  for (const char* name : {"r", "v", "m"}) gas.push_back({name, edge, "code length"});
+  for (const char* name : {"r", "v", "m"}) gas.push_back({name, edge, {"code length", "", 1.0}});
   for (const char* name : {"dm", "rho", "u", "p", "q", "T", "id", "x"})
-    gas.push_back({name, zone, "code density"});
-  const std::vector<Field> shells = {{"m", zone, "code mass"}, {"t_shock", zone, "code time"}};
-  std::vector<std::pair<std::string, std::string>> columns;
+    gas.push_back({name, zone, {"code density", "", 1.0}});
+  const std::vector<Field> shells = {{"m", zone, {"code mass", "", 1.0}},
+                                     {"t_shock", zone, {"code time", "", 1.0}}};
+  std::vector<std::pair<std::string, UnitOf>> columns;
   for (std::size_t c = 0; c < history_columns; ++c)
-    columns.emplace_back(fmt::format("c{}", c), "code");
+    columns.emplace_back(fmt::format("c{}", c), UnitOf{"code", "", 1.0});
   const std::vector<double> row(history_columns, 1.0);
 
   Costs costs;

@@ -121,28 +121,32 @@ TEST_CASE("run.h5 holds config, snapshots, history and shells") {
     RunOutput out(dir, config, "0.1.0-test");
     CHECK(out.file() == dir / "run.h5");
     CHECK(out.snapshots_written() == 0);
-    out.write_snapshot(0.0, std::nullopt,
-                       {{"gas", {{"r", r0, "code length"}, {"rho", rho0, "code density"}}}});
     out.write_snapshot(
-        1.5, 3.0, {{"gas", {{"r", r1, "code length"}}}, {"dark", {{"r", dark_r, "dark length"}}}});
+        0.0, std::nullopt,
+        {{"gas",
+          {{"r", r0, {"code length", "", 1.0}}, {"rho", rho0, {"code density", "g/cm**3", 4.0}}}}});
+    out.write_snapshot(1.5, 3.0,
+                       {{"gas", {{"r", r1, {"code length", "", 1.0}}}},
+                        {"dark", {{"r", dark_r, {"dark length", "", 1.0}}}}});
     CHECK(out.snapshots_written() == 2);
 
-    out.declare_history({{"t", "code time"}, {"E_tot", "code energy"}});
+    out.declare_history({{"t", {"code time", "s", 2.0}}, {"E_tot", {"code energy", "erg", 3.0}}});
     out.declare_history_code("limiter", {"dyn", "courant", "cool"});
     out.append_history(std::vector<double>{0.0, -1.0, 0.0});
     out.append_history(std::vector<double>{0.1, -1.1, 1.0});
     out.flush_history();
     out.append_history(std::vector<double>{0.2, -1.2, 2.0});
     CHECK_THROWS_AS(out.append_history(std::vector<double>{0.3}), std::invalid_argument);
-    CHECK_THROWS_AS(out.declare_history({{"late", "s"}}), std::logic_error);
+    CHECK_THROWS_AS(out.declare_history({{"late", {"s", "s", 1.0}}}), std::logic_error);
     out.flush_history();
     out.append_history(std::vector<double>{0.3, -1.3, 1.0});  // left for the destructor
 
     const std::vector<double> t_shock_old{9.0, 9.0};
     const std::vector<double> t_shock{1.0, 2.0, 3.0};
     const std::vector<double> m{0.5, 1.0, 1.5};
-    out.write_shells({{"t_shock", t_shock_old, "code time"}});
-    out.write_shells({{"m", m, "code mass"}, {"t_shock", t_shock, "code time"}});
+    out.write_shells({{"t_shock", t_shock_old, {"code time", "", 1.0}}});
+    out.write_shells(
+        {{"m", m, {"code mass", "", 1.0}}, {"t_shock", t_shock, {"code time", "", 1.0}}});
   }
 
   const Reader file(dir / "run.h5");
@@ -155,6 +159,8 @@ TEST_CASE("run.h5 holds config, snapshots, history and shells") {
   CHECK(file.doubles("/snapshots/000000/gas/r") == r0);
   CHECK(file.doubles("/snapshots/000000/gas/rho") == rho0);
   CHECK(file.string_attribute("/snapshots/000000/gas/rho", "units") == "code density");
+  CHECK(file.string_attribute("/snapshots/000000/gas/rho", "unit") == "g/cm**3");
+  CHECK(file.double_attribute("/snapshots/000000/gas/rho", "to_cgs") == 4.0);
   CHECK(file.double_attribute("/snapshots/000000", "t") == 0.0);
   CHECK_FALSE(file.has_attribute("/snapshots/000000", "z"));
   CHECK_FALSE(file.exists("/snapshots/000000/dark"));
@@ -172,6 +178,9 @@ TEST_CASE("run.h5 holds config, snapshots, history and shells") {
   CHECK(file.type_class("/history/t") == H5T_FLOAT);
   CHECK(file.string_attribute("/history/limiter", "codes") == "0:dyn 1:courant 2:cool");
   CHECK(file.string_attribute("/history/E_tot", "units") == "code energy");
+  CHECK(file.string_attribute("/history/E_tot", "unit") == "erg");
+  CHECK(file.double_attribute("/history/E_tot", "to_cgs") == 3.0);
+  CHECK(file.string_attribute("/history/limiter", "unit").empty());
   CHECK_FALSE(file.exists("/history/late"));
 
   CHECK(file.doubles("/shells/t_shock") == std::vector<double>{1.0, 2.0, 3.0});
@@ -183,7 +192,7 @@ TEST_CASE("a written snapshot is readable while the file is still open") {
   const fs::path dir = fresh_dir("flushed");
   const std::vector<double> r{1.0, 2.0};
   RunOutput out(dir, config, "test");
-  out.write_snapshot(0.0, std::nullopt, {{"gas", {{"r", r, "code length"}}}});
+  out.write_snapshot(0.0, std::nullopt, {{"gas", {{"r", r, {"code length", "", 1.0}}}}});
   // A second, read-only open of the same file sees what the flush wrote, as a reader would
   // after the writer had been killed.
   const Reader file(dir / "run.h5");
@@ -223,11 +232,11 @@ TEST_CASE("a resumed output keeps what was written up to the checkpoint and drop
   RunOutput::Position at;
   {
     RunOutput out(dir, config, "test");
-    out.declare_history({{"t", "code time"}});
+    out.declare_history({{"t", {"code time", "s", 2.0}}});
     for (int k = 0; k < 3; ++k) {
       const double t = k;
       out.append_history(std::span<const double>(&t, 1));
-      out.write_snapshot(t, std::nullopt, {{"gas", {{"r", r, "code length"}}}});
+      out.write_snapshot(t, std::nullopt, {{"gas", {{"r", r, {"code length", "", 1.0}}}}});
       if (k == 1) at = out.checkpoint_position();
     }
     const double late = 9.0;
@@ -235,7 +244,7 @@ TEST_CASE("a resumed output keeps what was written up to the checkpoint and drop
   }
   CHECK(at.snapshots == 2);
   RunOutput resumed = RunOutput::resume(dir, config, "test", at);
-  resumed.declare_history({{"t", "code time"}});
+  resumed.declare_history({{"t", {"code time", "s", 2.0}}});
   {
     const Reader file(dir / "run.h5");
     CHECK(file.doubles("/history/t") == std::vector<double>{0.0, 1.0});
@@ -245,7 +254,7 @@ TEST_CASE("a resumed output keeps what was written up to the checkpoint and drop
   CHECK_FALSE(fs::exists(dir / "snapshots" / "000002.h5"));
   const double t = 2.5;
   resumed.append_history(std::span<const double>(&t, 1));
-  resumed.write_snapshot(t, std::nullopt, {{"gas", {{"r", r, "code length"}}}});
+  resumed.write_snapshot(t, std::nullopt, {{"gas", {{"r", r, {"code length", "", 1.0}}}}});
   resumed.flush_history();
   const Reader file(dir / "run.h5");
   CHECK(file.doubles("/history/t") == std::vector<double>{0.0, 1.0, 2.5});
@@ -258,15 +267,15 @@ TEST_CASE("a finished run.h5 stands alone, and a run resumed from it keeps its s
   RunOutput::Position at;
   {
     RunOutput out(dir, config, "test");
-    out.declare_history({{"t", "code time"}});
+    out.declare_history({{"t", {"code time", "s", 2.0}}});
     out.declare_history_code("limiter", {"dyn", "courant"});
     for (int k = 0; k < 4; ++k) {
       const std::vector<double> row{static_cast<double>(k), static_cast<double>(k % 2)};
       out.append_history(row);
-      out.write_snapshot(k, 10.0 - k, {{"gas", {{"r", r, "code length"}}}});
+      out.write_snapshot(k, 10.0 - k, {{"gas", {{"r", r, {"code length", "", 1.0}}}}});
       if (k == 2) at = out.checkpoint_position();
     }
-    out.write_shells({{"m", r, "code mass"}});
+    out.write_shells({{"m", r, {"code mass", "", 1.0}}});
     out.finish();
   }
   CHECK_FALSE(fs::exists(dir / "snapshots"));
@@ -292,11 +301,11 @@ TEST_CASE("a finished run.h5 stands alone, and a run resumed from it keeps its s
   // Restarted from the checkpoint at the third snapshot, as --restart of a finished run with
   // a later t_end would be.
   RunOutput resumed = RunOutput::resume(dir, config, "test", at);
-  resumed.declare_history({{"t", "code time"}});
+  resumed.declare_history({{"t", {"code time", "s", 2.0}}});
   resumed.declare_history_code("limiter", {"dyn", "courant"});
   const std::vector<double> row{2.5, 1.0};
   resumed.append_history(row);
-  resumed.write_snapshot(2.5, 7.5, {{"gas", {{"r", r, "code length"}}}});
+  resumed.write_snapshot(2.5, 7.5, {{"gas", {{"r", r, {"code length", "", 1.0}}}}});
   resumed.flush_history();
   {
     const Reader file(dir / "run.h5");
@@ -319,7 +328,7 @@ TEST_CASE("a restart refuses a truncated snapshot of a run that did not finish")
   RunOutput::Position at;
   {
     RunOutput out(dir, config, "test");
-    out.write_snapshot(0.0, std::nullopt, {{"gas", {{"r", r, "code length"}}}});
+    out.write_snapshot(0.0, std::nullopt, {{"gas", {{"r", r, {"code length", "", 1.0}}}}});
     at = out.checkpoint_position();
   }  // killed: the index and its parts stay
   const fs::path part = dir / "snapshots" / "000000.h5";

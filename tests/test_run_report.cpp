@@ -6,6 +6,8 @@
 
 #include <doctest/doctest.h>
 
+#include "onion/core/constants.hpp"
+
 #include "onion/io/run_report.hpp"
 
 using namespace onion;
@@ -54,9 +56,12 @@ TEST_CASE("snapshot_groups: gas velocities at t^n, ids as doubles, no dark group
   for (const Field& f : groups[0].second) names.push_back(f.name);
   CHECK(names == std::vector<std::string>{"r", "v", "m", "dm", "rho", "u", "p", "q", "T", "id"});
   CHECK(groups[0].second[1].data[1] == -1.0 + 0.5 * 0.5 * 2.0);  // v + a dt^{n-1/2} / 2
-  CHECK(groups[0].second[8].units == "K");
+  CHECK(groups[0].second[8].unit.unit == "K");
+  CHECK(groups[0].second[8].unit.to_cgs == 1.0);
   CHECK(groups[0].second[9].data[0] == 2.0);
-  CHECK(groups[0].second[0].units == unit_label("length", 1e10, "cm"));
+  CHECK(groups[0].second[0].unit.label == "code length unit = 1e+10 cm");
+  CHECK(groups[0].second[0].unit.unit == "cm");
+  CHECK(groups[0].second[0].unit.to_cgs == 1e10);
 }
 
 TEST_CASE("shell_fields: the mass inside each shell at t = 0 starts from the core's") {
@@ -154,6 +159,8 @@ TEST_CASE(
                                                "core_mass",
                                                "dark_shells",
                                                "shell_masses",
+                                               "code_units",
+                                               "physical",
                                                "build"});
   CHECK(s["integrator"] == "adiabatic");
   CHECK(s["inputs"]["input_file"] == "in.toml");
@@ -163,6 +170,11 @@ TEST_CASE(
   CHECK(s["shell_masses"]["frozen"] == 1.0);
   CHECK(s["shell_masses"]["accreted"] == 2.0);
   CHECK(s["shell_masses"]["gas"] == 7.0);
+  CHECK(s["code_units"]["mass_g"] == 1e33);
+  CHECK(s["code_units"]["time_s"] == run.units.time_s());
+  CHECK(s["physical"]["frozen_energy_erg"] == 0.125 * run.units.energy_erg());
+  CHECK(s["physical"]["shell_masses_msun"]["gas"] == 7.0 * 1e33 / cgs::M_sun);
+  CHECK(s["physical"]["t_s"] == s["t"].get<double>() * run.units.time_s());
 
   summary.status = "failed";
   summary.failure = "broken";
@@ -174,6 +186,6 @@ TEST_CASE(
   CHECK(keys[3] == "failure");
   CHECK(s["integrator"] == "explicit");
   CHECK(s["solver_stats"]["advances"] == 7);
-  CHECK(keys[keys.size() - 2] == "z");
+  CHECK(keys[keys.size() - 4] == "z");
   CHECK(keys.back() == "build");
 }

@@ -31,8 +31,13 @@ Units Units::from_cgs(double length, double mass) {
   return Units{length, mass};
 }
 
-std::string unit_label(const char* quantity, double cgs_value, const char* cgs_unit) {
-  return fmt::format("code {} unit = {:.10g} {}", quantity, cgs_value, cgs_unit);
+UnitOf code_unit(const char* quantity, double cgs_value, const char* cgs_unit) {
+  return {fmt::format("code {} unit = {:.10g} {}", quantity, cgs_value, cgs_unit), cgs_unit,
+          cgs_value};
+}
+
+UnitOf cgs_unit(const char* unit) {
+  return {*unit == '\0' ? "-" : unit, unit, 1.0};
 }
 
 }  // namespace onion

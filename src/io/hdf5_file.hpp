@@ -20,6 +20,8 @@
 #include <fmt/format.h>
 #include <hdf5.h>
 
+#include "onion/core/units.hpp"
+
 namespace onion::io_detail {
 
 namespace fs = std::filesystem;
@@ -235,9 +237,15 @@ struct H5Writer {
     return set;
   }
   void field(hid_t parent, const std::string& name, std::span<const double> data,
-             const std::string& units) const {
+             const UnitOf& unit) const {
     const Handle set = vector_dataset(parent, name, data, H5T_IEEE_F64LE);
-    string_attribute(set.get(), "units", units);
+    unit_attributes(set.get(), unit);
+  }
+  // core/units.hpp, UnitOf.
+  void unit_attributes(hid_t object, const UnitOf& unit) const {
+    string_attribute(object, "units", unit.label);
+    string_attribute(object, "unit", unit.unit);
+    double_attribute(object, "to_cgs", unit.to_cgs);
   }
 };
 

@@ -43,7 +43,7 @@ std::string utc_now() {
 
 struct HistoryColumn {
   std::string name;
-  std::string units;
+  UnitOf unit;
   std::string codes;         // non-empty for an integer code column
   std::vector<double> rows;  // every row so far
 };
@@ -51,7 +51,7 @@ struct HistoryColumn {
 struct StoredField {
   std::string name;
   std::vector<double> data;
-  std::string units;
+  UnitOf unit;
 };
 
 // Where one snapshot's group lives: a part file and the path of the group in it.
@@ -191,12 +191,11 @@ struct RunOutput::Impl {
     const Handle history = w.create_group(file, "history");
     for (const HistoryColumn& c : columns) {
       const Handle set = w.vector_dataset(history.get(), c.name, c.rows, column_type(c));
-      w.string_attribute(set.get(), "units",
-                         c.codes.empty() ? c.units : "code, see attribute codes");
+      w.unit_attributes(set.get(), c.unit);
       if (!c.codes.empty()) w.string_attribute(set.get(), "codes", c.codes);
     }
     const Handle shell_group = w.create_group(file, "shells");
-    for (const StoredField& f : shells) w.field(shell_group.get(), f.name, f.data, f.units);
+    for (const StoredField& f : shells) w.field(shell_group.get(), f.name, f.data, f.unit);
   }
 
   void write_finished_file() const {
@@ -228,17 +227,17 @@ struct RunOutput::Impl {
     }
   }
 
-  void declare(const std::string& name, const std::string& units, const std::string& codes) {
+  void declare(const std::string& name, const UnitOf& unit, const std::string& codes) {
     auto it = std::find_if(columns.begin() + static_cast<std::ptrdiff_t>(declared), columns.end(),
                            [&](const HistoryColumn& c) { return c.name == name; });
     if (it == columns.end()) {
       // A column the resumed run's earlier version did not write.
       columns.push_back(
-          {name, units, codes,
+          {name, unit, codes,
            std::vector<double>(history_rows, std::numeric_limits<double>::quiet_NaN())});
       it = columns.end() - 1;
     }
-    it->units = units;
+    it->unit = unit;
     it->codes = codes;
     std::rotate(columns.begin() + static_cast<std::ptrdiff_t>(declared), it, it + 1);
     ++declared;
@@ -294,26 +293,26 @@ void RunOutput::write_snapshot_file(const std::string& file, double t, std::opti
         if (z) w.double_attribute(h5, "z", *z);
         for (const auto& [group_name, fields] : groups) {
           const Handle group = w.create_group(h5, group_name);
-          for (const Field& f : fields) w.field(group.get(), f.name, f.data, f.units);
+          for (const Field& f : fields) w.field(group.get(), f.name, f.data, f.unit);
         }
       },
       Sync::later);
 }
 
-void RunOutput::declare_history(const std::vector<std::pair<std::string, std::string>>& columns) {
-  for (const auto& [name, units] : columns) declare_column(name, units, "");
+void RunOutput::declare_history(const std::vector<std::pair<std::string, UnitOf>>& columns) {
+  for (const auto& [name, unit] : columns) declare_column(name, unit, "");
 }
 
 void RunOutput::declare_history_code(const std::string& name,
                                      const std::vector<std::string>& labels) {
-  declare_column(name, "", code_labels(labels));
+  declare_column(name, {"code, see attribute codes", "", 1.0}, code_labels(labels));
 }
 
-void RunOutput::declare_column(const std::string& name, const std::string& units,
+void RunOutput::declare_column(const std::string& name, const UnitOf& unit,
                                const std::string& codes) {
   if (impl_->history_started)
     throw std::logic_error(fmt::format("history column {} declared after the first row", name));
-  impl_->declare(name, units, codes);
+  impl_->declare(name, unit, codes);
 }
 
 void RunOutput::append_history(std::span<const double> row) {
@@ -338,7 +337,7 @@ void RunOutput::write_shells(const std::vector<Field>& fields) {
   for (const Field& f : fields) {
     auto same = [&](const StoredField& s) { return s.name == f.name; };
     std::erase_if(impl_->shells, same);
-    impl_->shells.push_back({f.name, std::vector<double>(f.data.begin(), f.data.end()), f.units});
+    impl_->shells.push_back({f.name, std::vector<double>(f.data.begin(), f.data.end()), f.unit});
   }
 }
 
@@ -401,8 +400,11 @@ RunOutput RunOutput::resume(const fs::path& dir, const std::string& config_toml,
           H5Dread(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
         throw refuse(fmt::format("/history/{} in run.h5 is unreadable ({})", name, hdf5_reason()));
       values.resize(impl.history_rows);
-      impl.columns.push_back({name, attribute_text(set.get(), "units"),
-                              attribute_text(set.get(), "codes"), std::move(values)});
+      // Its unit is declared again by the resumed run (declare_history), or it is dropped.
+      impl.columns.push_back({name,
+                              {attribute_text(set.get(), "units"), "", 1.0},
+                              attribute_text(set.get(), "codes"),
+                              std::move(values)});
     }
     // The snapshots up to the checkpoint: where the index links them, or, in a finished
     // run.h5, kept in a part of their own that the new index links to.

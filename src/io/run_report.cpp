@@ -84,18 +84,44 @@ nlohmann::ordered_json shell_masses_json(const SummaryInputs& in) {
   return masses;
 }
 
+// The code units in cgs, so that any code value of the summary converts.
+nlohmann::ordered_json code_units_json(const Units& units) {
+  return {{"length_cm", units.length_cm},
+          {"mass_g", units.mass_g},
+          {"time_s", units.time_s()},
+          {"velocity_cm_s", units.velocity_cm_s()},
+          {"density_g_cm3", units.density_g_cm3()},
+          {"energy_erg", units.energy_erg()}};
+}
+
+// The summary's dimensional values again in physical units, beside the code ones: times in s
+// and Gyr, energies in erg, masses in g and M_sun.
+nlohmann::ordered_json physical_json(const nlohmann::ordered_json& s, const Units& units) {
+  const double t = s["t"].get<double>() * units.time_s();
+  nlohmann::ordered_json out = {{"t_s", t}, {"t_gyr", t / (1e9 * cgs::yr)}};
+  for (const char* energy : {"radiated_energy", "frozen_energy"})
+    out[std::string(energy) + "_erg"] = s[energy].get<double>() * units.energy_erg();
+  out["core_mass_g"] = s["core_mass"].get<double>() * units.mass_g;
+  nlohmann::ordered_json masses;
+  for (const auto& [name, value] : s["shell_masses"].items())
+    if (name != "unit_msun") masses[name] = value.get<double>() * units.mass_g / cgs::M_sun;
+  out["shell_masses_msun"] = masses;
+  return out;
+}
+
 }  // namespace
 
 std::vector<FieldGroup> snapshot_groups(const State& state, std::span<const double> temperatures,
                                         std::span<const std::size_t> zone_ids, bool has_dark,
                                         const Units& units, ComputedArrays& computed) {
   const GasState& gas = state.gas;
-  const std::string L = unit_label("length", units.length_cm, "cm");
-  const std::string V = unit_label("velocity", units.velocity_cm_s(), "cm/s");
-  const std::string M = unit_label("mass", units.mass_g, "g");
-  const std::string D = unit_label("density", units.density_g_cm3(), "g/cm^3");
-  const std::string E = unit_label("specific energy", units.specific_energy_cgs(), "erg/g");
-  const std::string P = unit_label("pressure", units.pressure_cgs(), "erg/cm^3");
+  const UnitOf L = code_unit("length", units.length_cm, "cm");
+  const UnitOf V = code_unit("velocity", units.velocity_cm_s(), "cm/s");
+  const UnitOf M = code_unit("mass", units.mass_g, "g");
+  const UnitOf D = code_unit("density", units.density_g_cm3(), "g/cm**3");
+  const UnitOf E = code_unit("specific energy", units.specific_energy_cgs(), "erg/g");
+  const UnitOf P = code_unit("pressure", units.pressure_cgs(), "erg/cm**3");
+  const UnitOf number = cgs_unit("");
   std::vector<FieldGroup> groups;
   if (gas.edges() > 0) {
     const auto v = computed.keep(velocity_at_t(gas.v, gas.accel, state.dt_prev));
@@ -108,8 +134,8 @@ std::vector<FieldGroup> snapshot_groups(const State& state, std::span<const doub
                        {"u", gas.u, E},
                        {"p", gas.p, P},
                        {"q", gas.q, P},
-                       {"T", temperatures, "K"},
-                       {"id", computed.keep(as_doubles(zone_ids)), "-"}}});
+                       {"T", temperatures, cgs_unit("K")},
+                       {"id", computed.keep(as_doubles(zone_ids)), number}}});
   }
   if (has_dark) {
     // In order of radius, as the arrays are kept; `id` is each shell's index at t = 0.
@@ -119,7 +145,7 @@ std::vector<FieldGroup> snapshot_groups(const State& state, std::span<const doub
                        {"v", computed.keep(velocity_at_t(dark.v, dark.accel, state.dt_prev)), V},
                        {"m", dark.m, M},
                        {"m_int", dark.m_int, M},
-                       {"id", computed.keep(as_doubles(dark.id)), "-"}}});
+                       {"id", computed.keep(as_doubles(dark.id)), number}}});
   }
   return groups;
 }
@@ -130,31 +156,38 @@ std::vector<Field> shell_fields(std::span<const double> dm0, double core_mass,
   std::vector<double> m(dm0.size());
   double inside = core_mass;  // the mass inside the wall at t = 0 is in the core
   for (std::size_t z = 0; z < dm0.size(); ++z) m[z] = (inside += dm0[z]);
-  const std::string M = unit_label("mass", units.mass_g, "g");
-  const std::string T = unit_label("time", units.time_s(), "s");
+  const UnitOf M = code_unit("mass", units.mass_g, "g");
+  const UnitOf T = code_unit("time", units.time_s(), "s");
   return {{"m", computed.keep(std::move(m)), M},
           {"dm", dm0, M},
           {"t_shock", events.t_shock(), T},
           {"t_cool", events.t_cool(), T},
           {"t_frozen", events.t_frozen(), T},
           {"rho_mean_shock", events.rho_mean_shock(),
-           unit_label("density", units.density_g_cm3(), "g/cm^3")}};
+           code_unit("density", units.density_g_cm3(), "g/cm**3")}};
 }
 
 std::vector<HistoryColumn> history_columns(const Units& units, bool has_redshift) {
-  const std::string T = unit_label("time", units.time_s(), "s");
-  const std::string E = unit_label("energy", units.energy_erg(), "erg");
-  const std::string M = unit_label("mass", units.mass_g, "g");
+  const UnitOf T = code_unit("time", units.time_s(), "s");
+  const UnitOf E = code_unit("energy", units.energy_erg(), "erg");
+  const UnitOf M = code_unit("mass", units.mass_g, "g");
+  const UnitOf number = cgs_unit("");
   std::vector<HistoryColumn> columns = {{"t", T, {}}};
-  if (has_redshift) columns.push_back({"z", "-", {}});
-  columns.push_back({"step", "-", {}});
+  if (has_redshift) columns.push_back({"z", number, {}});
+  columns.push_back({"step", number, {}});
   columns.push_back({"dt", T, {}});
-  columns.push_back({"limiter", "", {hydro::limiter_names.begin(), hydro::limiter_names.end()}});
+  columns.push_back({"limiter",
+                     {"code, see attribute codes", "", 1.0},
+                     {hydro::limiter_names.begin(), hydro::limiter_names.end()}});
   for (const char* name : {"E_kin", "E_th", "E_pot", "E_rad", "E_frozen", "E_tot"})
     columns.push_back({name, E, {}});
-  columns.push_back({"S", M + " times k_B/(mu m_H)", {}});
-  columns.push_back({"limiter_shell", "-", {}});
-  columns.push_back({"r_out", unit_label("length", units.length_cm, "cm"), {}});
+  // sum dm ln(p / rho^gamma) / (gamma - 1) in code units: in cgs it differs by a constant
+  // times the gas mass, which drops out of its changes at fixed mass.
+  UnitOf S = M;
+  S.label += " times k_B/(mu m_H), up to a constant";
+  columns.push_back({"S", S, {}});
+  columns.push_back({"limiter_shell", number, {}});
+  columns.push_back({"r_out", code_unit("length", units.length_cm, "cm"), {}});
   columns.push_back({"M_s", M, {}});
   columns.push_back({"M_c", M, {}});
   return columns;
@@ -163,7 +196,7 @@ std::vector<HistoryColumn> history_columns(const Units& units, bool has_redshift
 void declare_history(RunOutput& out, const std::vector<HistoryColumn>& columns) {
   for (const HistoryColumn& c : columns) {
     if (c.codes.empty())
-      out.declare_history({{c.name, c.units}});
+      out.declare_history({{c.name, c.unit}});
     else
       out.declare_history_code(c.name, c.codes);
   }
@@ -220,6 +253,8 @@ nlohmann::ordered_json summary_json(const SummaryInputs& in) {
   s["dark_shells"] = static_cast<long>(in.state.dark.size());
   s["shell_masses"] = shell_masses_json(in);
   if (in.z) s["z"] = *in.z;
+  s["code_units"] = code_units_json(in.units);
+  s["physical"] = physical_json(s, in.units);
   const nlohmann::ordered_json derived = problems::of(in.options).summary(in.options);
   for (const auto& [key, value] : derived.items()) s[key] = value;
   const BuildInfo& build = build_info();

@@ -1,6 +1,7 @@
 """What a user meets around a run (issue 21), case by case: a finished run.h5 read alone after
 it is copied elsewhere, the build and the --out a run records, `--set` before the input file,
-`onion --version`, `run --check`, and `run --wall-limit` with the restart that continues it.
+`onion --version`, `run --check`, `run --wall-limit` with the restart that continues it, and
+the unit of every dataset as astropy and unyt read it.
 Each case prints ok or FAIL with why.
 
 usage: user_cases.py --onion ONION --out DIR
@@ -184,8 +185,53 @@ def wall_limit_then_restart(args, out):
     return "; ".join(differences[:5])
 
 
+def units_parse(args, out):
+    """Every dataset of run.h5 says its cgs unit in words astropy and unyt both parse, and the
+    factor to it, consistent with the run's [units] (a collapse in cosmic units, where no
+    factor is 1)."""
+    import astropy.units as u
+    import unyt
+    run = os.path.join(out, "collapse")
+    code, _, err = onion(args, "run", os.path.join(ROOT, "examples", "collapse.toml"), "--out", run,
+                         "--quiet", "--set", "initial.n_shells=50", "--set", "run.max_steps=20")
+    if code != 0:
+        return f"run: exit {code}, {err!r}"
+    datasets = []
+    with h5py.File(os.path.join(run, "run.h5"), "r") as f:
+        f.visititems(lambda name, obj: datasets.append((name, dict(obj.attrs)))
+                     if isinstance(obj, h5py.Dataset) and name != "config" else None)
+        config = tomllib.loads(f["config"][()].decode())
+        r = f["snapshots/000000/gas/r"]
+        r_kpc = (r[-1] * r.attrs["to_cgs"] * u.Unit(r.attrs["unit"])).to(u.kpc).value
+        r_unyt = float(unyt.unyt_quantity(r[-1] * r.attrs["to_cgs"], r.attrs["unit"]).to("kpc"))
+        G = 6.674e-8
+        length, mass = (f["snapshots/000000/gas/r"].attrs["to_cgs"], f["snapshots/000000/gas/m"].attrs["to_cgs"])
+        v = f["snapshots/000000/gas/v"].attrs["to_cgs"]
+        t = f["history/t"].attrs["to_cgs"]
+    for name, attrs in datasets:
+        if "unit" not in attrs or "to_cgs" not in attrs:
+            return f"{name}: attributes {sorted(attrs)}"
+        try:
+            u.Unit(attrs["unit"])
+            unyt.Unit(attrs["unit"] or "dimensionless")
+        except Exception as e:  # noqa: BLE001 (either library's parse error)
+            return f"{name}: unit {attrs['unit']!r}: {e}"
+        if not attrs["to_cgs"] > 0:
+            return f"{name}: to_cgs {attrs['to_cgs']}"
+    if len(datasets) < 30:
+        return f"only {len(datasets)} datasets"
+    # Cosmic units: the mass unit is M_f; astropy's and unyt's kpc differ by 2e-10.
+    m_f = config["peak"]["filter_mass"] * 1.98847e33
+    if abs(mass / m_f - 1) > 1e-9 or abs(r_unyt / r_kpc - 1) > 1e-8:
+        return f"mass to_cgs {mass} against M_f {m_f} g; {r_kpc} kpc against {r_unyt}"
+    time = (length ** 3 / (G * mass)) ** 0.5
+    if abs(t / time - 1) > 1e-3 or abs(v / (length / time) - 1) > 1e-3:
+        return f"time {t} s, velocity {v} cm/s, against sqrt(L^3/GM) = {time} s"
+    return ""
+
+
 CASES = [copied_alone, killed_copy_fails_loudly, provenance, set_before_input, cooling_curve_spacing,
-         check_prints_resolved, wall_limit_then_restart]
+         check_prints_resolved, wall_limit_then_restart, units_parse]
 
 
 def main():

@@ -21,7 +21,19 @@ struct Units {
   static Units from_cgs(double length_cm, double mass_g);
 };
 
-// The "units" attribute written beside each dataset: the code unit and its cgs value.
-std::string unit_label(const char* quantity, double cgs_value, const char* cgs_unit);
+// What a stored array says of its numbers, in three attributes: `units`, a line for people
+// ("code length unit = 2.82e+24 cm"); `unit`, the cgs unit as astropy and unyt parse it ("cm",
+// "g/cm**3"; "" for a pure number); and `to_cgs`, the factor that takes the stored values to
+// `unit`: value_cgs = value * to_cgs.
+struct UnitOf {
+  std::string label;
+  std::string unit;
+  double to_cgs = 1.0;
+};
+
+// A quantity stored in code units whose unit is cgs_value of cgs_unit (`unit` above).
+UnitOf code_unit(const char* quantity, double cgs_value, const char* cgs_unit);
+// A quantity stored in cgs_unit itself ("K"; "" for a pure number, labelled "-").
+UnitOf cgs_unit(const char* cgs_unit);
 
 }  // namespace onion

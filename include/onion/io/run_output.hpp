@@ -8,13 +8,15 @@
 #include <utility>
 #include <vector>
 
+#include "onion/core/units.hpp"
+
 namespace onion {
 
-// One named 1-D dataset to write, with the text of its "units" attribute (see unit_label).
+// One named 1-D dataset to write, with its unit attributes (core/units.hpp, UnitOf).
 struct Field {
   std::string name;
   std::span<const double> data;
-  std::string units;
+  UnitOf unit;
 };
 
 // The datasets of one snapshot group ("gas", "dark").
@@ -45,8 +47,7 @@ class RunOutput {
 
   // History columns, declared before the first row; each becomes the extendible dataset
   // /history/<name>. Declarations add columns in call order, which is the order of a row.
-  void declare_history(
-      const std::vector<std::pair<std::string, std::string>>& columns);  // name, units
+  void declare_history(const std::vector<std::pair<std::string, UnitOf>>& columns);
   // An integer code column (e.g. the timestep limiter), stored as int32 with the attribute
   // codes = "0:labels[0] 1:labels[1] ...". Its value in a row is the code as a double.
   // Throws std::logic_error (both declarations) once a row has been appended.
@@ -85,7 +86,7 @@ class RunOutput {
 
  private:
   RunOutput() = default;
-  void declare_column(const std::string& name, const std::string& units, const std::string& codes);
+  void declare_column(const std::string& name, const UnitOf& unit, const std::string& codes);
   void write_snapshot_file(const std::string& file, double t, std::optional<double> z,
                            const std::vector<FieldGroup>& groups) const;
   struct Impl;

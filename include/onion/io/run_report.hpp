@@ -76,7 +76,7 @@ class ComputedArrays {
 // names of its codes.
 struct HistoryColumn {
   std::string name;
-  std::string units;
+  UnitOf unit;
   std::vector<std::string> codes;
 };
 

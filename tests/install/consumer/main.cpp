@@ -17,7 +17,7 @@ int main() {
       std::sqrt(std::pow(onion::cgs::kpc, 3) / (onion::cgs::G * 1e10 * onion::cgs::M_sun));
   std::printf("onion %s: time unit of (1 kpc, 1e10 M_sun) = %.6e s = %.4f Myr\n", ONION_VERSION, t,
               t / (1e6 * onion::cgs::yr));
-  std::printf("%s\n", onion::unit_label("time", t, "s").c_str());
+  std::printf("%s\n", onion::code_unit("time", t, "s").label.c_str());
   if (!(std::abs(t - expected) <= 1e-12 * expected)) {
     std::printf("onion_consumer: time unit %.17g, expected %.17g\n", t, expected);
     return 1;
