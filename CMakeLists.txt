@@ -23,6 +23,7 @@ include(cmake/OnionWarnings.cmake)
 
 add_subdirectory(src)
 add_subdirectory(src/app)
+add_subdirectory(python)
 include(cmake/OnionInstall.cmake)
 
 if(ONION_BUILD_TESTS)

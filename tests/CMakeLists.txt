@@ -20,6 +20,7 @@ add_subdirectory(sweep)
 add_subdirectory(docs)
 add_subdirectory(install)
 add_subdirectory(cli)
+add_subdirectory(python)
 
 # The tree's C++ follows .clang-format (label `format`); clang-format 14 is Debian 12's.
 find_program(ONION_CLANG_FORMAT NAMES clang-format-14 clang-format)

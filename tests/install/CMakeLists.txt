@@ -23,5 +23,6 @@ add_test(NAME install.find_package
                  -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
                  -DINCLUDEDIR=${CMAKE_INSTALL_INCLUDEDIR}
                  -DCMAKEDIR=${ONION_INSTALL_CMAKEDIR}
+                 -DPYTHON=${ONION_PYTHON}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/run.cmake)
 set_tests_properties(install.find_package PROPERTIES LABELS install TIMEOUT 300)

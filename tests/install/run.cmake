@@ -36,7 +36,9 @@ foreach(file ${BINDIR}/onion
              ${CMAKEDIR}/onionConfig.cmake
              ${CMAKEDIR}/onionConfigVersion.cmake
              ${CMAKEDIR}/onionTargets.cmake
-             ${CMAKEDIR}/FindKLU.cmake)
+             ${CMAKEDIR}/FindKLU.cmake
+             lib/python3/dist-packages/onion/__init__.py
+             lib/python3/dist-packages/onion/run.py)
   if(NOT EXISTS ${prefix}/${file})
     message(FATAL_ERROR "install test: ${prefix}/${file} was not installed")
   endif()
@@ -53,6 +55,15 @@ foreach(file IN LISTS targets_files)
     endif()
   endforeach()
 endforeach()
+# The Python package imports from there (where the interpreter has its dependencies).
+if(PYTHON)
+  run("import of the installed Python package" ${CMAKE_COMMAND} -E env
+      PYTHONPATH=${prefix}/lib/python3/dist-packages ${PYTHON} -c "print(__import__('onion').__file__)")
+  get_filename_component(real_prefix ${prefix} REALPATH)
+  if(NOT run_output MATCHES "^${real_prefix}/lib/python3/dist-packages/onion/__init__.py")
+    message(FATAL_ERROR "install test: import onion found '${run_output}'")
+  endif()
+endif()
 run("installed onion --version" ${prefix}/${BINDIR}/onion --version)
 if(NOT run_output MATCHES "onion ${ONION_VERSION}")
   message(FATAL_ERROR "install test: installed onion --version printed '${run_output}'")
