@@ -408,6 +408,9 @@ int main(int argc, char** argv) {
   sweep->add_flag("--retry-failed", sweep_command.retry_failed,
                   "run failed runs again instead of keeping them");
   sweep->add_flag("--quiet", sweep_command.quiet, "no progress lines");
+  sweep->add_flag("--plan", sweep_command.plan_only,
+                  "write tasks.txt, results.csv and slurm.sh (a Slurm job array of the runs "
+                  "not finished yet) and run nothing");
 
   try {
     app.parse(argc, argv);

@@ -130,16 +130,56 @@ std::vector<std::string> run_command(const fs::path& input_from_out, const fs::p
   return argv;
 }
 
-std::string tasks_text(const fs::path& input_from_out, const fs::path& out,
+// One line per run, for sh from OUT: its folder made, then `onion run` by the onion that
+// wrote the line (a bare `onion` may be no onion at all on a batch node), its stderr kept in
+// the folder as the sweep's own runs keep it.
+std::string tasks_text(const fs::path& onion, const fs::path& input_from_out, const fs::path& out,
                        const std::vector<Run>& runs) {
   std::string text;
   for (const Run& run : runs) {
+    std::vector<std::string> command = run_command(input_from_out, out, run, Start::fresh);
+    command.front() = onion.string();
     std::vector<std::string> words;
-    for (const std::string& word : run_command(input_from_out, out, run, Start::fresh))
-      words.push_back(shell_word(word));
-    text += fmt::format("{}\n", fmt::join(words, " "));
+    for (const std::string& word : command) words.push_back(shell_word(word));
+    const std::string folder = shell_word((fs::path("runs") / run.name).string());
+    text += fmt::format("mkdir -p {} && exec {} 2> {}/stderr.txt\n", folder, fmt::join(words, " "),
+                        folder);
   }
   return text;
+}
+
+// "1,3,5-9": the 1-based lines of `pending`, ascending, as sbatch --array takes them.
+std::string array_ranges(const std::vector<std::size_t>& pending) {
+  std::vector<std::string> parts;
+  for (std::size_t k = 0; k < pending.size();) {
+    std::size_t end = k;
+    while (end + 1 < pending.size() && pending[end + 1] == pending[end] + 1) ++end;
+    parts.push_back(end == k ? fmt::format("{}", pending[k] + 1)
+                             : fmt::format("{}-{}", pending[k] + 1, pending[end] + 1));
+    k = end + 1;
+  }
+  return fmt::format("{}", fmt::join(parts, ","));
+}
+
+// A Slurm job array whose task i runs line i of OUT/tasks.txt from OUT; Slurm's own output
+// goes to OUT/slurm/. Only the runs the sweep would run are in the array.
+std::string slurm_script(const fs::path& out, const std::string& name,
+                         const std::vector<std::size_t>& pending) {
+  return fmt::format(
+      "#!/bin/sh\n"
+      "# onion sweep --plan: one array task per line of tasks.txt not finished yet.\n"
+      "# Submit with: sbatch {}/slurm.sh  (add --time, --mem, --partition as the cluster needs;\n"
+      "# more than MaxArraySize tasks must be split). Then `onion sweep` on the sweep file\n"
+      "# collects the results.\n"
+      "#SBATCH --job-name={}\n"
+      "#SBATCH --array={}\n"
+      "#SBATCH --ntasks=1\n"
+      "#SBATCH --output={}/slurm/%A_%a.out\n"
+      "cd {} || exit 1\n"
+      "line=$(sed -n \"${{SLURM_ARRAY_TASK_ID}}p\" tasks.txt)\n"
+      "exec sh -c \"$line\"\n",
+      shell_word(out.string()), name, array_ranges(pending), out.string(),
+      shell_word(out.string()));
 }
 
 std::string duration(double seconds) {
@@ -180,8 +220,10 @@ class Sweep {
     const FolderLock lock(sweep_.out, "sweep.lock", "sweep");
     plan();
     input_from_out_ = fs::relative(sweep_.input, sweep_.out);
-    write_text_atomic(sweep_.out / "tasks.txt", tasks_text(input_from_out_, sweep_.out, runs_));
+    write_text_atomic(sweep_.out / "tasks.txt",
+                      tasks_text(onion_path(), input_from_out_, sweep_.out, runs_));
     write_results();
+    if (command_.plan_only) return write_plan();
     std::deque<std::size_t> queue;
     for (std::size_t i = 0; i < runs_.size(); ++i)
       if (tasks_[i].start == Start::keep)
@@ -244,6 +286,35 @@ class Sweep {
           plan_start(tasks_[i].dir, expected_config(run_options(sweep_, runs_[i]), runs_[i]),
                      command_.retry_failed, rows_[i]);
     }
+  }
+
+  // The program that runs the tasks, as a path a batch node can run (/proc/self/exe is this
+  // process's own).
+  [[nodiscard]] fs::path onion_path() const {
+    std::error_code ec;
+    const fs::path target = fs::read_symlink(command_.executable, ec);
+    return ec ? fs::absolute(command_.executable) : target;
+  }
+
+  int write_plan() const {
+    std::vector<std::size_t> pending;
+    for (std::size_t i = 0; i < runs_.size(); ++i)
+      if (tasks_[i].start != Start::keep) pending.push_back(i);
+    fs::create_directories(sweep_.out / "slurm");
+    if (pending.empty()) {
+      fs::remove(sweep_.out / "slurm.sh");
+    } else {
+      write_text_atomic(sweep_.out / "slurm.sh",
+                        slurm_script(sweep_.out, command_.file.stem().string(), pending));
+    }
+    fmt::print(stderr, "onion: sweep: {} runs in {}, {} to run: {}\n", runs_.size(),
+               sweep_.out.string(), pending.size(),
+               pending.empty()
+                   ? "nothing to submit"
+                   : fmt::format("sbatch {}/slurm.sh, or run the lines of tasks.txt; onion sweep "
+                                 "{} again collects the results",
+                                 sweep_.out.string(), command_.file.string()));
+    return 0;
   }
 
   void say(const std::string& line) const {

@@ -6,3 +6,11 @@ if(ONION_PYTHON)
                    --out ${CMAKE_CURRENT_BINARY_DIR}/jobs_and_resume)
   set_tests_properties(sweep.jobs_and_resume PROPERTIES LABELS sweep)
 endif()
+# onion sweep --plan: tasks.txt and a Slurm job array run outside the sweep, then collected,
+# bit-identical to a local sweep.
+if(ONION_PYTHON)
+  add_test(NAME sweep.plan
+           COMMAND ${ONION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/plan_test.py --onion $<TARGET_FILE:onion>
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/plan)
+  set_tests_properties(sweep.plan PROPERTIES LABELS sweep)
+endif()

@@ -114,15 +114,18 @@ struct SweepCommand {
   std::optional<unsigned> jobs;              // --jobs, over [sweep] jobs
   bool retry_failed = false;                 // run failed runs again instead of keeping them
   bool quiet = false;                        // no progress lines
+  // --plan: write OUT/tasks.txt, OUT/results.csv and OUT/slurm.sh (a job array over the runs
+  // not finished yet) and run nothing; `onion sweep` again collects what the tasks wrote.
+  bool plan_only = false;
   // The onion to run each task with; /proc/self/exe is the running program itself, even if
   // its file is rebuilt during the sweep.
   std::filesystem::path executable = "/proc/self/exe";
 };
 
-// Runs the sweep; returns the exit code: 0 when every run is ok, 1 when some failed, 128 +
-// the signal when SIGINT or SIGTERM stopped it (runs finished so far are kept; running the
-// same command again resumes). Throws InputError for a bad sweep file or a bad run input,
-// before anything runs.
+// Runs the sweep (or, with plan_only, writes its plan); returns the exit code: 0 when every run is
+// ok, 1 when some failed, 128 + the signal when SIGINT or SIGTERM stopped it (runs finished so far
+// are kept; running the same command again resumes). Throws InputError for a bad sweep file or a
+// bad run input, before anything runs.
 int run_sweep(const SweepCommand& command);
 
 }  // namespace onion::sweep
