@@ -1,6 +1,7 @@
 // The onion command-line program: parses the command line and hands over to the library.
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <iostream>
@@ -8,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -74,6 +76,35 @@ int run_and_report(onion::Simulation& sim, const std::filesystem::path& dir,
   onion::sim::catch_stop_signals();
   sim.set_wall_limit(request.wall_limit);
   return report(sim.run(dir), dir, request.quiet);
+}
+
+// The number of processes an MPI launcher (mpirun, mpiexec: Open MPI, MPICH and the launchers
+// that speak PMI) started together with this one, and this one's rank; 1 and 0 outside one.
+struct MpiPlace {
+  long size = 1, rank = 0;
+};
+MpiPlace mpi_place() {
+  const auto number = [](const char* name) -> long {
+    const char* text = std::getenv(name);
+    return text != nullptr ? std::strtol(text, nullptr, 10) : -1;
+  };
+  for (const auto& [size, rank] : {std::pair{"OMPI_COMM_WORLD_SIZE", "OMPI_COMM_WORLD_RANK"},
+                                   std::pair{"PMI_SIZE", "PMI_RANK"}})
+    if (number(size) > 0) return {number(size), std::max(0L, number(rank))};
+  return {};
+}
+
+// `onion run` is one process: N copies under mpirun would all write into one folder (and one
+// died on HDF5's lock). Rank 0 says so; the others exit with it, silently.
+void refuse_under_mpi() {
+  const MpiPlace place = mpi_place();
+  if (place.size <= 1) return;
+  if (place.rank != 0) std::exit(exit_input);
+  throw onion::InputError(fmt::format(
+      "onion run is one process, and an MPI launcher started {} of it: they would all write "
+      "into one folder; run it without mpirun (many runs over many machines: onion sweep "
+      "--plan)",
+      place.size));
 }
 
 // Two runs writing into one folder would interleave their snapshots and history; a sweep's
@@ -423,6 +454,7 @@ int main(int argc, char** argv) {
     return exit_input;
   }
   try {
+    if (*run) refuse_under_mpi();
     RunRequest request{out, sets, quiet, check, {}};
     if (*run && !wall_limit.empty())
       request.wall_limit = onion::sim::WallLimit(

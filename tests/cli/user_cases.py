@@ -1,7 +1,8 @@
 """What a user meets around a run (issue 21), case by case: a finished run.h5 read alone after
 it is copied elsewhere, the build and the --out a run records, `--set` before the input file,
 `onion --version`, `run --check`, `run --wall-limit` with the restart that continues it, and
-the unit of every dataset as astropy and unyt read it.
+the unit of every dataset as astropy and unyt read it, and a run started several times by an
+MPI launcher.
 Each case prints ok or FAIL with why.
 
 usage: user_cases.py --onion ONION --out DIR
@@ -230,8 +231,43 @@ def units_parse(args, out):
     return ""
 
 
+def refused_under_mpi(args, out):
+    """N copies of `onion run` from one MPI launcher are refused: rank 0 says why in one line,
+    every rank exits 2, nothing is written. The launchers' variables stand for mpirun here;
+    with Open MPI's mpirun on the machine, it is run for real too."""
+    run = os.path.join(out, "mpi")
+    argv = [args.onion, "run", POLYTROPE, "--out", run, *SHORT]
+    for size, rank in (("OMPI_COMM_WORLD_SIZE", "OMPI_COMM_WORLD_RANK"), ("PMI_SIZE", "PMI_RANK")):
+        for r in ("0", "1"):
+            p = subprocess.run(argv, capture_output=True, text=True, timeout=60,
+                               env=dict(os.environ, **{size: "3", rank: r}))
+            lines = p.stderr.strip().splitlines()
+            expected = 1 if r == "0" else 0
+            if p.returncode != 2 or len(lines) != expected or (lines and "MPI launcher started 3" not in lines[0]):
+                return f"{size} = 3, rank {r}: exit {p.returncode}, stderr {lines!r}"
+    if os.path.exists(run):
+        return "a refused run wrote its folder"
+    p = subprocess.run(argv, capture_output=True, text=True, timeout=60,
+                       env=dict(os.environ, OMPI_COMM_WORLD_SIZE="1", OMPI_COMM_WORLD_RANK="0"))
+    if p.returncode != 0:
+        return f"one rank: exit {p.returncode}, {p.stderr!r}"
+    mpirun = shutil.which("mpirun")
+    if mpirun and "Open MPI" not in subprocess.run([mpirun, "--version"], capture_output=True,
+                                                   text=True, timeout=30).stdout:
+        mpirun = None  # its options differ (MPICH)
+    if mpirun:
+        shutil.rmtree(run)
+        p = subprocess.run([mpirun, "--allow-run-as-root", "--oversubscribe", "-n", "2", *argv],
+                           capture_output=True, text=True, timeout=120)
+        if p.returncode == 0 or "MPI launcher started 2" not in p.stderr or os.path.exists(run):
+            return f"mpirun -n 2: exit {p.returncode}, {p.stderr[:200]!r}"
+    else:
+        print("     (no Open MPI mpirun on this machine: the launchers' variables only)")
+    return ""
+
+
 CASES = [copied_alone, killed_copy_fails_loudly, provenance, set_before_input, cooling_curve_spacing,
-         check_prints_resolved, wall_limit_then_restart, units_parse]
+         check_prints_resolved, wall_limit_then_restart, units_parse, refused_under_mpi]
 
 
 def main():
