@@ -1,4 +1,5 @@
-# python.package: the Python package (python/onion) by pytest, on runs of this build's onion,
+# python.package: the Python package (python/onion) and the tutorial notebook
+# (examples/tutorial.ipynb) by pytest, on runs of this build's onion,
 # imported from the build tree (PROJECT_BINARY_DIR/python). Figures of its plotting helpers go
 # to figures/ here.
 if(NOT ONION_PYTHON)

@@ -108,3 +108,18 @@ def test_plots(collapse):
         if FIGURES:
             os.makedirs(FIGURES, exist_ok=True)
             fig.savefig(os.path.join(FIGURES, f"{name}.png"), dpi=90)
+
+
+def test_tutorial_notebook(tmp_path):
+    """examples/tutorial.ipynb runs from start to end (nbclient, Debian's python3 kernel)."""
+    nbclient = pytest.importorskip("nbclient")
+    nbformat = pytest.importorskip("nbformat")
+    notebook = nbformat.read(os.path.join(ROOT, "examples", "tutorial.ipynb"), as_version=4)
+    os.environ.update(ONION_REPO=os.path.abspath(ROOT), ONION_TUTORIAL_OUT=str(tmp_path))
+    nbclient.NotebookClient(notebook, timeout=600, kernel_name="python3",
+                            resources={"metadata": {"path": os.path.join(ROOT, "examples")}}).execute()
+    outputs = [o for cell in notebook.cells if cell.cell_type == "code" for o in cell.outputs]
+    assert not [o for o in outputs if o.output_type == "error"]
+    assert sum(o.output_type == "display_data" for o in outputs) >= 3  # the figures
+    if FIGURES:
+        nbformat.write(notebook, os.path.join(FIGURES, "tutorial.ipynb"))
