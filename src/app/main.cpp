@@ -28,6 +28,8 @@
 #include "onion/io/text_file.hpp"
 #include "onion/problems/polytrope.hpp"
 #include "onion/setup/config.hpp"
+#include "onion/sim/commands.hpp"
+#include "onion/sim/run_folder.hpp"
 #include "onion/sim/simulation.hpp"
 #include "onion/sim/stop_request.hpp"
 #include "onion/sim/wall_limit.hpp"
@@ -72,10 +74,10 @@ int report(const onion::RunSummary& s, const std::filesystem::path& dir, bool qu
 // polytrope's relaxation, may take minutes) it ends the process at once, as nothing is
 // written yet.
 int run_and_report(onion::Simulation& sim, const std::filesystem::path& dir,
-                   const RunRequest& request) {
+                   const RunRequest& request, bool fresh) {
   onion::sim::catch_stop_signals();
   sim.set_wall_limit(request.wall_limit);
-  return report(sim.run(dir), dir, request.quiet);
+  return report(fresh ? onion::run_in_folder(sim, dir) : sim.run(dir), dir, request.quiet);
 }
 
 // The number of processes an MPI launcher (mpirun, mpiexec: Open MPI, MPICH and the launchers
@@ -107,12 +109,6 @@ void refuse_under_mpi() {
       place.size));
 }
 
-// Two runs writing into one folder would interleave their snapshots and history; a sweep's
-// runs lock their own folders below the sweep's.
-onion::FolderLock run_lock(const std::filesystem::path& dir) {
-  return {dir, "run.lock", "run"};
-}
-
 // With --check: the input checked as far as a run would check it before its first step (the
 // keys, then the initial state, which is built: a polytrope's relaxation included), and the
 // options printed resolved, every key with its value, as /config records them; nothing is
@@ -129,9 +125,7 @@ int run_command(const std::string& input, const RunRequest& request) {
     std::cout << resolved;
     return 0;
   }
-  onion::create_folder(dir);
-  const onion::FolderLock lock = run_lock(dir);
-  return run_and_report(sim, dir, request);
+  return run_and_report(sim, dir, request, true);
 }
 
 // Continues the run in `dir` from its checkpoint. The options are the checkpoint's, or those
@@ -143,7 +137,7 @@ int restart_command(const std::filesystem::path& dir, const std::string& input,
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec))
     throw onion::InputError(fmt::format("cannot restart {}: no such folder", dir.string()));
-  const onion::FolderLock lock = run_lock(dir);
+  const onion::FolderLock lock = onion::run_lock(dir);
   const onion::Checkpoint cp = onion::read_checkpoint(dir / "checkpoint.h5");
   // The resolved input of the checkpoint, where the user can read it.
   const std::filesystem::path saved_file = dir / "checkpoint.toml";
@@ -171,7 +165,7 @@ int restart_command(const std::filesystem::path& dir, const std::string& input,
     std::cout << onion::to_toml(sim.options());
     return 0;
   }
-  return run_and_report(sim, dir, request);
+  return run_and_report(sim, dir, request, false);
 }
 
 // The radial modes of the relaxed polytrope of an input file, as JSON on stdout.
@@ -215,13 +209,7 @@ int cooling_curve_command(const std::string& input, const std::vector<std::strin
     overrides.push_back("cooling.uvb=table");
     overrides.push_back("cooling.uvb_file=" + uvb_file);
   }
-  const onion::Options opts =
-      input.empty() ? onion::default_options(overrides) : onion::load_options(input, overrides);
-  request.cooling = opts.cooling;
-  request.gamma = opts.gas.gamma;
-  std::ostringstream csv;
-  onion::cooling::write_cooling_curve(csv, request);
-  write_output("--out", out, csv.str());
+  write_output("--out", out, onion::cooling_curve_csv(input, overrides, request));
   return 0;
 }
 
@@ -234,15 +222,7 @@ int parcel_command(const std::string& input, const std::vector<std::string>& set
   if (!parsed)
     throw onion::InputError(fmt::format("--mode {}: must be isochoric or isobaric", mode));
   request.mode = *parsed;
-  const onion::Options opts =
-      input.empty() ? onion::default_options(sets) : onion::load_options(input, sets);
-  request.cooling = opts.cooling;
-  request.gamma = opts.gas.gamma;
-  request.c_cool = opts.scheme.c_cool;
-  request.units = {opts.units.length_cm, opts.units.mass_g};
-  std::ostringstream csv;
-  onion::energy::write_parcel(csv, request);
-  write_output("--out", out, csv.str());
+  write_output("--out", out, onion::parcel_csv(input, sets, request));
   return 0;
 }
 

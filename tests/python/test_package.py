@@ -123,3 +123,81 @@ def test_tutorial_notebook(tmp_path):
     assert sum(o.output_type == "display_data" for o in outputs) >= 3  # the figures
     if FIGURES:
         nbformat.write(notebook, os.path.join(FIGURES, "tutorial.ipynb"))
+
+
+# The computations in this process (onion._onion) against the command line's.
+import sys  # noqa: E402
+import threading  # noqa: E402
+
+sys.path.insert(0, os.path.join(ROOT, "tests", "determinism"))
+from check import compare_runs  # noqa: E402
+
+POLYTROPE = os.path.join(ROOT, "examples", "polytrope.toml")
+SHORT = {"polytrope.relax_time": 0.0, "initial.n_shells": 60, "run.t_end": 5.0}
+
+
+def test_run_in_process_is_the_command_line_run(tmp_path):
+    cli = tmp_path / "cli"
+    run_onion("run", POLYTROPE, "--out", str(cli), "--quiet",
+              *[a for k, v in SHORT.items() for a in ("--set", f"{k}={v}")])
+    here = onion.run(POLYTROPE, out=tmp_path / "here", set=SHORT)
+    assert isinstance(here, onion.Run) and here.summary["status"] == "ok"
+    assert compare_runs(str(cli), str(tmp_path / "here")) == []
+    # A dict over the defaults: the same keys as a file holding them.
+    as_dict = onion.run({"initial": {"profile": "tophat", "n_shells": 40}, "run": {"t_end": 2.0}},
+                        out=tmp_path / "dict")
+    assert as_dict.config["initial"]["profile"] == "tophat" and len(as_dict) >= 2
+
+
+def test_bad_input_raises_with_the_command_lines_message(tmp_path):
+    with pytest.raises(onion.InputError, match=r"gas.gamma=0.5: must be > 1") as caught:
+        onion.run(POLYTROPE, out=tmp_path / "bad", set={"gas.gamma": 0.5})
+    assert isinstance(caught.value, ValueError) and not (tmp_path / "bad").exists()
+    with pytest.raises(onion.InputError, match=r"--T-end 20000: must be in \(0, T-start = 10000\)"):
+        onion.parcel(T_start=1e4, T_end=2e4)
+    with pytest.raises(TypeError, match="must be a bool, number or string"):
+        onion.run({"initial": {"n_shells": [1, 2]}}, out=tmp_path / "list")
+
+
+def csv_columns(text):
+    return onion.api._columns(text)
+
+
+def test_curves_are_the_command_lines():
+    cli = csv_columns(run_onion("cooling-curve", "--T-min", "1e4", "--T-max", "1e8",
+                                "--points-per-dex", "10").stdout)
+    here = onion.cooling_curve(T_min=1e4, T_max=1e8, points_per_dex=10)
+    assert cli.keys() == here.keys() and all(np.array_equal(cli[k], here[k]) for k in cli)
+    cli = csv_columns(run_onion("parcel", "--integrator", "cvode", "--T-start", "1e6").stdout)
+    here = onion.parcel(integrator="cvode", T_start=1e6)
+    assert all(np.array_equal(cli[k], here[k]) for k in cli)
+    cli = csv_columns(run_onion("similarity", "--gamma", "1.4").stdout)
+    here = onion.similarity(1.4)
+    assert all(np.array_equal(cli[k], here[k]) for k in cli)
+
+
+def test_a_run_releases_the_gil(tmp_path):
+    """Python goes on while a run computes: the main thread counts while the run's thread
+    is alive (with the GIL held it would not count at all)."""
+    worker = threading.Thread(target=onion.run, args=(POLYTROPE,),
+                              kwargs={"out": tmp_path / "long",
+                                      "set": dict(SHORT, **{"run.t_end": 300.0})})
+    worker.start()
+    counted = 0
+    while worker.is_alive():
+        counted += 1
+    worker.join()
+    assert counted > 1000 and onion.Run(tmp_path / "long").summary["status"] == "ok"
+
+
+def test_sweep_from_python(tmp_path):
+    sweep = tmp_path / "s.toml"
+    sweep.write_text(f'[sweep]\ninput = "{POLYTROPE}"\n[sweep.set]\n"run.t_end" = 2.0\n'
+                     '"polytrope.relax_time" = 0.0\n"initial.n_shells" = 40\n'
+                     '[sweep.vary]\n"polytrope.amplitude" = [0.01, 0.02]\n')
+    result = onion.sweep(sweep, jobs=2)
+    assert list(result.results["status"]) == ["ok", "ok"]
+    assert os.path.samefile(result.folder, tmp_path / "s")
+    sweep.write_text(sweep.read_text().replace('"run.t_end" = 2.0', '"run.t_end" = -1.0'))
+    with pytest.raises(onion.InputError, match="run.t_end"):
+        onion.sweep(sweep)
