@@ -161,21 +161,21 @@ def check_prints_resolved(args, out):
 
 
 def wall_limit_then_restart(args, out):
-    """--wall-limit 0:02 ends a longer run before 2 s with a checkpoint and exit code 3;
-    --restart then finishes it, bit-identical to the run never stopped."""
+    """--wall-limit 0:01 ends a run at once (its reserve is a second at least) with a checkpoint
+    and exit code 3, before the second is up; --restart then finishes it, bit-identical to the
+    run never stopped. (When a longer limit stops a run is the unit test's, test_wall_limit.)"""
     limited, whole = os.path.join(out, "limited"), os.path.join(out, "whole")
-    # About 4 s of run (examples/polytrope.toml, 100 shells, to t = 1500).
     sets = ["--set", "polytrope.relax_time=0", "--set", "initial.n_shells=100",
-            "--set", "run.t_end=1500"]
+            "--set", "run.t_end=150"]
     code, _, err = onion(args, "run", POLYTROPE, "--out", limited, "--quiet", *sets,
-                         "--wall-limit", "0:02")
+                         "--wall-limit", "0:01")
     lines = err.strip().splitlines()
-    if code != 3 or len(lines) != 1 or "before the wall-clock limit --wall-limit 0:02" not in lines[0]:
+    if code != 3 or len(lines) != 1 or "before the wall-clock limit --wall-limit 0:01" not in lines[0]:
         return f"exit {code}, stderr {lines!r}"
     with open(os.path.join(limited, "summary.json")) as f:
         summary = json.load(f)
-    if summary["status"] != "interrupted" or not summary["wall_seconds"] < 2.0:
-        return f"summary {summary['status']}, {summary['wall_seconds']} wall s"
+    if summary["status"] != "interrupted" or not summary["wall_seconds"] < 1.0 or summary["steps"] < 1:
+        return f"summary {summary['status']}, {summary['wall_seconds']} wall s, {summary['steps']} steps"
     if not os.path.exists(os.path.join(limited, "checkpoint.h5")):
         return "no checkpoint"
     code, _, err = onion(args, "run", "--restart", limited, "--quiet")
