@@ -15,13 +15,19 @@ from .run import Run, Snapshot
 from .sweep import Sweep
 
 try:
+    from . import _onion  # noqa: F401 (the extension module, if it was built)
+except ImportError:
+    _onion = None
+
+if _onion is not None:
     from .api import (InputError, NumericalError, cooling_curve, onion_binary, parcel, run,
                       similarity, sweep)
-except ImportError as missing:  # built without pybind11: the reader alone
-    _why = str(missing)
-
+else:
     def _unavailable(*args, **kwargs):
-        raise ImportError(f"onion was built without its extension module onion._onion ({_why})")
+        import os
+        raise ImportError(f"onion: no extension module onion._onion in {os.path.dirname(__file__)}: "
+                          "it is built where pybind11-dev and python3-dev are installed, and not "
+                          "under the sanitizers; the reader (onion.Run, onion.Sweep) works without")
 
     run = cooling_curve = parcel = similarity = sweep = _unavailable
 

@@ -133,9 +133,15 @@ sys.path.insert(0, os.path.join(ROOT, "tests", "determinism"))
 from check import compare_runs  # noqa: E402
 
 POLYTROPE = os.path.join(ROOT, "examples", "polytrope.toml")
+# The extension module is not built under the sanitizers (python3 would need their runtime
+# preloaded), nor without pybind11: the reader is tested, the computations are skipped.
+needs_module = pytest.mark.skipif(
+    onion.run.__name__ == "_unavailable",
+    reason="onion._onion not built (sanitizer build, or no pybind11-dev)")
 SHORT = {"polytrope.relax_time": 0.0, "initial.n_shells": 60, "run.t_end": 5.0}
 
 
+@needs_module
 def test_run_in_process_is_the_command_line_run(tmp_path):
     cli = tmp_path / "cli"
     run_onion("run", POLYTROPE, "--out", str(cli), "--quiet",
@@ -149,6 +155,7 @@ def test_run_in_process_is_the_command_line_run(tmp_path):
     assert as_dict.config["initial"]["profile"] == "tophat" and len(as_dict) >= 2
 
 
+@needs_module
 def test_bad_input_raises_with_the_command_lines_message(tmp_path):
     with pytest.raises(onion.InputError, match=r"gas.gamma=0.5: must be > 1") as caught:
         onion.run(POLYTROPE, out=tmp_path / "bad", set={"gas.gamma": 0.5})
@@ -163,6 +170,7 @@ def csv_columns(text):
     return onion.api._columns(text)
 
 
+@needs_module
 def test_curves_are_the_command_lines():
     cli = csv_columns(run_onion("cooling-curve", "--T-min", "1e4", "--T-max", "1e8",
                                 "--points-per-dex", "10").stdout)
@@ -176,6 +184,7 @@ def test_curves_are_the_command_lines():
     assert all(np.array_equal(cli[k], here[k]) for k in cli)
 
 
+@needs_module
 def test_a_run_releases_the_gil(tmp_path):
     """Python goes on while a run computes: the main thread counts while the run's thread
     is alive (with the GIL held it would not count at all)."""
@@ -190,6 +199,7 @@ def test_a_run_releases_the_gil(tmp_path):
     assert counted > 1000 and onion.Run(tmp_path / "long").summary["status"] == "ok"
 
 
+@needs_module
 def test_sweep_from_python(tmp_path):
     sweep = tmp_path / "s.toml"
     sweep.write_text(f'[sweep]\ninput = "{POLYTROPE}"\n[sweep.set]\n"run.t_end" = 2.0\n'
