@@ -3,6 +3,7 @@
 // number of repetitions, the best of which is reported) and the description of the build
 // printed with its figures, so that they can be reproduced.
 #include <cstdlib>
+#include <ctime>
 #include <iostream>
 #include <optional>
 
@@ -27,6 +28,14 @@ inline std::optional<Budget> parse_budget(int argc, char** argv, double default_
     return std::nullopt;
   }
   return b;
+}
+
+// The calling thread's CPU seconds: on a shared machine the wall clock also counts the time
+// other processes hold the core, which made repeated measurements differ by a factor 1.5-2.
+inline double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 inline nlohmann::ordered_json build_info() {

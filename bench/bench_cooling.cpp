@@ -33,13 +33,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// The calling thread's CPU seconds: on a shared machine the wall clock also counts the time
-// other processes hold the core, which made repeated measurements differ by a factor 1.5-2.
-double cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
+using onion::bench::cpu_seconds;
 using namespace onion;
 using namespace onion::cooling;
 

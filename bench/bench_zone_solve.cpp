@@ -39,11 +39,7 @@ namespace {
 
 using namespace onion;
 
-double cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
+using onion::bench::cpu_seconds;
 
 // The zones in code units (solar radius and mass, as `onion parcel` uses).
 struct ZoneSet {

@@ -358,7 +358,8 @@ RunSummary Simulation::run(const std::filesystem::path& out_dir) {
   };
   try {
     while (more_steps()) {
-      const double step_start = progress.wall_seconds();
+      // Clock reads in the loop only for a run with a wall-clock limit.
+      const double step_start = wall_limit_.set() ? progress.wall_seconds() : 0.0;
       if (state_.gas.zones() == 0 && state_.dark.size() == 0) {
         // Nothing bounds the timestep of an empty run, and nothing would change.
         summary_.note =
@@ -383,12 +384,14 @@ RunSummary Simulation::run(const std::filesystem::path& out_dir) {
         stop("interrupted by " + sim::signal_name(signal));
         break;
       }
-      wall_limit_.step_took(progress.wall_seconds() - step_start);
-      if (more_steps() && wall_limit_.reached(sim::WallLimit::Clock::now(),
-                                              static_cast<long>(out_->snapshots_written()))) {
-        checkpoint();  // the limit is there to be continued from
-        stop("stopped before the wall-clock limit --wall-limit " + wall_limit_.text());
-        break;
+      if (wall_limit_.set()) {
+        wall_limit_.step_took(progress.wall_seconds() - step_start);
+        if (more_steps() && wall_limit_.reached(sim::WallLimit::Clock::now(),
+                                                static_cast<long>(out_->snapshots_written()))) {
+          checkpoint();  // the limit is there to be continued from
+          stop("stopped before the wall-clock limit --wall-limit " + wall_limit_.text());
+          break;
+        }
       }
     }
   } catch (const NumericalError& e) {

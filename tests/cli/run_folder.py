@@ -4,16 +4,17 @@ exit code, the one line on stderr and what the folder holds afterwards.
 
 usage: run_folder.py --onion ONION --out DIR
 """
-import argparse
 import json
 import os
-import shutil
 import signal
 import subprocess
 import sys
 import time
 
 import h5py
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from case_runner import run_cases  # noqa: E402
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
 sys.path.insert(0, os.path.join(ROOT, "tests", "determinism"))
@@ -158,18 +159,7 @@ CASES = [second_run_refused, sigterm_then_restart, sigint, sighup, sigterm_durin
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--onion", required=True)
-    ap.add_argument("--out", required=True)
-    args = ap.parse_args()
-    shutil.rmtree(args.out, ignore_errors=True)
-    os.makedirs(args.out)
-    failed = 0
-    for case in CASES:
-        why = case(args.onion, os.path.join(args.out, case.__name__))
-        print(("ok   " if not why else "FAIL ") + case.__name__ + (f": {why}" if why else ""))
-        failed += bool(why)
-    sys.exit(1 if failed else 0)
+    run_cases(CASES, lambda args: args.onion)
 
 
 if __name__ == "__main__":

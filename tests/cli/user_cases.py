@@ -7,7 +7,6 @@ Each case prints ok or FAIL with why.
 
 usage: user_cases.py --onion ONION --out DIR
 """
-import argparse
 import json
 import math
 import os
@@ -19,6 +18,9 @@ import time
 import tomllib
 
 import h5py
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from case_runner import run_cases  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "determinism"))
 from check import compare_runs  # noqa: E402
@@ -271,18 +273,7 @@ CASES = [copied_alone, killed_copy_fails_loudly, provenance, set_before_input, c
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--onion", required=True)
-    ap.add_argument("--out", required=True)
-    args = ap.parse_args()
-    shutil.rmtree(args.out, ignore_errors=True)
-    os.makedirs(args.out)
-    failed = 0
-    for case in CASES:
-        why = case(args, os.path.join(args.out, case.__name__))
-        print(("ok   " if not why else "FAIL ") + case.__name__ + (f": {why}" if why else ""))
-        failed += bool(why)
-    sys.exit(1 if failed else 0)
+    run_cases(CASES)
 
 
 if __name__ == "__main__":
