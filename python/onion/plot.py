@@ -8,6 +8,15 @@ _LABELS = {"rho": "density", "p": "pressure", "T": "temperature", "u": "specific
            "v": "velocity", "q": "artificial viscosity", "m": "enclosed mass"}
 
 
+def _log_scale(ax, values):
+    """Log y, down to 1e-6 of the largest value: cold gas (T near 0 before its shock) would
+    otherwise squash every other profile to the top of the panel."""
+    positive = np.asarray(values)[np.asarray(values) > 0]
+    if positive.size:
+        ax.set_yscale("log")
+        ax.set_ylim(bottom=max(positive.min(), 1e-6 * positive.max()))
+
+
 def _radius(snapshot, field, r_unit):
     gas = snapshot.gas
     edge = len(gas[field]) == len(gas["r"])
@@ -28,8 +37,8 @@ def profiles(snapshot, fields=("rho", "T", "v", "p"), r_unit="kpc"):
         values = snapshot.gas[name]
         ax.plot(_radius(snapshot, name, r_unit).v, np.asarray(values), lw=1)
         ax.set_xscale("log")
-        if name in _LOG and np.any(np.asarray(values) > 0):
-            ax.set_yscale("log")
+        if name in _LOG:
+            _log_scale(ax, values)
         ax.set_xlabel(f"r [{r_unit}]")
         ax.set_ylabel(_axis_label(name, values))
     fig.suptitle(f"{snapshot!r}", fontsize=9)
@@ -46,7 +55,7 @@ def every_snapshot(run, field="T", r_unit="kpc", cmap="viridis"):
         ax.plot(_radius(snapshot, field, r_unit).v, np.asarray(values), color=colour, lw=0.8)
     ax.set_xscale("log")
     if field in _LOG:
-        ax.set_yscale("log")
+        _log_scale(ax, np.concatenate([np.asarray(s.gas[field]) for s in run.snapshots]))
     ax.set_xlabel(f"r [{r_unit}]")
     ax.set_ylabel(_axis_label(field, run.snapshots[0].gas[field]))
     mappable = plt.cm.ScalarMappable(cmap=cmap, norm=plt.Normalize(run.times[0].to("Gyr").v,
