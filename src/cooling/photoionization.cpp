@@ -56,7 +56,12 @@ double simpson_step(const std::function<double(double)>& f, double a, double b, 
   const double left = (m - a) / 6.0 * (fa + 4.0 * flm + fm);
   const double right = (b - m) / 6.0 * (fm + 4.0 * frm + fb);
   const double delta = left + right - whole;
-  if (depth <= 0 || std::abs(delta) <= 15.0 * tol) return left + right + delta / 15.0;
+  // Refinement ends also where the difference is rounding (a spectrum spanning many decades
+  // set the tolerance below it, and every interval split to the depth limit: 2^40 calls), or
+  // NaN (a spectrum beyond double range; the caller sees the NaN).
+  const double rounding = 1e-14 * (std::abs(left) + std::abs(right));
+  if (depth <= 0 || !(std::abs(delta) > std::max(15.0 * tol, rounding)))
+    return left + right + delta / 15.0;
   return simpson_step(f, a, m, fa, flm, fm, left, 0.5 * tol, depth - 1) +
          simpson_step(f, m, b, fm, frm, fb, right, 0.5 * tol, depth - 1);
 }

@@ -268,8 +268,19 @@ def refused_under_mpi(args, out):
     return ""
 
 
+def huge_spectrum_finishes(args, out):
+    """A UV spectrum with a J_nu of 2e67 (an input the fuzzer found) computes its rates in
+    seconds: the adaptive Simpson rule stops at rounding instead of splitting every interval
+    to its depth limit."""
+    table = os.path.join(os.path.dirname(os.path.abspath(__file__)), "spectrum_huge.txt")
+    code, _, err = onion(args, "cooling-curve", "--set", "cooling.uvb=spectrum",
+                         "--set", f"cooling.uvb_file={table}", "--points-per-dex", "5")
+    return "" if code in (0, 2) else f"exit {code}, {err[-200:]!r}"
+
+
 CASES = [copied_alone, killed_copy_fails_loudly, provenance, set_before_input, cooling_curve_spacing,
-         check_prints_resolved, wall_limit_then_restart, units_parse, refused_under_mpi]
+         check_prints_resolved, wall_limit_then_restart, units_parse, refused_under_mpi,
+         huge_spectrum_finishes]
 
 
 def main():
