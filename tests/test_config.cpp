@@ -68,7 +68,7 @@ TEST_CASE("the registry is consistent with Options") {
     CHECK_FALSE(key.unit.empty());
     CHECK_FALSE(key.meaning.empty());
   }
-  CHECK(names.size() == 111);
+  CHECK(names.size() == 113);
   CHECK(find_key("scheme", "c_qq") == nullptr);
   // The defaults satisfy their own ranges and each other.
   CHECK_NOTHROW(validate_options(Options{}));
@@ -174,6 +174,11 @@ TEST_CASE("a value out of range names what is allowed") {
   check_message(error_for("[initial]\nn_shells = 1\n"),
                 {"[initial] n_shells = 1: must be 0 (no gas) or at least 2"});
   check_message(error_for("[scheme]\nc_q = -1\n"), {"[scheme] c_q = -1: must be >= 0"});
+  check_message(
+      error_for("[scheme]\ntimesteps = \"individual\"\n"),
+      {"input.toml:2: [scheme] timesteps = \"individual\": must be one of global, block"});
+  check_message(error_for("[scheme]\nblock_levels = 41\n"),
+                {"[scheme] block_levels = 41: must be in [0, 40]"});
   check_message(error_for("[run]\nt_end = inf\n"), {"[run] t_end = inf: must be finite"});
   check_message(error_for("[initial]\nprofile = \"sphere\"\n"),
                 {"input.toml:2: [initial] profile = \"sphere\": must be one of polytrope, table, "
@@ -261,6 +266,13 @@ TEST_CASE("keys that contradict each other") {
   check_message(error_for("[initial]\nprofile = \"tophat\"\n[tophat]\nr_outer = 0.5\n"
                           "[boundary]\nr_min = 0.5\n"),
                 {"input.toml:", "[tophat] r_outer = 0.5 must be > [boundary] r_min = 0.5"});
+  check_message(error_for("[scheme]\ntimesteps = \"block\"\nenergy_update = \"paper\"\n"),
+                {"input.toml:",
+                 "[scheme] timesteps = \"block\" needs [scheme] energy_update = "
+                 "\"compatible\", not \"paper\""});
+  check_message(error_for("[scheme]\ntimesteps = \"block\"\n[initial]\nprofile = \"tophat\"\n"
+                          "[dark]\nn_shells = 10\nr_c = 0.1\n[cosmology]\nomega_b = 0.5\n"),
+                {"input.toml:", "[scheme] timesteps = \"block\" is for gas-only runs so far"});
   // An override can settle what the file left contradictory.
   const TempDir dir;
   CHECK(load_error(dir.write("[boundary]\np_ext = 0.5\n"), {"boundary.outer=pressure"}).empty());

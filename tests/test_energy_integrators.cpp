@@ -79,7 +79,7 @@ struct Zones {
     dm.push_back(mass);
   }
   EnergyStep step(double dt, double z = 0.0) {
-    return {0.0, dt, z, u, rho_old, rho_new, work, dm, active, {}};
+    return {0.0, dt, z, u, rho_old, rho_new, work, dm, active, {}, {}};
   }
 };
 

@@ -156,6 +156,8 @@ TEST_CASE(
                                                "energy_error",
                                                "entropy_change_per_mass",
                                                "limiter_steps",
+                                               "zone_updates",
+                                               "edge_updates",
                                                "core_mass",
                                                "dark_shells",
                                                "shell_masses",

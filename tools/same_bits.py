@@ -112,16 +112,20 @@ def config_differences(path_a, path_b):
     return diffs, sorted(set(b) - set(a))
 
 
-def json_differences(a, b, path=""):
+def json_differences(a, b, path="", new_fields=None):
+    """Differences between two summaries; a field only the new binary writes is not one but
+    goes into new_fields, as a config key only it knows does."""
     if isinstance(a, dict) and isinstance(b, dict):
         out = []
         for k in sorted(set(a) | set(b)):
             if k in WALL_KEYS:
                 continue
-            if k not in a or k not in b:
+            if k not in a and new_fields is not None:
+                new_fields.append(f"{path}{k}")
+            elif k not in a or k not in b:
                 out.append(f"{path}{k} only in one")
             else:
-                out += json_differences(a[k], b[k], f"{path}{k}.")
+                out += json_differences(a[k], b[k], f"{path}{k}.", new_fields)
         return out
     if isinstance(a, float) and isinstance(b, float) and math.isnan(a) and math.isnan(b):
         return []
@@ -154,7 +158,9 @@ def main():
         for d in dirs:
             with open(os.path.join(d, "summary.json")) as f:
                 summaries.append(json.load(f))
-        diffs += json_differences(*summaries)
+        new_fields = []
+        diffs += json_differences(*summaries, new_fields=new_fields)
+        new_keys += [f"summary {k}" for k in new_fields]
         steps = summaries[1].get("steps")
         print(f"{name:28s} {'same' if not diffs else 'DIFFERENT'}  ({steps} steps, exit {codes[1]})"
               + ("" if not diffs else ": " + "; ".join(diffs[:8]))

@@ -93,21 +93,40 @@ void ShellEvents::update(const GasState& gas, std::span<const double> viscous_wo
   add_step_sums(gas.v.data(), gas.q.data(), viscous_work.data(), kin_max_.data(), heat_q_.data(),
                 n);
   if (radiated.empty() && !any_shock(stage_.data(), kin_max_.data(), heat_q_.data(), n)) return;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (stage_[i] == kCooled) continue;  // its events are all recorded
-    if (stage_[i] == kInfall) {
-      if (!(kin_max_[i] > 0.0 && heat_q_[i] >= kShockFraction * kin_max_[i])) continue;
-      t_shock_[ids[i]] = t;
-      rho_mean_shock_[ids[i]] = mean_interior_density(gas, i + 1);
-      stage_[i] = kShocked;
-    }
-    if (radiated.empty()) continue;
-    radiated_[i] += radiated[i];
-    if (radiated_[i] > 0.0 && radiated_[i] >= kCooledFraction * heat_q_[i] &&
-        T(i) < kCooledTemperature) {
-      t_cool_[ids[i]] = t;
-      stage_[i] = kCooled;
-    }
+  for (std::size_t i = 0; i < n; ++i) zone_events(gas, i, T, radiated, t, ids);
+}
+
+void ShellEvents::update_zones(const GasState& gas, std::span<const std::size_t> zones,
+                               std::span<const double> viscous_work,
+                               const std::function<double(std::size_t)>& T,
+                               std::span<const double> radiated, double t,
+                               std::span<const std::size_t> ids) {
+  for (const std::size_t i : zones) {
+    const double v_mean = 0.5 * (gas.v[i] + gas.v[i + 1]);
+    const double kin = 0.5 * v_mean * v_mean;
+    if (v_mean < 0.0 && kin > kin_max_[i]) kin_max_[i] = kin;
+    heat_q_[i] += viscous_work[i];  // booked only where q acted
+    zone_events(gas, i, T, radiated, t, ids);
+  }
+}
+
+void ShellEvents::zone_events(const GasState& gas, std::size_t i,
+                              const std::function<double(std::size_t)>& T,
+                              std::span<const double> radiated, double t,
+                              std::span<const std::size_t> ids) {
+  if (stage_[i] == kCooled) return;  // its events are all recorded
+  if (stage_[i] == kInfall) {
+    if (!(kin_max_[i] > 0.0 && heat_q_[i] >= kShockFraction * kin_max_[i])) return;
+    t_shock_[ids[i]] = t;
+    rho_mean_shock_[ids[i]] = mean_interior_density(gas, i + 1);
+    stage_[i] = kShocked;
+  }
+  if (radiated.empty()) return;
+  radiated_[i] += radiated[i];
+  if (radiated_[i] > 0.0 && radiated_[i] >= kCooledFraction * heat_q_[i] &&
+      T(i) < kCooledTemperature) {
+    t_cool_[ids[i]] = t;
+    stage_[i] = kCooled;
   }
 }
 

@@ -41,7 +41,8 @@ double EnergyIntegrator::advance(const EnergyStep& step) {
   const std::size_t n = step.u.size();
   if (step.rho_old.size() != n || step.rho_new.size() != n || step.work.size() != n ||
       step.dm.size() != n || (!step.active.empty() && step.active.size() != n) ||
-      (!step.dt_zone.empty() && step.dt_zone.size() != n))
+      (!step.dt_zone.empty() && step.dt_zone.size() != n) ||
+      (!step.zones.empty() && step.zones.back() >= n))
     throw std::invalid_argument("energy: the arrays of an EnergyStep must have one value per zone");
   auto check_dt = [&](double dt) {
     if (!(dt > 0.0 && std::isfinite(dt)))
@@ -52,8 +53,7 @@ double EnergyIntegrator::advance(const EnergyStep& step) {
   for (const double dt : step.dt_zone) check_dt(dt);
   if (model_.redshift() != step.redshift) model_.set_redshift(step.redshift);
 
-  u_start_.assign(step.u.begin(), step.u.end());
-  end_rates_.assign(n, std::numeric_limits<double>::quiet_NaN());
+  reset_step_arrays(step);
   ++stats_.advances;
   // Cold gas (u^n = 0, the paper's cold initial conditions) has no thermal energy to radiate:
   // it takes the work alone (the viscous heating of a shock, or nothing), and radiates from
@@ -63,7 +63,8 @@ double EnergyIntegrator::advance(const EnergyStep& step) {
   // the background until its shock. The seed's energy is part of the heating booked in E_rad
   // (u_start_ keeps 0). Whether the background heats cold gas is asked of the first cold zone:
   // below 1e4 K there is no cooling and the photoheating per mass does not depend on density.
-  const StepZones& zones = step_zones(step.u, step.active);
+  if (!step.zones.empty()) find_listed_zones(step.u, step.zones);
+  const StepZones& zones = step.zones.empty() ? step_zones(step.u, step.active) : step_zones_;
   if (zones.negative)
     throw NumericalError(
         fmt::format("{}: u^n < 0", describe_zone(step, *zones.negative, step.u[*zones.negative])));
@@ -90,9 +91,36 @@ double EnergyIntegrator::advance(const EnergyStep& step) {
   // The radiated energy as what the energy equation did beyond the work: the budget
   // E_th + E_rad - (work) then closes to rounding whatever the integrator's own error.
   double radiated = 0.0;
-  for (std::size_t i = 0; i < n; ++i)
-    if (is_active(step, i)) radiated += step.dm[i] * ((u_start_[i] + step.work[i]) - step.u[i]);
+  auto add = [&](std::size_t i) {
+    radiated += step.dm[i] * ((u_start_[i] + step.work[i]) - step.u[i]);
+  };
+  if (!step.zones.empty()) {
+    for (const std::size_t i : step.zones) add(i);
+  } else {
+    for (std::size_t i = 0; i < n; ++i)
+      if (is_active(step, i)) add(i);
+  }
   return radiated;
+}
+
+void EnergyIntegrator::reset_step_arrays(const EnergyStep& step) {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::size_t n = step.u.size();
+  if (step.zones.empty()) {
+    u_start_.assign(step.u.begin(), step.u.end());
+    end_rates_.assign(n, nan);
+    rated_all_ = true;
+    return;
+  }
+  u_start_.resize(n);
+  for (const std::size_t i : step.zones) u_start_[i] = step.u[i];
+  if (rated_all_ || end_rates_.size() != n) {
+    end_rates_.assign(n, nan);
+  } else {
+    for (const std::size_t i : rated_) end_rates_[i] = nan;
+  }
+  rated_.assign(step.zones.begin(), step.zones.end());
+  rated_all_ = false;
 }
 
 void EnergyIntegrator::begin_step(std::span<const double> u, std::span<const std::uint8_t> active) {
@@ -108,6 +136,20 @@ const EnergyIntegrator::StepZones& EnergyIntegrator::step_zones(
 
 // Every zone is written to both lists and kept in the one its u selects: no branch on u, which
 // in a collapse is warm or cold at random along the zones.
+void EnergyIntegrator::find_listed_zones(std::span<const double> u,
+                                         std::span<const std::size_t> zones) {
+  StepZones& z = step_zones_;
+  z.warm.clear();
+  z.cold.clear();
+  z.negative.reset();
+  for (const std::size_t i : zones) {
+    if (u[i] > 0.0) z.warm.push_back(i);
+    if (u[i] == 0.0) z.cold.push_back(i);
+    if (!(u[i] >= 0.0) && !z.negative) z.negative = i;
+  }
+  z.promised = false;
+}
+
 void EnergyIntegrator::find_step_zones(std::span<const double> u,
                                        std::span<const std::uint8_t> active) {
   StepZones& z = step_zones_;

@@ -124,7 +124,7 @@ void write_parcel(std::ostream& out, const ParcelRequest& r) {
       work[0] = -p_n * (1.0 / rho_new - 1.0 / gas.rho[0]);         // eq (14)
     }
     gas.rho[0] = rho_new;
-    EnergyStep step{t, dt, r.z, gas.u, rho_old, gas.rho, work, gas.dm, {}, {}};
+    EnergyStep step{t, dt, r.z, gas.u, rho_old, gas.rho, work, gas.dm, {}, {}, {}};
     e_rad += integrator->advance(step) * scales.specific_energy;  // dm = 1
     work_done += work[0] * scales.specific_energy;
     t = last ? t_stop : t + dt;

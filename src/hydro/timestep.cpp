@@ -225,24 +225,35 @@ Timestep gas_timestep(const GasState& gas, const TimestepParams& params) {
   return dt;
 }
 
-void timestep_limits(const GasState& gas, const TimestepParams& params, TimestepLimits& limits) {
-  const std::size_t zones = gas.zones();
-  limits.edge.assign(gas.edges(), params.dt_max);
-  limits.zone.assign(zones, params.dt_max);
-  // The smaller, as the scans keep it: NaN never replaces a limit.
-  auto bound = [](double& limit, double c, double t2) {
-    if (const double t = c * std::sqrt(t2); t < limit) limit = t;
-  };
+namespace {
+// The smaller, as the scans keep it: NaN never replaces a limit.
+void bound(double& limit, double c, double t2) {
+  if (const double t = c * std::sqrt(t2); t < limit) limit = t;
+}
+}  // namespace
+
+double edge_limit(const GasState& gas, const TimestepParams& params, std::size_t k) {
+  double limit = params.dt_max;
+  if (params.gravity && gas.m[k] > 0.0)
+    bound(limit, params.c_dyn, dynamical_t2(gas.r[k], gas.m[k]));
+  return limit;
+}
+
+double zone_limit(const GasState& gas, const TimestepParams& params, std::size_t i) {
   const double g = params.gamma * (params.gamma - 1.0);
-  for (std::size_t k = 1; k < gas.edges() && params.gravity; ++k)
-    if (gas.m[k] > 0.0) bound(limits.edge[k], params.c_dyn, dynamical_t2(gas.r[k], gas.m[k]));
-  for (std::size_t i = 0; i < zones; ++i) {
-    const double dr = gas.r[i + 1] - gas.r[i];
-    double& limit = limits.zone[i];
-    bound(limit, params.c_courant, courant_t2(dr, gas.u[i], g));
-    bound(limit, params.c_vel, velocity_t2(dr, gas.v[i + 1] - gas.v[i]));
-    bound(limit, params.c_acc, acceleration_t2(dr, gas.accel[i + 1] - gas.accel[i]));
-  }
+  const double dr = gas.r[i + 1] - gas.r[i];
+  double limit = params.dt_max;
+  bound(limit, params.c_courant, courant_t2(dr, gas.u[i], g));
+  bound(limit, params.c_vel, velocity_t2(dr, gas.v[i + 1] - gas.v[i]));
+  bound(limit, params.c_acc, acceleration_t2(dr, gas.accel[i + 1] - gas.accel[i]));
+  return limit;
+}
+
+void timestep_limits(const GasState& gas, const TimestepParams& params, TimestepLimits& limits) {
+  limits.edge.assign(gas.edges(), params.dt_max);
+  limits.zone.resize(gas.zones());
+  for (std::size_t k = 1; k < gas.edges(); ++k) limits.edge[k] = edge_limit(gas, params, k);
+  for (std::size_t i = 0; i < gas.zones(); ++i) limits.zone[i] = zone_limit(gas, params, i);
 }
 
 }  // namespace onion::hydro

@@ -55,6 +55,21 @@ nlohmann::ordered_json wall_parts_json(const RunSummary::Parts& p) {
   return parts;
 }
 
+// Block timesteps: one entry per level, from the block's step (level 0) down.
+nlohmann::ordered_json levels_json(const RunSummary& s) {
+  auto levels = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < s.levels.size(); ++k) {
+    const RunSummary::Level& l = s.levels[k];
+    levels.push_back({{"level", static_cast<long>(k)},
+                      {"steps", l.steps},
+                      {"zone_updates", l.zone_updates},
+                      {"edge_updates", l.edge_updates},
+                      {"zone_time", l.zone_time},
+                      {"wall_seconds", l.wall_seconds}});
+  }
+  return levels;
+}
+
 nlohmann::ordered_json limiter_steps_json(const RunSummary& s) {
   auto limiters = nlohmann::ordered_json::object();
   for (std::size_t k = 0; k < hydro::limiter_names.size(); ++k)
@@ -249,6 +264,9 @@ nlohmann::ordered_json summary_json(const SummaryInputs& in) {
   s["energy_error"] = summary.energy_error;
   s["entropy_change_per_mass"] = summary.entropy_change;
   s["limiter_steps"] = limiter_steps_json(summary);
+  s["zone_updates"] = summary.zone_updates;
+  s["edge_updates"] = summary.edge_updates;
+  if (!summary.levels.empty()) s["levels"] = levels_json(summary);
   s["core_mass"] = in.state.core_mass;
   s["dark_shells"] = static_cast<long>(in.state.dark.size());
   s["shell_masses"] = shell_masses_json(in);

@@ -72,6 +72,9 @@ std::vector<KeySpec> make_registry() {
     scheme.key(&S::dt_max, "dt_max", at_least(0), "code time", "", "upper bound on the timestep; 0: none"),
     scheme.choice(&S::energy_update, "energy_update", energy_update_names, "-", "eq 14", "paper: eq (14) as printed, first order in time; compatible: a midpoint step whose internal-energy change comes from the same forces and edge displacements as the kinetic energy's, so that without gravity and cooling the total energy is conserved to round-off; dark shells by drift-kick-drift. The examples and the paper's validations set paper"),
 
+    scheme.choice(&S::timesteps, "timesteps", timesteps_names, "-", "§2.4", "global: one step for all shells, the smallest of eqs (18)-(22) (the paper's scheme); block: each gas edge and zone on its own power-of-two fraction of a block's step, from its own criteria, neighbouring zones at most one level apart (needs energy_update = \"compatible\"; gas-only runs for now)"),
+    scheme.key(&S::block_levels, "block_levels", between(incl(0), incl(40)), "levels", "", "timesteps = \"block\": a block spans at most 2^block_levels of the shortest step at its start (and ends at the next snapshot); steps may fall to any finer level within it"),
+
     boundary.key(&B::r_min, "r_min", at_least(0), "code length", "", "radius of the rigid inner wall"),
     boundary.choice(&B::outer, "outer", outer_boundary_names, "-", "", "outer boundary: free surface (p = 0 outside) or external pressure p_ext"),
     boundary.key(&B::p_ext, "p_ext", at_least(0), "code pressure", "", "external pressure when outer = \"pressure\""),
@@ -558,6 +561,20 @@ void check_units(const Options& options, const std::string& origin) {
         problem.name()));
 }
 
+// What block timesteps stand on: the compatible update's work booking (sim/block_step.cpp).
+void check_block_timesteps(const Options& options, const std::string& origin) {
+  if (options.scheme.timesteps != Timesteps::block) return;
+  if (options.scheme.energy_update != EnergyUpdate::compatible)
+    fail(origin +
+         ": [scheme] timesteps = \"block\" needs [scheme] energy_update = \"compatible\", not "
+         "\"paper\": its edges and zones book the same work on their own steps");
+  if (options.dark.n_shells > 0)
+    fail(fmt::format(
+        "{}: [scheme] timesteps = \"block\" is for gas-only runs so far, not [dark] n_shells = "
+        "{}: use timesteps = \"global\"",
+        origin, options.dark.n_shells));
+}
+
 void check_consistency(const Options& options, const std::string& origin) {
   const auto& boundary = options.boundary;
   if (boundary.outer == OuterBoundary::free && boundary.p_ext != 0.0)
@@ -577,6 +594,7 @@ void check_consistency(const Options& options, const std::string& origin) {
                      format_real(cooling.table_nh_min), format_real(cooling.table_nh_max)));
   check_dark_consistency(options, origin);
   check_units(options, origin);
+  check_block_timesteps(options, origin);
   const problems::Problem& problem = problems::of(options);
   problem.check(options, origin);
   // A UV background and the CMB depend on the redshift, which only a problem with a

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "block_steps.hpp"
 #include "onion/core/constants.hpp"
 #include "onion/core/error.hpp"
 #include "onion/energy/preheat.hpp"
@@ -55,12 +56,6 @@ boundary::WallRules wall_rules(const Options& o) {
           .freeze_lapse = o.energy.freeze_lapse};
 }
 
-// [gas] preheat_temperature as a specific energy, through [gas] mu.
-double preheat_u(const Options& o, const Units& units) {
-  return cgs::k_B * o.gas.preheat_temperature /
-         ((o.gas.gamma - 1.0) * o.gas.mu * cgs::m_p * units.specific_energy_cgs());
-}
-
 }  // namespace
 
 Simulation::Simulation(Options opts, State state)
@@ -73,6 +68,7 @@ Simulation::Simulation(Options opts, State state)
       state_(std::move(state)),
       temperatures_([this](std::size_t i) { return temperature_of(i); }) {
   if (problems::has_redshift(opts_)) cosmology_ = problems::run_cosmology(opts_);
+  if (opts_.scheme.timesteps == Timesteps::block) block_ = std::make_unique<sim::BlockSteps>();
 }
 
 Simulation::Simulation(Options opts) : Simulation(opts, problems::initial_state(opts)) {
@@ -122,6 +118,9 @@ hydro::Timestep Simulation::choose_timestep() {
 
 // §2.3's order: the step of eqs (9)-(17), then what looks at the state it ends in.
 hydro::Timestep Simulation::step() {
+  if (block_) return block_step();
+  summary_.zone_updates += static_cast<long>(state_.gas.zones());
+  summary_.edge_updates += static_cast<long>(state_.gas.edges() > 0 ? state_.gas.edges() - 1 : 0);
   RunSummary::Parts& parts = summary_.wall_parts;
   sim::PhaseClock clock(parts.timestep);
   if (integrator_) integrator_->begin_step(state_.gas.u);  // u^n until the energy update
@@ -214,9 +213,16 @@ void Simulation::advance_energy(GasState& gas, const hydro::ZoneWork& work, doub
     for (std::size_t i = 0; i < gas.zones(); ++i) gas.u[i] += work.work[i];  // eq (14)
   } else {
     // The rates at the redshift of mid-step.
-    const energy::EnergyStep step{state_.t,  dt,           cooling_redshift(state_.t + 0.5 * dt),
-                                  gas.u,     work.rho_old, gas.rho,
-                                  work.work, gas.dm,       {},
+    const energy::EnergyStep step{state_.t,
+                                  dt,
+                                  cooling_redshift(state_.t + 0.5 * dt),
+                                  gas.u,
+                                  work.rho_old,
+                                  gas.rho,
+                                  work.work,
+                                  gas.dm,
+                                  {},
+                                  {},
                                   {}};
     u_before_.assign(gas.u.begin(), gas.u.end());
     try {
@@ -246,8 +252,12 @@ void Simulation::advance_energy(GasState& gas, const hydro::ZoneWork& work, doub
   // The shell events (which read zone_radiated_) see only the cooling; the hold's energy is
   // booked in E_rad as negative radiation.
   if (opts_.gas.preheat_temperature > 0.0)
-    radiated_ -=
-        energy::hold_unshocked(gas, preheat_u(opts_, units_), events_.t_shock(), wall_->ids());
+    radiated_ -= energy::hold_unshocked(gas, preheat_energy(), events_.t_shock(), wall_->ids());
+}
+
+double Simulation::preheat_energy() const {
+  return cgs::k_B * opts_.gas.preheat_temperature /
+         ((opts_.gas.gamma - 1.0) * opts_.gas.mu * cgs::m_p * units_.specific_energy_cgs());
 }
 
 double Simulation::temperature_of(std::size_t i) const {

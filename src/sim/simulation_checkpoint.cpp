@@ -16,6 +16,37 @@ namespace {
 std::string limiter_key(std::size_t k) {
   return "limiter_steps." + std::string(hydro::limiter_names[k]);
 }
+// The block timesteps' counts by level, as one array per count (none before they existed).
+template <class Fields>
+void level_fields(Fields& f, std::vector<RunSummary::Level>& levels) {
+  std::vector<long> steps, zones, edges;
+  std::vector<double> zone_time, wall_seconds;
+  if constexpr (Fields::reading) {
+    if (!f.has_array("levels.steps")) return;
+    f.values("levels.steps", steps);
+    f.values("levels.zone_updates", zones);
+    f.values("levels.edge_updates", edges);
+    f.values("levels.zone_time", zone_time);
+    f.values("levels.wall_seconds", wall_seconds);
+    levels.resize(steps.size());
+    for (std::size_t k = 0; k < levels.size(); ++k)
+      levels[k] = {steps.at(k), zones.at(k), edges.at(k), zone_time.at(k), wall_seconds.at(k)};
+  } else {
+    for (const RunSummary::Level& l : levels) {
+      steps.push_back(l.steps);
+      zones.push_back(l.zone_updates);
+      edges.push_back(l.edge_updates);
+      zone_time.push_back(l.zone_time);
+      wall_seconds.push_back(l.wall_seconds);
+    }
+    f.values("levels.steps", steps);
+    f.values("levels.zone_updates", zones);
+    f.values("levels.edge_updates", edges);
+    f.values("levels.zone_time", zone_time);
+    f.values("levels.wall_seconds", wall_seconds);
+  }
+}
+
 }  // namespace
 
 Simulation::Simulation(Options opts, const Checkpoint& cp)
@@ -55,6 +86,10 @@ void Simulation::checkpoint_fields(Fields& f) {
     else
       f.value(limiter_key(k), summary_.limiter_steps[k]);
   }
+  // Checkpoints from before the update counts have none.
+  f.optional_value("zone_updates", summary_.zone_updates);
+  f.optional_value("edge_updates", summary_.edge_updates);
+  level_fields(f, summary_.levels);
   f.value("next_snapshot", next_snapshot_);
   f.value("last.dt", last_.dt);
   f.value("last.limiter", last_.limiter);

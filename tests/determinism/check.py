@@ -2,7 +2,8 @@
 
 Compares every dataset and attribute of the two run.h5 files bit for bit, except the root
 attribute `created` (a wall-clock date) and, in /config, `[output] dir` (where each run was
-written), and summary.json except `wall_seconds` and `wall_seconds_parts`.
+written), and summary.json except `wall_seconds`, `wall_seconds_parts` and each level's
+`wall_seconds`.
 usage: check.py --onion ONION --input FILE.toml --out DIR [--set ...]
 """
 import argparse
@@ -24,6 +25,8 @@ def compare_runs(run_a, run_b):
     for s in (sa, sb):
         s.pop("wall_seconds", None)
         s.pop("wall_seconds_parts", None)
+        for level in s.get("levels", []):  # block timesteps: each level's wall seconds
+            level.pop("wall_seconds", None)
     if sa != sb:
         differences.append("summary.json: " + ", ".join(k for k in sa if sa.get(k) != sb.get(k)))
     return differences

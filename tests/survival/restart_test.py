@@ -2,7 +2,8 @@
 `onion run --restart DIR` (killed and restarted several times) ends with snapshots, history
 and summary.json bit-identical, apart from wall-clock fields, to the same run left alone.
 
-Cases: gas only (the pulsating polytrope, with each [scheme] energy_update), mixed gas and dark matter (the §3.4 top hat), and
+Cases: gas only (the pulsating polytrope, with each [scheme] energy_update, and on block
+timesteps), mixed gas and dark matter (the §3.4 top hat), and
 a cooling collapse (examples/collapse.toml at N_g = 200) with each energy integrator, whose
 checkpoints carry the integrator's state, the shell events and the zones removed at the wall:
 frozen (freezing on) for explicit and arkode-imex, absorbed by the wall ([boundary] accrete,
@@ -28,6 +29,7 @@ p = argparse.ArgumentParser()
 p.add_argument("--onion", required=True)
 p.add_argument("--out", required=True)
 p.add_argument("--kills", type=int, default=3)
+p.add_argument("--case", nargs="*", help="only these cases (default: all)")
 args = p.parse_args()
 
 # Frequent snapshots make each run take seconds, so the kills land mid-run and often mid-write.
@@ -39,6 +41,10 @@ cases = {
     "gas-compatible": (os.path.join(root, "examples", "polytrope.toml"),
                        ["run.t_end=20", "output.snapshot_every=0.05",
                         "output.checkpoint_every_steps=3000", "scheme.energy_update=compatible"]),
+    # Block timesteps: nothing of a block outlives it but the State; kills land inside blocks.
+    "gas-block": (os.path.join(root, "examples", "polytrope.toml"),
+                  ["run.t_end=20", "output.snapshot_every=0.05", "output.checkpoint_every_steps=100",
+                   "scheme.energy_update=compatible", "scheme.timesteps=block"]),
     "mixed": (os.path.join(root, "validation", "dark", "discreteness.toml"),
               ["output.snapshot_every=0.1", "output.checkpoint_every_steps=1000"]),
     "mixed-compatible": (os.path.join(root, "validation", "dark", "discreteness.toml"),
@@ -56,6 +62,8 @@ for integrator, every in (("explicit", 20000), ("cvode", 5000), ("arkode-imex", 
 rng = random.Random(2026)
 failed = 0
 for name, (toml, sets) in cases.items():
+    if args.case and name not in args.case:
+        continue
     overrides = [x for s in sets for x in ("--set", s)]
     whole = os.path.join(args.out, name, "whole")
     broken = os.path.join(args.out, name, "killed")

@@ -58,6 +58,12 @@ class ShellEvents {
   void update(const GasState& gas, std::span<const double> viscous_work,
               const std::function<double(std::size_t)>& T, std::span<const double> radiated,
               double t, std::span<const std::size_t> ids);
+  // update() for the listed zones alone, whose steps (block timesteps) have just ended at t:
+  // viscous_work and radiated hold their step's values (indexed as the gas).
+  void update_zones(const GasState& gas, std::span<const std::size_t> zones,
+                    std::span<const double> viscous_work,
+                    const std::function<double(std::size_t)>& T, std::span<const double> radiated,
+                    double t, std::span<const std::size_t> ids);
   // A zone (index at t = 0) frozen at t, with rho_mean the mean density inside its outer edge.
   // Without a recorded shock it counts as shocked at t: it has collapsed onto the centre, and
   // was stopped there by gas whose pressure, not viscosity, took its infall (a cold sheet), or
@@ -121,6 +127,10 @@ class ShellEvents {
   }
 
  private:
+  // The shock and cooling tests of zone i after its sums are up to date.
+  void zone_events(const GasState& gas, std::size_t i, const std::function<double(std::size_t)>& T,
+                   std::span<const double> radiated, double t, std::span<const std::size_t> ids);
+
   std::vector<double> t_shock_, t_cool_, t_frozen_, rho_mean_shock_;
   // Per zone as the gas holds it now: one pass over the zones reads them in order.
   std::vector<double> heat_q_;    // e_q, specific

@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -142,6 +143,9 @@ struct EnergyStep {
   std::span<const double> dm;            // zone masses, for the radiated energy
   std::span<const std::uint8_t> active;  // nonzero: advance the zone; empty: every zone
   std::span<const double> dt_zone;       // each zone's step length, > 0; empty: dt for all
+  // The zones to advance, ascending, instead of `active`: a step's work is then over them
+  // alone, not over every zone (block timesteps advance a few at a time).
+  std::span<const std::size_t> zones;
 
   [[nodiscard]] double dt_of(std::size_t i) const { return dt_zone.empty() ? dt : dt_zone[i]; }
 };
@@ -275,7 +279,8 @@ class EnergyIntegrator {
   // integrate()).
   [[nodiscard]] std::span<const std::size_t> radiating_zones() const { return radiating_zones_; }
   [[nodiscard]] bool is_active(const EnergyStep& step, std::size_t i) const {
-    return step.active.empty() || step.active[i] != 0;
+    return step.zones.empty() ? step.active.empty() || step.active[i] != 0
+                              : std::binary_search(step.zones.begin(), step.zones.end(), i);
   }
   // u^{n+1} of zone i from a solver's result `u` after `steps` internal steps at absolute
   // tolerance `atol` (see Positivity above): u if > 0, atol if u <= 0 within the solver's
@@ -303,8 +308,13 @@ class EnergyIntegrator {
   // step_zones_ as begin_step() left them, or found now for u and active.
   const StepZones& step_zones(std::span<const double> u, std::span<const std::uint8_t> active);
   void find_step_zones(std::span<const double> u, std::span<const std::uint8_t> active);
+  void find_listed_zones(std::span<const double> u, std::span<const std::size_t> zones);
+  // The start and end arrays for this step, over `zones` if it lists them.
+  void reset_step_arrays(const EnergyStep& step);
 
-  std::vector<double> u_start_;  // u^n of the step being advanced (for the radiated energy)
+  std::vector<double> u_start_;     // u^n of the step being advanced (for the radiated energy)
+  std::vector<std::size_t> rated_;  // the listed zones of the last step (their end rates)
+  bool rated_all_ = true;           // the last step was over every zone
   StepZones step_zones_;
   RateMemo rate_memo_;
   std::vector<std::size_t> radiating_zones_;  // active zones with u^n > 0: the ones integrated

@@ -76,6 +76,9 @@ struct TimestepLimits {
   std::vector<double> zone;  // one per zone
 };
 void timestep_limits(const GasState& gas, const TimestepParams& params, TimestepLimits& limits);
+// timestep_limits' entry of one edge (k >= 1) or one zone.
+[[nodiscard]] double edge_limit(const GasState& gas, const TimestepParams& params, std::size_t k);
+[[nodiscard]] double zone_limit(const GasState& gas, const TimestepParams& params, std::size_t i);
 
 // The smaller of two candidates, keeping the limiter of the one that binds.
 inline Timestep min(const Timestep& a, const Timestep& b) {

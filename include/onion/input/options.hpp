@@ -65,6 +65,11 @@ struct GasOptions {
 enum class EnergyUpdate { paper, compatible };
 inline constexpr EnumNames<EnergyUpdate, 2> energy_update_names{{"paper", "compatible"}};
 
+// One step for every shell (§2.4's scheme), or hierarchical power-of-two steps per gas edge
+// and zone (sim/block_step.cpp).
+enum class Timesteps { global, block };
+inline constexpr EnumNames<Timesteps, 2> timesteps_names{{"global", "block"}};
+
 // The safety constants of the paper's scheme (§2.3, §2.4), and its energy update.
 struct SchemeOptions {
   double c_q = 4.0;        // artificial viscosity, eq (15)
@@ -75,6 +80,8 @@ struct SchemeOptions {
   double c_acc = 0.2;      // onion's: hydro::acceleration_timestep
   double dt_max = 0.0;     // upper bound on dt, code time; 0: none
   EnergyUpdate energy_update = EnergyUpdate::compatible;
+  Timesteps timesteps = Timesteps::global;
+  long block_levels = 6;  // a block's longest step over its shortest, as a power of two
 };
 
 // The gas's outer boundary: a free surface (p = 0 outside) or an external pressure p_ext.

@@ -20,6 +20,7 @@
 #include "onion/gravity/crossings.hpp"
 #include "onion/gravity/shells.hpp"
 #include "onion/hydro/gas_scheme.hpp"
+#include "onion/hydro/levels.hpp"
 #include "onion/hydro/timestep.hpp"
 #include "onion/input/options.hpp"
 #include "onion/io/checkpoint.hpp"
@@ -28,6 +29,10 @@
 #include "onion/sim/wall_limit.hpp"
 
 namespace onion {
+
+namespace sim {
+struct BlockSteps;
+}
 
 // Owns the options, the state and the outputs of one run, and runs the step loop of
 // design.md §2: timestep -> gas step (with the dark shells and the interior masses of both
@@ -85,6 +90,23 @@ class Simulation {
   // The temperature of zone i (K): through the cooling model's equilibrium mu with cooling
   // on, through [gas] mu without.
   [[nodiscard]] double temperature_of(std::size_t i) const;
+  // [gas] preheat_temperature as a specific energy, through [gas] mu.
+  [[nodiscard]] double preheat_energy() const;
+  // sim/simulation_block.cpp: [scheme] timesteps = "block".
+  hydro::Timestep block_step();
+  void block_tick();
+  void start_next_steps();
+  void book_tick_time(double seconds);
+  int level_of(double limit);
+  void start_levels();
+  void next_zone_levels(std::size_t first);
+  bool limit_levels(std::size_t first);
+  void next_edge_levels();
+  void finish_zones(std::span<const std::size_t> ended);
+  // eq (21) of the listed zones into block_->cool_limit (explicit integrator only), and each
+  // zone's own limit with it.
+  void zone_cooling_limits(std::span<const std::size_t> zones, double redshift);
+  [[nodiscard]] double zone_step_limit(std::size_t z) const;
   // The rules at the inner wall at the end of a step (boundary/inner_wall.hpp).
   void apply_inner_wall();
   // sim/simulation_checkpoint.cpp
@@ -133,6 +155,7 @@ class Simulation {
   bool resumed_ = false;
   RunOutput::Position output_position_;  // where the output stood at the last checkpoint
   std::string source_file_;
+  std::unique_ptr<sim::BlockSteps> block_;  // with block timesteps: their scratch
 };
 
 }  // namespace onion

@@ -1,0 +1,65 @@
+#pragma once
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "onion/core/state.hpp"
+#include "onion/hydro/block_scheme.hpp"
+#include "onion/hydro/levels.hpp"
+#include "onion/hydro/timestep.hpp"
+
+// What Simulation::block_step keeps between its blocks (scratch: nothing here outlives a
+// block, so a checkpoint at a block's end needs none of it).
+namespace onion::sim {
+
+// The elements (zones or edges) of each level: those of the levels whose ticks divide a tick
+// are the ones whose steps end there, so a tick visits only them.
+class LevelLists {
+ public:
+  void clear() {
+    for (std::vector<std::size_t>& l : at_) l.clear();
+  }
+  void add(std::size_t i, int level) {
+    const auto k = static_cast<std::size_t>(level);
+    if (at_.size() <= k) at_.resize(k + 1);
+    at_[k].push_back(i);
+  }
+  void remove(std::size_t i, int level) {
+    std::vector<std::size_t>& l = at_[static_cast<std::size_t>(level)];
+    l.erase(std::find(l.begin(), l.end(), i));
+  }
+  // Moves the elements of the levels from `first` on to the end of `out`.
+  void take_from(int first, std::vector<std::size_t>& out) {
+    for (std::size_t k = static_cast<std::size_t>(first); k < at_.size(); ++k) {
+      out.insert(out.end(), at_[k].begin(), at_[k].end());
+      at_[k].clear();
+    }
+  }
+  // The finest level with an element; -1 if none.
+  [[nodiscard]] int finest() const {
+    for (std::size_t k = at_.size(); k-- > 0;)
+      if (!at_[k].empty()) return static_cast<int>(k);
+    return -1;
+  }
+
+ private:
+  std::vector<std::vector<std::size_t>> at_;
+};
+
+struct BlockSteps {
+  hydro::BlockGas gas;
+  hydro::BlockClock clock;
+  hydro::Tick now = 0;
+  double energy_seconds = 0.0;  // of the energy solves in this block
+  hydro::TimestepLimits limits;
+  std::vector<int> zone_level, edge_level;
+  LevelLists zones_at, edges_at;
+  std::vector<std::size_t> ended_edges, ended_zones, group, refined;
+  std::vector<int> step_levels;      // the level of each step that ended at this tick
+  std::vector<hydro::Tick> lengths;  // the step lengths of the zones that end at a tick
+  std::vector<double> cool_limit;    // eq (21) per zone, explicit integrator
+  GasState start;                    // the gas at the block's start, for a failed energy solve
+};
+
+}  // namespace onion::sim

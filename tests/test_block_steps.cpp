@@ -1,0 +1,212 @@
+// Block timesteps: the levels, the neighbour limiter, the work booked between levels, and runs.
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include <doctest/doctest.h>
+
+#include "onion/analysis/energies.hpp"
+#include "onion/core/constants.hpp"
+#include "onion/core/error.hpp"
+#include "onion/hydro/block_scheme.hpp"
+#include "onion/hydro/gas_scheme.hpp"
+#include "onion/hydro/levels.hpp"
+#include "onion/setup/config.hpp"
+#include "onion/sim/simulation.hpp"
+
+using namespace onion;
+
+namespace {
+
+// Four zones between edges at r = 1 ... 5 (the wall at r = 1), with unequal pressures and
+// velocities, no gravity: what the booking must conserve to round-off.
+GasState four_zones() {
+  GasState g;
+  g.resize(4);
+  g.r = {1.0, 2.0, 3.0, 4.0, 5.0};
+  g.v = {0.0, 0.3, -0.2, 0.1, 0.05};
+  g.dm = {2.0, 3.0, 4.0, 5.0};
+  g.u = {3.0, 1.0, 0.5, 0.2};
+  for (std::size_t i = 0; i < 4; ++i)
+    g.rho[i] = g.dm[i] / (4.0 * pi / 3.0 * (std::pow(g.r[i + 1], 3) - std::pow(g.r[i], 3)));
+  hydro::edge_masses(g.dm, g.dm_edge);
+  hydro::equation_of_state(5.0 / 3.0, g.rho, g.u, g.p);
+  return g;
+}
+
+double kinetic_plus_thermal(const GasState& g) {
+  double e = 0.0;
+  for (std::size_t k = 0; k < g.edges(); ++k) e += 0.5 * g.dm_edge[k] * g.v[k] * g.v[k];
+  for (std::size_t i = 0; i < g.zones(); ++i) e += g.dm[i] * g.u[i];
+  return e;
+}
+
+// The zones' step ends: their booked work into u (eq 14), and the pressure (eq 4).
+void finish_zones(hydro::BlockGas& block, GasState& g, hydro::ZoneWork& work,
+                  const std::vector<std::size_t>& zones) {
+  for (const std::size_t z : zones) {
+    block.finish_zone(g, z, work);
+    g.u[z] += work.work[z];
+    g.p[z] = (2.0 / 3.0) * g.rho[z] * g.u[z];
+  }
+}
+
+hydro::ZoneWork sized_work(std::size_t zones) {
+  hydro::ZoneWork w;
+  w.rho_old.resize(zones);
+  w.work.resize(zones);
+  w.viscous_work.resize(zones);
+  return w;
+}
+
+Options sedov_options(long zones, const char* timesteps) {
+  Options o = default_options({"initial.profile=\"sedov\"", "run.gravity=false", "run.t_end=0.05",
+                               std::string("scheme.timesteps=\"") + timesteps + "\"",
+                               "output.progress=false", "output.snapshot_every=0"});
+  o.initial.n_shells = zones;
+  validate_options(o);
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("level_for: the coarsest level whose step fits the limit") {
+  CHECK(hydro::level_for(1.0, 1.0, 6) == 0);
+  CHECK(hydro::level_for(2.0, 1.0, 6) == 0);
+  CHECK(hydro::level_for(0.6, 1.0, 6) == 1);
+  CHECK(hydro::level_for(0.5, 1.0, 6) == 1);
+  CHECK(hydro::level_for(0.26, 1.0, 6) == 2);
+  CHECK(hydro::level_for(1e-3, 1.0, 6) == 6);  // finer than the finest: the finest
+  CHECK(hydro::level_for(std::numeric_limits<double>::quiet_NaN(), 1.0, 6) == 6);
+  CHECK(hydro::level_for(std::numeric_limits<double>::infinity(), 1.0, 6) == 0);
+}
+
+TEST_CASE("the neighbour limiter refines until adjacent zones are at most one level apart") {
+  std::vector<int> levels = {0, 0, 5, 0, 0, 0, 0};
+  hydro::limit_neighbours(levels);
+  CHECK(levels == std::vector<int>{3, 4, 5, 4, 3, 2, 1});
+  std::vector<int> smooth = {2, 3, 2, 1};
+  hydro::limit_neighbours(smooth);
+  CHECK(smooth == std::vector<int>{2, 3, 2, 1});
+}
+
+TEST_CASE("levels fall at once and rise by one where the coarser step can start") {
+  const hydro::BlockClock c(0.0, 1.0, 4);  // 16 ticks; level 3 steps 2 ticks, level 2 four
+  CHECK(c.end() == 16);
+  CHECK(c.ticks(0) == 16);
+  CHECK(c.ticks(3) == 2);
+  CHECK(hydro::next_level(1, 4, 2, c) == 4);
+  CHECK(hydro::next_level(3, 0, 4, c) == 2);
+  CHECK(hydro::next_level(3, 0, 2, c) == 3);  // 2 is no tick of level 2
+  CHECK(hydro::next_level(0, 0, 8, c) == 0);
+  CHECK(hydro::aligned_level(0, c) == 0);
+  CHECK(hydro::aligned_level(8, c) == 1);
+  CHECK(hydro::aligned_level(4, c) == 2);
+  CHECK(hydro::aligned_level(1, c) == 4);
+  const std::vector<int> zones = {2, 5, 1};
+  CHECK(hydro::edge_level(0, zones, 0) == 2);
+  CHECK(hydro::edge_level(0, zones, 1) == 5);
+  CHECK(hydro::edge_level(6, zones, 2) == 6);
+  CHECK(hydro::edge_level(0, zones, 3) == 1);
+  CHECK(c.duration(2) == 0.125);
+  CHECK(c.half_duration(1) == 1.0 / 32.0);
+}
+
+TEST_CASE("on one level with no acceleration yet, a block is the global compatible step") {
+  GasState g = four_zones();
+  GasState global = g;
+  const hydro::SchemeParams params{.gravity = false, .compatible = true};
+  const double dt = 0.01;
+  hydro::ZoneWork gw;
+  hydro::CompatibleScratch scratch;
+  hydro::compatible_predict(global, params, dt, gw, scratch);
+  hydro::compatible_correct(global, params, dt, gw, scratch);
+  hydro::BlockGas block;
+  const hydro::BlockClock c(0.0, dt, 0);
+  block.begin(g);
+  hydro::ZoneWork w = sized_work(4);
+  for (std::size_t z = 0; z < 4; ++z) block.start_zone(g, params, c, z, 0, c.ticks(0));
+  for (std::size_t e = 1; e < 5; ++e) block.start_edge(e, 0, c.ticks(0));
+  for (std::size_t e = 1; e < 5; ++e) block.step_edge(g, params, c, e);
+  for (std::size_t e = 1; e < 5; ++e) block.commit_edge(g, e);
+  for (std::size_t z = 0; z < 4; ++z) block.finish_zone(g, z, w);
+  for (std::size_t k = 0; k < 5; ++k) {
+    CHECK(g.r[k] == global.r[k]);
+    CHECK(g.v[k] == global.v[k]);
+  }
+  for (std::size_t z = 0; z < 4; ++z) {
+    CHECK(g.rho[z] == global.rho[z]);
+    CHECK(w.work[z] == doctest::Approx(gw.work[z]).epsilon(1e-14));  // summed edge by edge
+  }
+}
+
+TEST_CASE("work booked between two levels conserves the energy to round-off") {
+  GasState g = four_zones();
+  const double e0 = kinetic_plus_thermal(g);
+  const hydro::SchemeParams params{.gravity = false, .compatible = true};
+  hydro::BlockGas block;
+  const hydro::BlockClock c(0.0, 0.02, 1);  // two ticks: zones 0, 1 at level 1, 2, 3 at 0
+  block.begin(g);
+  hydro::ZoneWork w = sized_work(4);
+  const std::vector<int> zone_level = {1, 1, 0, 0};
+  auto start = [&](hydro::Tick at, const std::vector<std::size_t>& zones,
+                   const std::vector<std::size_t>& edges) {
+    for (const std::size_t z : zones) block.start_zone(g, params, c, z, at, c.ticks(zone_level[z]));
+    for (const std::size_t e : edges)
+      block.start_edge(e, at, c.ticks(hydro::edge_level(0, zone_level, e)));
+  };
+  start(0, {0, 1, 2, 3}, {1, 2, 3, 4});
+  CHECK(block.edge_end(2) == 1);  // as fine as zone 1
+  CHECK(block.edge_end(3) == 2);
+  for (const std::size_t e : {1, 2}) block.step_edge(g, params, c, e);
+  for (const std::size_t e : {1, 2}) block.commit_edge(g, e);
+  finish_zones(block, g, w, {0, 1});
+  start(1, {0, 1}, {1, 2});
+  for (std::size_t e = 1; e < 5; ++e) block.step_edge(g, params, c, e);
+  for (std::size_t e = 1; e < 5; ++e) block.commit_edge(g, e);
+  finish_zones(block, g, w, {0, 1, 2, 3});
+  const double e1 = kinetic_plus_thermal(g);
+  double kinetic0 = 0.0, kinetic1 = 0.0;
+  const GasState g0 = four_zones();
+  for (std::size_t k = 0; k < 5; ++k) {
+    kinetic0 += 0.5 * g0.dm_edge[k] * g0.v[k] * g0.v[k];
+    kinetic1 += 0.5 * g.dm_edge[k] * g.v[k] * g.v[k];
+  }
+  CHECK(std::abs(kinetic1 - kinetic0) > 1e-4 * e0);  // work was done
+  CHECK(std::abs(e1 - e0) < 1e-14 * e0);
+}
+
+TEST_CASE("a Sedov blast on block steps: fewer zone updates, energy to round-off, levels") {
+  Simulation global(sedov_options(100, "global"));
+  Simulation block(sedov_options(100, "block"));
+  while (global.state().t < 0.05) global.step();
+  long blocks = 0;
+  while (block.state().t < 0.05) {
+    block.step();
+    ++blocks;
+  }
+  CHECK(block.state().t == doctest::Approx(global.state().t).epsilon(1e-15));
+  const auto energy = [](const Simulation& s) {
+    const analysis::Energies e =
+        analysis::energies(s.state(), hydro::SchemeParams{.gravity = false, .compatible = true});
+    return e.kinetic + e.thermal;
+  };
+  CHECK(energy(block) == doctest::Approx(energy(global)).epsilon(1e-13));
+  CHECK(blocks < global.state().step / 4);
+  const GasState& b = block.state().gas;
+  const GasState& g = global.state().gas;
+  double largest = 0.0;
+  for (std::size_t k = 0; k < b.edges(); ++k)
+    largest = std::max(largest, std::abs(g.r[k] - b.r[k]));
+  // The same flow: no edge a quarter of the starting zone width from the global run's.
+  CHECK(largest < 0.25 * 1.2 / 100);
+}
+
+TEST_CASE("block steps need the compatible update and gas alone (for now)") {
+  CHECK_THROWS_AS(default_options({"scheme.timesteps=\"block\"", "scheme.energy_update=\"paper\""}),
+                  InputError);
+  CHECK_THROWS_WITH_AS(
+      default_options({"scheme.timesteps=\"block\"", "initial.profile=\"tophat\"",
+                       "dark.n_shells=10", "cosmology.omega_b=0.5", "boundary.r_min=0.05"}),
+      doctest::Contains("gas-only"), InputError);
+}
