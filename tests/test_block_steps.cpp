@@ -176,6 +176,36 @@ TEST_CASE("work booked between two levels conserves the energy to round-off") {
   CHECK(std::abs(e1 - e0) < 1e-14 * e0);
 }
 
+TEST_CASE("with self-gravity too, the energy of two levels is conserved to round-off") {
+  GasState g = four_zones();
+  g.m = {0.5, 2.5, 5.5, 9.5, 14.5};  // a core of 0.5 and the zones inside each edge
+  const auto energy = [](const GasState& s) {
+    double w = 0.0;
+    for (std::size_t k = 0; k < s.edges(); ++k) w -= s.dm_edge[k] * s.m[k] / s.r[k];
+    return kinetic_plus_thermal(s) + w;
+  };
+  const double e0 = energy(g);
+  const hydro::SchemeParams params{.gravity = true, .compatible = true};
+  hydro::BlockGas block;
+  const hydro::BlockClock c(0.0, 0.05, 1);
+  block.begin(g);
+  hydro::ZoneWork w = sized_work(4);
+  const std::vector<int> zone_level = {1, 1, 0, 0};
+  for (std::size_t z = 0; z < 4; ++z) block.start_zone(g, params, c, z, 0, c.ticks(zone_level[z]));
+  for (std::size_t e = 1; e < 5; ++e)
+    block.start_edge(e, 0, c.ticks(hydro::edge_level(0, zone_level, e)));
+  for (const std::size_t e : {1, 2}) block.step_edge(g, params, c, e);
+  for (const std::size_t e : {1, 2}) block.commit_edge(g, e);
+  finish_zones(block, g, w, {0, 1});
+  for (const std::size_t z : {0, 1}) block.start_zone(g, params, c, z, 1, c.ticks(1));
+  for (const std::size_t e : {1, 2}) block.start_edge(e, 1, c.ticks(1));
+  for (std::size_t e = 1; e < 5; ++e) block.step_edge(g, params, c, e);
+  for (std::size_t e = 1; e < 5; ++e) block.commit_edge(g, e);
+  finish_zones(block, g, w, {0, 1, 2, 3});
+  CHECK(std::abs(g.r[4] - 5.0) > 1e-3);  // it fell
+  CHECK(std::abs(energy(g) - e0) < 1e-14 * std::abs(e0));
+}
+
 TEST_CASE("a Sedov blast on block steps: fewer zone updates, energy to round-off, levels") {
   Simulation global(sedov_options(100, "global"));
   Simulation block(sedov_options(100, "block"));

@@ -85,10 +85,25 @@ void BlockGas::step_edge(GasState& gas, const SchemeParams& params, const BlockC
   const double r0 = gas.r[e], v0 = gas.v[e];
   const double r_half = r0 + v0 * (0.5 * dt);
   const double r2 = r_half * r_half;
-  const double a = -4.0 * pi * r2 * (outer.total - inner.total) / gas.dm_edge[e] -
-                   (params.gravity ? 1.0 : 0.0) * gas.m[e] / r2;  // eq (9) at the midpoint
+  const double pressure = -4.0 * pi * r2 * (outer.total - inner.total) / gas.dm_edge[e];  // eq (9)
+  const double m = params.gravity ? gas.m[e] : 0.0;
   const double h = params.t_relax > 0.0 ? 0.5 * dt / params.t_relax : 0.0;
-  const double v1 = params.t_relax > 0.0 ? (v0 * (1.0 - h) + a * dt) / (1.0 + h) : v0 + a * dt;
+  auto kick = [&](double a) {
+    return params.t_relax > 0.0 ? (v0 * (1.0 - h) + a * dt) / (1.0 + h) : v0 + a * dt;
+  };
+  // Gravity as the difference quotient of the potential -m/r between the step's ends,
+  // -m / (r^n r^{n+1}), so that the kinetic energy it gives is the potential energy lost to
+  // round-off (gravity/shells.cpp's potential_energy, m fixed while no shell crosses): a fixed
+  // point in r^{n+1}, a contraction by about (dt / t_dyn)^2 per pass, from the midpoint's
+  // -m / r^2. The global compatible step keeps the midpoint's, second order.
+  double a = pressure - m / r2;
+  double v1 = kick(a);
+  for (int pass = 0; m != 0.0 && pass < 8; ++pass) {
+    const double next = pressure - m / (r0 * (r0 + 0.5 * (v0 + v1) * dt));
+    if (next == a) break;
+    a = next;
+    v1 = kick(a);
+  }
   const double v_bar = 0.5 * (v0 + v1);
   a_end_[e] = a;
   v_end_[e] = v1;

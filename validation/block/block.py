@@ -13,7 +13,12 @@ the global run's answer to within a fraction of the global run's own error:
   (density midway through its jump) within 1% of the exact position, from the exact Riemann
   solution, in both runs;
 - the adiabatic collapse of examples/collapse.toml (cooling off, N_g = 1000): the shocked mass
-  M_s within 2% of the global run's, and the energy error at most 1.5 times the global run's.
+  M_s within 2% of the global run's, and the energy error at most 1.5 times the global run's
+  and below 1e-12 (round-off: block steps take gravity as the potential's difference quotient);
+- the polytrope's first two radial modes at 1% amplitude (polytrope/mode.toml, N_g = 500, 20
+  periods, snapshots every 0.05 so that blocks are short enough for the history to resolve a
+  period): the period from the outer radius's crossings within 1e-4 of the global run's, the
+  largest energy and entropy changes at most 1.5 times the global run's (the issue's).
 Tolerances: the shock positions of these captured shocks converge at first order in the zone
 width (validation/sedov/sedov.py), so a block run within a quarter of the global error is
 indistinguishable from it at this resolution; the 1% and 2% are the issue's.
@@ -117,9 +122,32 @@ m_s = {s: run.summary["shell_masses"]["shocked"] for s, run in collapse.items()}
 c.within("adiabatic collapse: M_s (block against global)", m_s["block"], m_s["global"], 0.02)
 err = {s: run.summary["energy_error"] for s, run in collapse.items()}
 c.less("adiabatic collapse: energy error, block / global", err["block"] / err["global"], 1.5)
+# Gravity as the potential's difference quotient: round-off with self-gravity too.
+c.less("adiabatic collapse: block energy error", err["block"], 1e-12)
+
+# The polytrope's radial modes.
+modes = {}
+eigen = ov.modes(args.onion, os.path.join(root, "validation", "polytrope", "mode.toml"), count=2)
+for k in (1, 2):
+    period = 2 * np.pi / eigen["omega"][k - 1]
+    runs = both(f"mode{k}", os.path.join(root, "validation", "polytrope", "mode.toml"),
+                [f"polytrope.mode={k}", f"run.t_end={20.5 * period}", "output.snapshot_every=0.05",
+                 "output.history_every=1"])
+    measured, drift_e, drift_s = {}, {}, {}
+    for s_, run in runs.items():
+        h = run.history
+        measured[s_] = ov.period_from_crossings(h["t"], h["r_out"])[0]
+        scale = h["E_kin"][0] + h["E_th"][0] + abs(h["E_pot"][0])
+        drift_e[s_] = float(np.abs((h["E_tot"] - h["E_tot"][0]) / scale).max())
+        drift_s[s_] = float(np.abs((h["S"] - h["S"][0]) / run.snapshot(0)["dm"].sum()).max())
+    c.within(f"mode {k}: period, block against global", measured["block"], measured["global"], 1e-4)
+    c.less(f"mode {k}: energy drift, block / global", drift_e["block"] / drift_e["global"], 1.5)
+    c.less(f"mode {k}: entropy drift, block / global", drift_s["block"] / drift_s["global"], 1.5)
+    modes[k] = runs
 
 print(f"  {'problem':>10} {'global zone updates':>20} {'block':>12} {'ratio':>7}")
-for name, runs in (("sedov", sedov), ("noh", noh), ("tube", tube), ("collapse", collapse)):
+for name, runs in (("sedov", sedov), ("noh", noh), ("tube", tube), ("collapse", collapse),
+                   ("mode 1", modes[1]), ("mode 2", modes[2])):
     g, b = (runs[s].summary["zone_updates"] for s in ("global", "block"))
     print(f"  {name:>10} {g:>20} {b:>12} {g / b:>7.2f}")
 
