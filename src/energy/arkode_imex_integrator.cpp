@@ -13,11 +13,16 @@
 // for every other zone's rate evaluations at each stage, and for vector operations over them
 // all. One adaptive step size serves the system, set by the zone that changes fastest; the
 // next step size of the last hydro step starts the next one (state() for checkpoints), cut
-// to the heating time of any zone being heated (first_step). The system is rebuilt when the
-// number of solved zones changes.
+// to the heating time of any zone being heated (first_step). A system is built once for each
+// number of solved zones and kept (block timesteps solve a few zones at a time, their number
+// changing from call to call; a rebuild, ARKStepCreate and KLU's setup, cost more than the
+// solve of a few zones). A kept system restarts with ARKStepReInit, as the one system of a
+// run did when its size stayed the same: the same bits.
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <map>
+#include <memory>
 #include <vector>
 
 #include <numeric>
@@ -59,7 +64,14 @@ class ArkodeImexIntegrator final : public EnergyIntegrator {
  private:
   void integrate(const EnergyStep& step) override;
   void group_by_step_length(const EnergyStep& step);
-  void build(std::size_t size);
+  // The ARKODE objects of a system of one size.
+  struct Solver {
+    sundials::Vector y, errors, weights;
+    sundials::Matrix matrix;
+    sundials::LinearSolver solver;
+    std::unique_ptr<void, ArkodeFree> arkode;  // last: it refers to everything else
+  };
+  std::unique_ptr<Solver> build(std::size_t size);
   // Solves the zones zones_[begin, end), which share the step length dt.
   void solve(const EnergyStep& step, std::size_t begin, std::size_t end, double dt);
   [[nodiscard]] double first_step(const EnergyStep& step, double dt) const;
@@ -79,15 +91,12 @@ class ArkodeImexIntegrator final : public EnergyIntegrator {
   std::size_t begin_ = 0;
   CoolingSystem system_;
   sundials::ErrorLog log_;
-  double h_next_ = 0.0;   // 0: let ARKStep estimate the first step
-  std::size_t size_ = 0;  // of the system built
+  double h_next_ = 0.0;  // 0: let ARKStep estimate the first step
 
   // Declared in the order of creation, so that they are freed in reverse.
   sundials::Context ctx_;
-  sundials::Vector y_, errors_, weights_;
-  sundials::Matrix matrix_;
-  sundials::LinearSolver solver_;
-  std::unique_ptr<void, ArkodeFree> arkode_;
+  std::map<std::size_t, std::unique_ptr<Solver>> solvers_;  // by the number of zones
+  Solver* solver_ = nullptr;                                // the system being solved
 };
 
 void ArkodeImexIntegrator::integrate(const EnergyStep& step) {
@@ -129,28 +138,26 @@ void ArkodeImexIntegrator::group_by_step_length(const EnergyStep& step) {
   plans_ = std::move(plans);
 }
 
-void ArkodeImexIntegrator::build(std::size_t size) {
+std::unique_ptr<ArkodeImexIntegrator::Solver> ArkodeImexIntegrator::build(std::size_t size) {
   using sundials::check;
   using sundials::made;
-  arkode_.reset();  // the solver first: it refers to everything else
-  solver_.reset();
-  matrix_.reset();
+  auto s = std::make_unique<Solver>();
   const auto n = static_cast<sunindextype>(size);
-  y_.reset(made(N_VNew_Serial(n * static_cast<sunindextype>(system_.block_size()), ctx_),
-                "N_VNew_Serial"));
-  N_VConst(1.0, y_.get());
-  errors_.reset(made(N_VClone(y_.get()), "N_VClone"));
-  weights_.reset(made(N_VClone(y_.get()), "N_VClone"));
+  s->y.reset(made(N_VNew_Serial(n * static_cast<sunindextype>(system_.block_size()), ctx_),
+                  "N_VNew_Serial"));
+  N_VConst(1.0, s->y.get());
+  s->errors.reset(made(N_VClone(s->y.get()), "N_VClone"));
+  s->weights.reset(made(N_VClone(s->y.get()), "N_VClone"));
   const auto k = static_cast<sunindextype>(system_.block_size());
-  matrix_.reset(made(SUNSparseMatrix(n * k, n * k, n * k * k, CSC_MAT, ctx_), "SUNSparseMatrix"));
-  solver_.reset(made(SUNLinSol_KLU(y_.get(), matrix_.get(), ctx_), "SUNLinSol_KLU"));
-  arkode_.reset(
-      made(ARKStepCreate(explicit_rhs, implicit_rhs, 0.0, y_.get(), ctx_), "ARKStepCreate"));
-  void* mem = arkode_.get();
+  s->matrix.reset(made(SUNSparseMatrix(n * k, n * k, n * k * k, CSC_MAT, ctx_), "SUNSparseMatrix"));
+  s->solver.reset(made(SUNLinSol_KLU(s->y.get(), s->matrix.get(), ctx_), "SUNLinSol_KLU"));
+  s->arkode.reset(
+      made(ARKStepCreate(explicit_rhs, implicit_rhs, 0.0, s->y.get(), ctx_), "ARKStepCreate"));
+  void* mem = s->arkode.get();
   check(ARKStepSetUserData(mem, this), "ARKStepSetUserData");
   check(ARKStepSetErrHandlerFn(mem, sundials::ErrorLog::handler, &log_), "ARKStepSetErrHandlerFn");
   check(ARKStepWFtolerances(mem, error_weights), "ARKStepWFtolerances");
-  check(ARKStepSetLinearSolver(mem, solver_.get(), matrix_.get()), "ARKStepSetLinearSolver");
+  check(ARKStepSetLinearSolver(mem, s->solver.get(), s->matrix.get()), "ARKStepSetLinearSolver");
   check(ARKStepSetJacFn(mem, jacobian), "ARKStepSetJacFn");
   check(ARKStepSetMaxNumSteps(mem, options_.max_internal_steps), "ARKStepSetMaxNumSteps");
   // ARKODE 5.4's Newton convergence test scales the correction by a convergence-rate estimate
@@ -167,7 +174,7 @@ void ArkodeImexIntegrator::build(std::size_t size) {
   // redone smaller (isochoric parcels, validation/energy); 5 cut the failures to a few per
   // cent and the rate evaluations by 3-4x, at the same accuracy.
   check(ARKStepSetMaxNonlinIters(mem, 5), "ARKStepSetMaxNonlinIters");
-  size_ = size;
+  return s;
 }
 
 void ArkodeImexIntegrator::solve(const EnergyStep& step, std::size_t begin, std::size_t end,
@@ -176,16 +183,18 @@ void ArkodeImexIntegrator::solve(const EnergyStep& step, std::size_t begin, std:
   begin_ = begin;
   const std::span<const std::size_t> zones(zones_.data() + begin, end - begin);
   system_.set_zones(step, zones, dt);
-  if (zones.size() != size_) build(zones.size());
-  void* mem = arkode_.get();
-  double* y = N_VGetArrayPointer(y_.get());
+  std::unique_ptr<Solver>& kept = solvers_[zones.size()];
+  if (!kept) kept = build(zones.size());
+  solver_ = kept.get();
+  void* mem = solver_->arkode.get();
+  double* y = N_VGetArrayPointer(solver_->y.get());
   for (std::size_t k = 0; k < zones.size(); ++k) y[k] = step.u[zones[k]];
   log_.last.clear();
-  check(ARKStepReInit(mem, explicit_rhs, implicit_rhs, 0.0, y_.get()), "ARKStepReInit");
+  check(ARKStepReInit(mem, explicit_rhs, implicit_rhs, 0.0, solver_->y.get()), "ARKStepReInit");
   check(ARKStepSetInitStep(mem, first_step(step, dt)), "ARKStepSetInitStep");
   check(ARKStepSetStopTime(mem, dt), "ARKStepSetStopTime");
   sunrealtype t_reached = 0.0;
-  const int flag = ARKStepEvolve(mem, dt, y_.get(), &t_reached, ARK_NORMAL);
+  const int flag = ARKStepEvolve(mem, dt, solver_->y.get(), &t_reached, ARK_NORMAL);
   const long steps = add_counters();
   if (flag < 0) fail(step, flag, t_reached);
   check(ARKStepGetCurrentStep(mem, &h_next_), "ARKStepGetCurrentStep");
@@ -230,7 +239,7 @@ double ArkodeImexIntegrator::first_step(const EnergyStep& step, double dt) const
 // Names the zone where a callback failed, or else the one with the largest weighted local
 // error estimate: the zone that the step size could not be made to fit.
 void ArkodeImexIntegrator::fail(const EnergyStep& step, int flag, double t_reached) {
-  void* mem = arkode_.get();
+  void* mem = solver_->arkode.get();
   const sundials::CallbackFailure& failure = system_.failure();
   const std::size_t n = system_.zones();
   std::size_t k = 0;
@@ -239,26 +248,26 @@ void ArkodeImexIntegrator::fail(const EnergyStep& step, int flag, double t_reach
     while (k + 1 < n && system_.zone_index(k) != failure.zone) ++k;
   } else {
     which = "with the largest weighted local error";
-    if (ARKStepGetEstLocalErrors(mem, errors_.get()) == ARK_SUCCESS &&
-        ARKStepGetErrWeights(mem, weights_.get()) == ARK_SUCCESS) {
-      const double* err = N_VGetArrayPointer(errors_.get());
-      const double* weight = N_VGetArrayPointer(weights_.get());
+    if (ARKStepGetEstLocalErrors(mem, solver_->errors.get()) == ARK_SUCCESS &&
+        ARKStepGetErrWeights(mem, solver_->weights.get()) == ARK_SUCCESS) {
+      const double* err = N_VGetArrayPointer(solver_->errors.get());
+      const double* weight = N_VGetArrayPointer(solver_->weights.get());
       for (std::size_t j = 1; j < n; ++j)
         if (std::abs(err[j] * weight[j]) > std::abs(err[k] * weight[k])) k = j;
     }
   }
   const std::size_t i = system_.zone_index(k);
-  throw NumericalError(
-      fmt::format("{}: ARKStep stopped at t^n + {} with u = {} (the zone {} of {} solved): {}{}{}",
-                  describe_zone(step, i, step.u[i]), t_reached, N_VGetArrayPointer(y_.get())[k],
-                  which, n, sundials::flag_name(ARKStepGetReturnFlagName(flag)),
-                  log_.last.empty() ? "" : ": " + log_.last, failure.describe()));
+  throw NumericalError(fmt::format(
+      "{}: ARKStep stopped at t^n + {} with u = {} (the zone {} of {} solved): {}{}{}",
+      describe_zone(step, i, step.u[i]), t_reached, N_VGetArrayPointer(solver_->y.get())[k], which,
+      n, sundials::flag_name(ARKStepGetReturnFlagName(flag)),
+      log_.last.empty() ? "" : ": " + log_.last, failure.describe()));
 }
 
 // ARKStepReInit zeroes the stepper's counters and the linear solver's are zeroed when it is
 // set up again at the first step after it, so after a solve they count that solve alone.
 long ArkodeImexIntegrator::add_counters() {
-  void* mem = arkode_.get();
+  void* mem = solver_->arkode.get();
   long steps = 0, fe = 0, fi = 0, jac = 0, iters = 0, conv_fails = 0, err_fails = 0;
   ARKStepGetNumSteps(mem, &steps);
   ARKStepGetNumRhsEvals(mem, &fe, &fi);
