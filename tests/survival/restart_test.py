@@ -3,7 +3,7 @@
 and summary.json bit-identical, apart from wall-clock fields, to the same run left alone.
 
 Cases: gas only (the pulsating polytrope, with each [scheme] energy_update, and on block
-timesteps), mixed gas and dark matter (the §3.4 top hat), and
+timesteps), a cooling collapse on block timesteps (arkode-imex, accretion, the cushion), mixed gas and dark matter (the §3.4 top hat), and
 a cooling collapse (examples/collapse.toml at N_g = 200) with each energy integrator, whose
 checkpoints carry the integrator's state, the shell events and the zones removed at the wall:
 frozen (freezing on) for explicit and arkode-imex, absorbed by the wall ([boundary] accrete,
@@ -59,6 +59,14 @@ for integrator, every in (("explicit", 20000), ("cvode", 5000), ("arkode-imex", 
         os.path.join(root, "examples", "collapse.toml"),
         ["initial.n_shells=200", "cooling.enabled=true", f"energy.integrator={integrator}", *wall[integrator],
          "output.snapshot_every=0.01", f"output.checkpoint_every_steps={every}"])
+# Block timesteps with cooling: the integrator's kept step sizes, the events of zones ending
+# their steps within blocks, zones reordered and absorbed at the wall at blocks' ends.
+cases["cooling-block"] = (
+    os.path.join(root, "examples", "collapse.toml"),
+    ["initial.n_shells=200", "cooling.enabled=true", "energy.integrator=arkode-imex",
+     "energy.freezing=off", "boundary.accrete=true", "boundary.cushion=1",
+     "scheme.energy_update=compatible", "scheme.timesteps=block", "output.snapshot_every=0.01",
+     "output.checkpoint_every_steps=20"])
 rng = random.Random(2026)
 failed = 0
 for name, (toml, sets) in cases.items():
