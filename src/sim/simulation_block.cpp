@@ -47,10 +47,12 @@ double Simulation::zone_step_limit(std::size_t z) const {
              : limit;
 }
 
-// The level of a step limit, the block's clock gaining finer levels if it needs them.
+// The level of a step limit (times [scheme] block_safety), the block's clock gaining finer
+// levels if it needs them.
 int Simulation::level_of(double limit) {
   sim::BlockSteps& b = *block_;
-  const int level = hydro::level_for(limit, b.clock.delta, hydro::kMaxDepth);
+  const int level =
+      hydro::level_for(opts_.scheme.block_safety * limit, b.clock.delta, hydro::kMaxDepth);
   if (level > b.clock.depth()) {
     const int more = level - b.clock.depth();
     b.gas.deepen(more);
@@ -278,7 +280,8 @@ hydro::Timestep Simulation::block_step() {
   int span = 0;
   while (span < opts_.scheme.block_levels && std::ldexp(dt.dt, span + 1) <= longest) ++span;
   // A block ends at the next snapshot, so that snapshots show the state where they are due.
-  double delta = std::min(std::ldexp(dt.dt, span), opts_.run.t_end - state_.t);
+  double delta =
+      std::min(std::ldexp(opts_.scheme.block_safety * dt.dt, span), opts_.run.t_end - state_.t);
   if (next_snapshot_ > state_.t) delta = std::min(delta, next_snapshot_ - state_.t);
   b.clock = hydro::BlockClock(state_.t, delta, 0);
   b.now = 0;

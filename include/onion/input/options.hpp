@@ -81,7 +81,8 @@ struct SchemeOptions {
   double dt_max = 0.0;     // upper bound on dt, code time; 0: none
   EnergyUpdate energy_update = EnergyUpdate::compatible;
   Timesteps timesteps = Timesteps::global;
-  long block_levels = 6;  // a block's longest step over its shortest, as a power of two
+  long block_levels = 6;      // a block's longest step over its shortest, as a power of two
+  double block_safety = 0.5;  // the fraction of its own limit a block step may take
 };
 
 // The gas's outer boundary: a free surface (p = 0 outside) or an external pressure p_ext.
