@@ -1,4 +1,5 @@
 // Block timesteps: the levels, the neighbour limiter, the work booked between levels, and runs.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "onion/hydro/gas_scheme.hpp"
 #include "onion/hydro/levels.hpp"
 #include "onion/setup/config.hpp"
+#include "onion/sim/block_steps.hpp"
 #include "onion/sim/simulation.hpp"
 
 using namespace onion;
@@ -245,4 +247,54 @@ TEST_CASE("block steps need the compatible update and gas alone (for now)") {
       default_options({"scheme.timesteps=\"block\"", "initial.profile=\"tophat\"",
                        "dark.n_shells=10", "cosmology.omega_b=0.5", "boundary.r_min=0.05"}),
       doctest::Contains("gas-only"), InputError);
+}
+
+TEST_CASE("the neighbour limiter wakes sleeping zones, by hand") {
+  // Six zones (a block of 16 ticks, depth 4), zone 2 on level 2, the rest on level 0, edges as
+  // fine as their zones. At tick 4 zone 2 ends and falls to level 4, so zones 1 and 3 need
+  // level 3 at least, 0 and 4 level 2, 5 level 1: all sleep on level 0 and are woken, with
+  // their edges.
+  sim::BlockSteps b;
+  GasState g;
+  g.resize(6);
+  for (std::size_t k = 0; k < 7; ++k) g.r[k] = 1.0 + static_cast<double>(k);
+  for (std::size_t z = 0; z < 6; ++z) {
+    g.dm[z] = 1.0;
+    g.u[z] = 1.0;
+    g.rho[z] = g.dm[z] / (4.0 * pi / 3.0 * (std::pow(g.r[z + 1], 3) - std::pow(g.r[z], 3)));
+  }
+  hydro::edge_masses(g.dm, g.dm_edge);
+  hydro::equation_of_state(5.0 / 3.0, g.rho, g.u, g.p);
+  b.clock = hydro::BlockClock(0.0, 1.0, 4);
+  b.gas.begin(g);
+  b.zone_level = {0, 0, 2, 0, 0, 0};
+  b.edge_level = {0, 0, 2, 2, 0, 0, 0};
+  const hydro::SchemeParams params{.gravity = false, .compatible = true};
+  for (std::size_t z = 0; z < 6; ++z) {
+    b.gas.start_zone(g, params, b.clock, z, 0, b.clock.ticks(b.zone_level[z]));
+    b.zones_at.add(z, b.zone_level[z]);
+  }
+  for (std::size_t e = 1; e < 7; ++e) {
+    b.gas.start_edge(e, 0, b.clock.ticks(b.edge_level[e]));
+    b.edges_at.add(e, b.edge_level[e]);
+  }
+  b.now = 4;
+  b.edges_at.take_from(2, b.ended_edges);  // edges 2, 3 end with zone 2
+  b.zones_at.take_from(2, b.ended_zones);
+  CHECK(b.ended_zones == std::vector<std::size_t>{2});
+  CHECK(b.ended_edges == std::vector<std::size_t>{2, 3});
+  b.zone_level[2] = 4;
+  CHECK(b.wake_neighbours(0));
+  CHECK(b.zone_level == std::vector<int>{2, 3, 4, 3, 2, 1});
+  std::vector<std::size_t> zones = b.ended_zones, edges = b.ended_edges;
+  std::sort(zones.begin(), zones.end());
+  std::sort(edges.begin(), edges.end());
+  CHECK(zones == std::vector<std::size_t>{0, 1, 2, 3, 4, 5});
+  CHECK(edges == std::vector<std::size_t>{1, 2, 3, 4, 5, 6});
+  for (std::size_t z = 0; z < 6; ++z) CHECK(b.gas.zone_end(z) == 4);  // woken now
+  for (std::size_t e = 1; e < 7; ++e) CHECK(b.gas.edge_end(e) == 4);
+  CHECK(b.zones_at.finest() == -1);  // every zone left its level's list to be restarted
+  // Levels already within one of their neighbours' wake nobody.
+  b.ended_zones = {2};
+  CHECK_FALSE(b.wake_neighbours(0));
 }

@@ -9,7 +9,6 @@
 
 #include <fmt/format.h>
 
-#include "block_steps.hpp"
 #include "onion/core/constants.hpp"
 #include "onion/core/error.hpp"
 #include "onion/energy/preheat.hpp"
@@ -19,6 +18,7 @@
 #include "onion/io/text_file.hpp"
 #include "onion/problems/problem.hpp"
 #include "onion/setup/config.hpp"
+#include "onion/sim/block_steps.hpp"
 #include "onion/sim/invariants.hpp"
 #include "onion/sim/phase_clock.hpp"
 #include "onion/sim/progress.hpp"

@@ -8,9 +8,9 @@
 
 #include <fmt/format.h>
 
-#include "block_steps.hpp"
 #include "onion/core/error.hpp"
 #include "onion/energy/preheat.hpp"
+#include "onion/sim/block_steps.hpp"
 #include "onion/sim/phase_clock.hpp"
 #include "onion/sim/simulation.hpp"
 
@@ -94,42 +94,6 @@ void Simulation::next_zone_levels(std::size_t first) {
     if (z + 1 < zones) wanted = std::max(wanted, b.zone_level[z + 1] - 1);
     b.zone_level[z] = hydro::next_level(b.zone_level[z], wanted, b.now, b.clock);
   }
-}
-
-// The neighbour limiter once the zones that ended now have their levels (from `first` on):
-// a zone more than one level coarser than a neighbour is refined, and if it is within a step,
-// woken: that step and its edges' end now (Saitoh & Makino 2009), and they join the ended
-// lists. Refining one zone may call for its other neighbour, and so on outwards. Whether any
-// zone was woken.
-bool Simulation::limit_levels(std::size_t first) {
-  sim::BlockSteps& b = *block_;
-  const std::size_t zones = state_.gas.zones();
-  const hydro::Tick now = b.now;
-  bool woken = false;
-  b.refined.assign(b.ended_zones.begin() + static_cast<std::ptrdiff_t>(first), b.ended_zones.end());
-  while (!b.refined.empty()) {
-    const std::size_t z = b.refined.back();
-    b.refined.pop_back();
-    const int needed = b.zone_level[z] - 1;
-    for (const std::size_t n : {z - 1, z + 1}) {
-      if (n >= zones || b.zone_level[n] >= needed) continue;  // z - 1 wraps at z = 0
-      if (b.gas.zone_end(n) != now) {
-        b.zones_at.remove(n, b.zone_level[n]);
-        b.gas.shorten_zone(n, now);
-        b.ended_zones.push_back(n);
-        for (const std::size_t e : {n, n + 1})
-          if (e > 0 && b.gas.edge_end(e) > now) {
-            b.edges_at.remove(e, b.edge_level[e]);
-            b.gas.shorten_edge(e, now);
-            b.ended_edges.push_back(e);
-          }
-        woken = true;
-      }
-      b.zone_level[n] = needed;
-      b.refined.push_back(n);
-    }
-  }
-  return woken;
 }
 
 // The levels of the edges whose steps ended now: as for the zones, and at least as fine as
@@ -233,7 +197,7 @@ void Simulation::block_tick() {
     next_zone_levels(zones_done);
     const std::size_t first = zones_done;
     zones_done = b.ended_zones.size();
-    if (!limit_levels(first)) break;
+    if (!b.wake_neighbours(first)) break;
   } while (true);
   if (!last) start_next_steps();
   book_tick_time(seconds_since(since));

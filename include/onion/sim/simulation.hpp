@@ -100,7 +100,6 @@ class Simulation {
   int level_of(double limit);
   void start_levels();
   void next_zone_levels(std::size_t first);
-  bool limit_levels(std::size_t first);
   void next_edge_levels();
   void finish_zones(std::span<const std::size_t> ended);
   // eq (21) of the listed zones into block_->cool_limit (explicit integrator only), and each

@@ -60,6 +60,13 @@ struct BlockSteps {
   std::vector<hydro::Tick> lengths;  // the step lengths of the zones that end at a tick
   std::vector<double> cool_limit;    // eq (21) per zone, explicit integrator
   GasState start;                    // the gas at the block's start, for a failed energy solve
+
+  // The neighbour limiter once the zones that ended now have their levels (ended_zones from
+  // `first` on): a zone more than one level coarser than a neighbour is refined, and if it is
+  // within a step, woken: that step and its edges' end now (Saitoh & Makino 2009), and they
+  // join the ended lists. Refining one zone may call for its other neighbour, and so on
+  // outwards. Whether any zone was woken.
+  bool wake_neighbours(std::size_t first);
 };
 
 }  // namespace onion::sim
