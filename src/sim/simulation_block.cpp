@@ -53,6 +53,13 @@ int Simulation::level_of(double limit) {
   sim::BlockSteps& b = *block_;
   const int level =
       hydro::level_for(opts_.scheme.block_safety * limit, b.clock.delta, hydro::kMaxDepth);
+  // 2^-60 of a block's length: a limit that has fallen to 0 (a crushed zone) or not a number,
+  // which the global step reports as a broken state too.
+  if (level == hydro::kMaxDepth)
+    throw NumericalError(fmt::format(
+        "step {}, t = {:.10g}: a step limit of eqs (19)-(22) fell to {} within a block of "
+        "length {}: the state there is broken",
+        state_.step + 1, b.clock.time(b.now), limit, b.clock.delta));
   if (level > b.clock.depth()) {
     const int more = level - b.clock.depth();
     b.gas.deepen(more);
