@@ -13,9 +13,14 @@ docs/physics.md, "Cooling collapses and the energy integrators"); --paper adds `
 (slow: the 1e15-1e17 runs take 0.7-12 million steps). Each sweep starts from an empty folder,
 so its wall time is the figure's cost. Per run: steps, wall seconds, M_c/M_s.
 
+--timesteps global block (the default) runs each sweep with both timestep schemes, one after
+the other, with the compatible energy update for both (block timesteps need it); block
+timesteps run gas only so far, so the mixed series is run with global timesteps alone.
+
 A benchmark measures, it does not pass or fail. The machine is shared: compare ratios taken
 in one invocation.
 usage: bench_sweep.py --onion ONION --out DIR [--configs ...] [--series pure mixed] [--step 0.5] [--mass 8]
+       [--timesteps global block]
 """
 import argparse
 import math
@@ -37,6 +42,7 @@ p.add_argument("--series", nargs="+", default=["pure", "mixed"])
 p.add_argument("--step", type=float, default=0.5, help="dex between masses")
 p.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
 p.add_argument("--mass", type=float, default=8.0, help="[peak] mass: the simulated mass in M_f")
+p.add_argument("--timesteps", nargs="+", default=["global", "block"], choices=["global", "block"])
 args = p.parse_args()
 
 CONFIGS = {
@@ -72,35 +78,39 @@ def sweep_file(path, sets):
 
 configs = args.configs + (["paper"] if args.paper and "paper" not in args.configs else [])
 results = []
-for config in configs:
-    for series in args.series:
-        folder = os.path.join(args.out, f"{config}-{series}")
-        shutil.rmtree(folder, ignore_errors=True)
-        os.makedirs(folder)
-        toml = os.path.join(folder, "sweep.toml")
-        sweep_file(toml, {**CONFIGS[config], **SERIES[series]})
-        start = time.monotonic()
-        subprocess.run([args.onion, "sweep", toml, "--out", os.path.join(folder, "out"), "--jobs",
-                        str(args.jobs), "--quiet"], check=True)
-        wall = time.monotonic() - start
-        with open(os.path.join(folder, "out", "results.csv")) as f:
-            rows = list(csv.DictReader(f))
-        runs = [{"M_f": float(r["peak.filter_mass"]), "status": r["status"],
-                 "steps": int(float(r["steps"] or 0)), "wall_seconds": float(r["wall_seconds"] or 0),
-                 "Mc_over_Ms": float(r["M_c"]) / float(r["M_s"]) if r["status"] == "ok" else None}
-                for r in rows]
-        entry = {"config": config, "series": series, "jobs": args.jobs, "wall_seconds": wall,
-                 "runs": runs, "failed": sum(r["status"] != "ok" for r in runs),
-                 "steps_total": sum(r["steps"] for r in runs)}
-        results.append(entry)
-        slowest = max(runs, key=lambda r: r["wall_seconds"])
-        print(f"{config:12s} {series:6s}: {len(runs)} runs in {wall:7.1f} s wall ({args.jobs} jobs), "
-              f"{entry['steps_total']:10d} steps, {entry['failed']} failed; slowest M_f = {slowest['M_f']:.3g}: "
-              f"{slowest['steps']} steps, {slowest['wall_seconds']:.1f} s", flush=True)
+plan = [(config, series, timesteps) for config in configs for series in args.series
+        for timesteps in args.timesteps if not (timesteps == "block" and series == "mixed")]
+for config, series, timesteps in plan:
+    folder = os.path.join(args.out, f"{config}-{series}-{timesteps}")
+    shutil.rmtree(folder, ignore_errors=True)
+    os.makedirs(folder)
+    toml = os.path.join(folder, "sweep.toml")
+    scheme = ({"scheme.energy_update": "compatible", "scheme.timesteps": timesteps}
+              if "block" in args.timesteps else {})
+    sweep_file(toml, {**CONFIGS[config], **SERIES[series], **scheme})
+    start = time.monotonic()
+    subprocess.run([args.onion, "sweep", toml, "--out", os.path.join(folder, "out"), "--jobs",
+                    str(args.jobs), "--quiet"], check=True)
+    wall = time.monotonic() - start
+    with open(os.path.join(folder, "out", "results.csv")) as f:
+        rows = list(csv.DictReader(f))
+    runs = [{"M_f": float(r["peak.filter_mass"]), "status": r["status"],
+             "steps": int(float(r["steps"] or 0)), "wall_seconds": float(r["wall_seconds"] or 0),
+             "Mc_over_Ms": float(r["M_c"]) / float(r["M_s"]) if r["status"] == "ok" else None}
+            for r in rows]
+    entry = {"config": config, "series": series, "timesteps": timesteps, "jobs": args.jobs,
+             "wall_seconds": wall,
+             "runs": runs, "failed": sum(r["status"] != "ok" for r in runs),
+             "steps_total": sum(r["steps"] for r in runs)}
+    results.append(entry)
+    slowest = max(runs, key=lambda r: r["wall_seconds"])
+    print(f"{config:12s} {series:6s} {timesteps:6s}: {len(runs)} runs in {wall:7.1f} s wall ({args.jobs} jobs), "
+          f"{entry['steps_total']:10d} steps, {entry['failed']} failed; slowest M_f = {slowest['M_f']:.3g}: "
+          f"{slowest['steps']} steps, {slowest['wall_seconds']:.1f} s", flush=True)
 
 print()
 print("M_c/M_s per run (columns: configuration-series; rows: log10 M_f)")
-names = [f"{e['config']}-{e['series']}" for e in results]
+names = [f"{e['config']}-{e['series']}-{e['timesteps']}" for e in results]
 print("log M_f " + " ".join(f"{n:>18s}" for n in names))
 for k, run in enumerate(results[0]["runs"] if results else []):
     cells = []

@@ -1,7 +1,9 @@
 #include "onion/hydro/block_scheme.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
+#include <limits>
 
 #include "onion/core/constants.hpp"
 #include "zone_change.hpp"
@@ -100,9 +102,11 @@ void BlockGas::step_edge(GasState& gas, const SchemeParams& params, const BlockC
   double v1 = kick(a);
   for (int pass = 0; m != 0.0 && pass < 8; ++pass) {
     const double next = pressure - m / (r0 * (r0 + 0.5 * (v0 + v1) * dt));
-    if (next == a) break;
+    const bool converged =
+        std::abs(next - a) <= 4.0 * std::numeric_limits<double>::epsilon() * std::abs(next);
     a = next;
     v1 = kick(a);
+    if (converged) break;
   }
   const double v_bar = 0.5 * (v0 + v1);
   a_end_[e] = a;

@@ -31,6 +31,13 @@ void limit_neighbours(std::span<int> levels) {
     levels[i - 1] = std::max(levels[i - 1], levels[i] - 1);
 }
 
+int level_near(double limit, double delta, int depth, int hint) {
+  int k = std::clamp(hint, 0, depth);
+  while (k > 0 && delta * inverse_power_of_two(k - 1) <= limit) --k;
+  while (k < depth && !(delta * inverse_power_of_two(k) <= limit)) ++k;
+  return k;
+}
+
 int aligned_level(Tick now, const BlockClock& clock) {
   if (now == 0) return 0;
   return std::max(0, clock.depth() - std::countr_zero(static_cast<std::uint64_t>(now)));

@@ -32,7 +32,6 @@ void Simulation::zone_cooling_limits(std::span<const std::size_t> zones, double 
   b.group.clear();
   for (const std::size_t z : zones)
     if (gas.u[z] > 0.0) b.group.push_back(z);
-  std::sort(b.group.begin(), b.group.end());  // net_rates takes them ascending
   if (cooling_->redshift() != redshift) cooling_->set_redshift(redshift);
   const std::span<const double> rates = integrator_->net_rates(gas.rho, gas.u, b.group);
   for (const std::size_t z : zones) b.cool_limit[z] = std::numeric_limits<double>::infinity();
@@ -47,12 +46,13 @@ double Simulation::zone_step_limit(std::size_t z) const {
              : limit;
 }
 
-// The level of a step limit (times [scheme] block_safety), the block's clock gaining finer
-// levels if it needs them.
-int Simulation::level_of(double limit) {
+// The level of a step limit (times [scheme] block_safety), searched from `hint` (the
+// element's level so far; -1: none), the block's clock gaining finer levels if it needs them.
+int Simulation::level_of(double limit, int hint) {
   sim::BlockSteps& b = *block_;
-  const int level =
-      hydro::level_for(opts_.scheme.block_safety * limit, b.clock.delta, hydro::kMaxDepth);
+  const double scaled = opts_.scheme.block_safety * limit;
+  const int level = hint < 0 ? hydro::level_for(scaled, b.clock.delta, hydro::kMaxDepth)
+                             : hydro::level_near(scaled, b.clock.delta, hydro::kMaxDepth, hint);
   // 2^-60 of a block's length: a limit that has fallen to 0 (a crushed zone) or not a number,
   // which the global step reports as a broken state too.
   if (level == hydro::kMaxDepth)
@@ -77,10 +77,10 @@ void Simulation::start_levels() {
   const std::size_t zones = gas.zones();
   b.zone_level.resize(zones);
   b.edge_level.assign(gas.edges(), 0);
-  for (std::size_t z = 0; z < zones; ++z) b.zone_level[z] = level_of(zone_step_limit(z));
+  for (std::size_t z = 0; z < zones; ++z) b.zone_level[z] = level_of(zone_step_limit(z), -1);
   hydro::limit_neighbours(b.zone_level);
   for (std::size_t e = 1; e < gas.edges(); ++e)
-    b.edge_level[e] = hydro::edge_level(level_of(b.limits.edge[e]), b.zone_level, e);
+    b.edge_level[e] = hydro::edge_level(level_of(b.limits.edge[e], -1), b.zone_level, e);
   b.zones_at.clear();
   b.edges_at.clear();
   for (std::size_t z = 0; z < zones; ++z) b.zones_at.add(z, b.zone_level[z]);
@@ -96,7 +96,7 @@ void Simulation::next_zone_levels(std::size_t first) {
   const std::span<const std::size_t> ended = std::span(b.ended_zones).subspan(first);
   zone_cooling_limits(ended, cooling_redshift(b.clock.time(b.now)));
   for (const std::size_t z : ended) {
-    int wanted = level_of(zone_step_limit(z));
+    int wanted = level_of(zone_step_limit(z), b.zone_level[z]);
     if (z > 0) wanted = std::max(wanted, b.zone_level[z - 1] - 1);
     if (z + 1 < zones) wanted = std::max(wanted, b.zone_level[z + 1] - 1);
     b.zone_level[z] = hydro::next_level(b.zone_level[z], wanted, b.now, b.clock);
@@ -108,7 +108,7 @@ void Simulation::next_zone_levels(std::size_t first) {
 void Simulation::next_edge_levels() {
   sim::BlockSteps& b = *block_;
   for (const std::size_t e : b.ended_edges) {
-    const int own = level_of(hydro::edge_limit(state_.gas, dt_params_, e));
+    const int own = level_of(hydro::edge_limit(state_.gas, dt_params_, e), b.edge_level[e]);
     b.edge_level[e] =
         hydro::next_level(b.edge_level[e], hydro::edge_level(own, b.zone_level, e), b.now, b.clock);
   }
@@ -124,7 +124,7 @@ void Simulation::finish_zones(std::span<const std::size_t> ended) {
   for (const std::size_t z : ended) {
     b.gas.finish_zone(gas, z, work_);
     RunSummary::Level& level = summary_.level(b.zone_level[z]);
-    b.step_levels.push_back(b.zone_level[z]);
+    b.count_step(b.zone_level[z]);
     ++level.zone_updates;
     level.zone_time += c.duration(b.gas.zone_ticks(z));
   }
@@ -136,14 +136,16 @@ void Simulation::finish_zones(std::span<const std::size_t> ended) {
       const auto since = std::chrono::steady_clock::now();
       zone_radiated_.resize(gas.zones());
       b.lengths.clear();
-      for (const std::size_t z : ended) b.lengths.push_back(b.gas.zone_ticks(z));
+      for (const std::size_t z : ended)  // a few distinct lengths among many zones
+        if (std::find(b.lengths.begin(), b.lengths.end(), b.gas.zone_ticks(z)) == b.lengths.end())
+          b.lengths.push_back(b.gas.zone_ticks(z));
       std::sort(b.lengths.begin(), b.lengths.end());
-      b.lengths.erase(std::unique(b.lengths.begin(), b.lengths.end()), b.lengths.end());
       for (const hydro::Tick ticks : b.lengths) {
         b.group.clear();
         for (const std::size_t z : ended)
           if (b.gas.zone_ticks(z) == ticks) b.group.push_back(z);
-        std::sort(b.group.begin(), b.group.end());
+        if (!std::is_sorted(b.group.begin(), b.group.end()))  // the integrators take them so
+          std::sort(b.group.begin(), b.group.end());
         const double t = c.time(b.now - ticks), dt = c.duration(ticks);
         for (const std::size_t z : b.group) u_before_[z] = gas.u[z];
         const energy::EnergyStep step{.t = t,
@@ -184,7 +186,6 @@ void Simulation::block_tick() {
   for (int level = aligned; level <= b.edges_at.finest(); ++level) ++summary_.level(level).steps;
   b.ended_edges.clear();
   b.ended_zones.clear();
-  b.step_levels.clear();
   b.edges_at.take_from(aligned, b.ended_edges);
   b.zones_at.take_from(aligned, b.ended_zones);
   const bool last = b.now == b.clock.end();
@@ -195,7 +196,7 @@ void Simulation::block_tick() {
     for (const std::size_t e : edges) {
       b.gas.commit_edge(gas, e);
       ++summary_.level(b.edge_level[e]).edge_updates;
-      b.step_levels.push_back(b.edge_level[e]);
+      b.count_step(b.edge_level[e]);
     }
     summary_.edge_updates += static_cast<long>(edges.size());
     edges_done = b.ended_edges.size();
@@ -212,9 +213,16 @@ void Simulation::block_tick() {
 
 // Each step's share of a tick's wall seconds, to the step's level.
 void Simulation::book_tick_time(double seconds) {
-  const sim::BlockSteps& b = *block_;
-  const double share = seconds / static_cast<double>(b.step_levels.size());
-  for (const int level : b.step_levels) summary_.level(level).wall_seconds += share;
+  sim::BlockSteps& b = *block_;
+  long steps = 0;
+  for (const long n : b.level_steps) steps += n;
+  const double share = seconds / static_cast<double>(steps);
+  for (std::size_t k = 0; k < b.level_steps.size(); ++k) {
+    if (b.level_steps[k] != 0)
+      summary_.level(static_cast<int>(k)).wall_seconds +=
+          share * static_cast<double>(b.level_steps[k]);
+    b.level_steps[k] = 0;
+  }
 }
 
 // The elements that ended now start their next steps, edges as fine as their zones.

@@ -206,7 +206,7 @@ class EnergyIntegrator {
 
   [[nodiscard]] const SolverStats& stats() const { return stats_; }
 
-  // (Gamma - Lambda) in code units at (rho[i], u[i]) for the listed zones (ascending), NaN
+  // (Gamma - Lambda) in code units at (rho[i], u[i]) for the listed zones (in any order), NaN
   // elsewhere, at the model's redshift; counted in rate_evals. Through one RateMemo, so that
   // eq (21), eq (14) and the freezing test after the step share the evaluations of one state
   // (rate_memo.hpp). Valid until the next call.

@@ -17,7 +17,7 @@ namespace onion::energy {
 class RateMemo {
  public:
   // (Gamma - Lambda) in code energy per code volume per code time at (rho[i], u[i]) (code
-  // units, > 0 and finite) for the listed zones (ascending indices into rho and u), NaN
+  // units, > 0 and finite) for the listed zones (indices into rho and u, in any order), NaN
   // elsewhere, at the model's current redshift. What is not kept is evaluated in one batch
   // (CoolingModel::net_rates, which throws NumericalError on a bad state); `evaluations`
   // counts the zones evaluated. The span is valid until the next call.

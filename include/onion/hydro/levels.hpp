@@ -46,6 +46,8 @@ class BlockClock {
 // delta / 2^k <= limit; depth if none does (NaN too).
 inline constexpr int kMaxDepth = 60;  // ticks are 64-bit, and 2^-60 delta a normal double
 [[nodiscard]] int level_for(double limit, double delta, int depth);
+// The same, searched from `hint` (an element's level so far: levels change by little).
+[[nodiscard]] int level_near(double limit, double delta, int depth, int hint);
 
 // The neighbour limiter (Saitoh & Makino 2009) at a block's start: each zone is made fine
 // enough that levels of adjacent zones differ by at most one, by refining only.

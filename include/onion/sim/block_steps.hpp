@@ -20,10 +20,16 @@ class LevelLists {
   void clear() {
     for (std::vector<std::size_t>& l : at_) l.clear();
   }
+  // Each list is kept ascending, so that the zones that end at a tick are ascending runs and
+  // the integrators, which take them ascending, seldom need a sort.
   void add(std::size_t i, int level) {
     const auto k = static_cast<std::size_t>(level);
     if (at_.size() <= k) at_.resize(k + 1);
-    at_[k].push_back(i);
+    std::vector<std::size_t>& l = at_[k];
+    if (l.empty() || l.back() < i)
+      l.push_back(i);
+    else
+      l.insert(std::upper_bound(l.begin(), l.end(), i), i);
   }
   void remove(std::size_t i, int level) {
     std::vector<std::size_t>& l = at_[static_cast<std::size_t>(level)];
@@ -56,7 +62,12 @@ struct BlockSteps {
   std::vector<int> zone_level, edge_level;
   LevelLists zones_at, edges_at;
   std::vector<std::size_t> ended_edges, ended_zones, group, refined;
-  std::vector<int> step_levels;      // the level of each step that ended at this tick
+  std::vector<long> level_steps;  // per level, the steps that ended at this tick
+  void count_step(int level) {
+    const auto k = static_cast<std::size_t>(level);
+    if (level_steps.size() <= k) level_steps.resize(k + 1, 0);
+    ++level_steps[k];
+  }
   std::vector<hydro::Tick> lengths;  // the step lengths of the zones that end at a tick
   std::vector<double> cool_limit;    // eq (21) per zone, explicit integrator
   GasState start;                    // the gas at the block's start, for a failed energy solve

@@ -97,7 +97,7 @@ class Simulation {
   void block_tick();
   void start_next_steps();
   void book_tick_time(double seconds);
-  int level_of(double limit);
+  int level_of(double limit, int hint);
   void start_levels();
   void next_zone_levels(std::size_t first);
   void next_edge_levels();
