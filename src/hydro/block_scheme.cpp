@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 
 #include "onion/core/constants.hpp"
@@ -52,24 +51,15 @@ void BlockGas::start_edge(std::size_t e, Tick at, Tick level_ticks) {
 BlockGas::Pressure BlockGas::predicted_pressure(const GasState& gas, const SchemeParams& params,
                                                 const BlockClock& clock, std::size_t z,
                                                 Tick half_ticks) const {
-  // compatible_predict's zone loop on the edges predicted with their last acceleration. The
-  // global step takes q from v^n, which lags by a dt/2 in a shock: harmless on its short steps,
-  // but on a sleeping zone's long one it moved the Sedov shock by 1.5% (docs/block-timesteps.md).
+  // compatible_predict's zone loop on the edges predicted with their last acceleration, where
+  // the global step drifts by v^n and takes q from it (docs/block-timesteps.md: which lag
+  // matters on long steps, and what was measured).
   double r[2], v[2];
   for (std::size_t k = 0; k < 2; ++k) {
     const std::size_t e = z + k;
     const double tau = clock.half_duration(half_ticks - 2 * edge_start_[e]);
-    static const int mode = std::getenv("ONION_BM") ? std::atoi(std::getenv("ONION_BM")) : 0;
-    if (mode == 1) {
-      r[k] = gas.r[e] + gas.v[e] * tau;
-      v[k] = gas.v[e] + gas.accel[e] * tau;
-    } else if (mode == 2) {
-      r[k] = gas.r[e] + gas.v[e] * tau;
-      v[k] = gas.v[e];
-    } else {
-      r[k] = gas.r[e] + (gas.v[e] + 0.5 * gas.accel[e] * tau) * tau;
-      v[k] = gas.v[e] + gas.accel[e] * tau;
-    }
+    r[k] = gas.r[e] + (gas.v[e] + 0.5 * gas.accel[e] * tau) * tau;  // eq (10)
+    v[k] = gas.v[e] + gas.accel[e] * tau;
   }
   const ZoneChange c = zone_change(r, v, &gas.dm[z], &gas.rho[z], 0, params.c_q);
   const double w = -((gas.p[z] + c.q) * (c.vol_new - c.vol_old));              // eq (14)
