@@ -17,11 +17,8 @@ double inverse_power_of_two(int k) {
 int level_for(double limit, double delta, int depth) {
   if (delta <= limit) return 0;
   if (!(limit > 0.0)) return depth;  // NaN too
-  // 2^k <= delta / limit < 2^(k + 1), then the step delta / 2^k checked as it will be taken.
-  int k = std::clamp(std::ilogb(delta / limit), 0, depth);
-  while (k > 0 && delta * inverse_power_of_two(k - 1) <= limit) --k;
-  while (k < depth && !(delta * inverse_power_of_two(k) <= limit)) ++k;
-  return k;
+  // From 2^k <= delta / limit < 2^(k + 1), checked as the step delta / 2^k will be taken.
+  return level_near(limit, delta, depth, std::ilogb(delta / limit));
 }
 
 void limit_neighbours(std::span<int> levels) {

@@ -199,7 +199,7 @@ Timestep cooling_timestep(const GasState& gas, std::span<const double> net_heati
                           std::span<const std::size_t> zones, double c_cool) {
   Timestep best{inf, Limiter::cooling, 0};
   for (const std::size_t i : zones) {
-    const double t = c_cool * std::abs(gas.u[i] * gas.rho[i] / net_heating[i]);  // eq (21)
+    const double t = zone_cooling_limit(gas, net_heating, i, c_cool);
     if (t < best.dt) best = {t, Limiter::cooling, i};
   }
   return best;

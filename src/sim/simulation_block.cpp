@@ -35,8 +35,8 @@ void Simulation::zone_cooling_limits(std::span<const std::size_t> zones, double 
   if (cooling_->redshift() != redshift) cooling_->set_redshift(redshift);
   const std::span<const double> rates = integrator_->net_rates(gas.rho, gas.u, b.group);
   for (const std::size_t z : zones) b.cool_limit[z] = std::numeric_limits<double>::infinity();
-  for (const std::size_t z : b.group)  // eq (21)
-    b.cool_limit[z] = dt_params_.c_cool * std::abs(gas.u[z] * gas.rho[z] / rates[z]);
+  for (const std::size_t z : b.group)
+    b.cool_limit[z] = hydro::zone_cooling_limit(gas, rates, z, dt_params_.c_cool);
 }
 
 double Simulation::zone_step_limit(std::size_t z) const {
@@ -69,15 +69,15 @@ int Simulation::level_of(double limit, int hint) {
   return level;
 }
 
-// The levels at the block's start: each element's own criteria, the neighbour limiter, and
-// edges at least as fine as their zones.
+// The levels at the block's start from the limits in b.limits: each element's own criteria,
+// the neighbour limiter, and edges at least as fine as their zones.
 void Simulation::start_levels() {
   sim::BlockSteps& b = *block_;
   const GasState& gas = state_.gas;
   const std::size_t zones = gas.zones();
   b.zone_level.resize(zones);
   b.edge_level.assign(gas.edges(), 0);
-  for (std::size_t z = 0; z < zones; ++z) b.zone_level[z] = level_of(zone_step_limit(z), -1);
+  for (std::size_t z = 0; z < zones; ++z) b.zone_level[z] = level_of(b.limits.zone[z], -1);
   hydro::limit_neighbours(b.zone_level);
   for (std::size_t e = 1; e < gas.edges(); ++e)
     b.edge_level[e] = hydro::edge_level(level_of(b.limits.edge[e], -1), b.zone_level, e);
@@ -253,8 +253,11 @@ hydro::Timestep Simulation::block_step() {
   b.ended_zones.resize(zones);
   std::iota(b.ended_zones.begin(), b.ended_zones.end(), std::size_t{0});
   zone_cooling_limits(b.ended_zones, cooling_redshift(state_.t));
+  if (integrator_ && integrator_->needs_cooling_timestep())  // zone_step_limit, for all zones
+    for (std::size_t z = 0; z < zones; ++z)
+      b.limits.zone[z] = std::min(b.limits.zone[z], b.cool_limit[z]);
   double longest = 0.0;
-  for (std::size_t z = 0; z < zones; ++z) longest = std::max(longest, zone_step_limit(z));
+  for (std::size_t z = 0; z < zones; ++z) longest = std::max(longest, b.limits.zone[z]);
   for (std::size_t e = 1; e < edges; ++e) longest = std::max(longest, b.limits.edge[e]);
   int span = 0;
   while (span < opts_.scheme.block_levels && std::ldexp(dt.dt, span + 1) <= longest) ++span;

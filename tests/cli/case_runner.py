@@ -6,14 +6,21 @@ import shutil
 import sys
 
 
-def run_cases(cases, argument=lambda args: args):
-    """Calls case(argument(args), DIR/<case name>) for each case; '' means it passed."""
+def fresh_arguments():
+    """--onion ONION --out DIR from the command line, DIR emptied: what every script of the
+    CLI and sweep tests starts from."""
     ap = argparse.ArgumentParser()
     ap.add_argument("--onion", required=True)
     ap.add_argument("--out", required=True)
     args = ap.parse_args()
     shutil.rmtree(args.out, ignore_errors=True)
     os.makedirs(args.out)
+    return args
+
+
+def run_cases(cases, argument=lambda args: args):
+    """Calls case(argument(args), DIR/<case name>) for each case; '' means it passed."""
+    args = fresh_arguments()
     failed = 0
     for case in cases:
         why = case(argument(args), os.path.join(args.out, case.__name__))

@@ -12,16 +12,16 @@ for the machine, which a test on a shared CI machine cannot set up. The script i
 with the variables Slurm sets.
 usage: plan_test.py --onion ONION --out DIR
 """
-import argparse
 import csv
 import os
-import shutil
 import subprocess
 import sys
 
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.join(here, "..", "..")
 sys.path.insert(0, os.path.join(here, "..", "determinism"))
+sys.path.insert(0, os.path.join(here, "..", "cli"))
+from case_runner import fresh_arguments  # noqa: E402
 from check import compare_runs  # noqa: E402
 
 SWEEP = """[sweep]
@@ -56,12 +56,7 @@ def array_task(out, task_id, cwd):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--onion", required=True)
-    ap.add_argument("--out", required=True)
-    args = ap.parse_args()
-    shutil.rmtree(args.out, ignore_errors=True)
-    os.makedirs(args.out)
+    args = fresh_arguments()
     sweep_file = os.path.join(args.out, "grid.toml")
     with open(sweep_file, "w") as f:
         f.write(SWEEP.format(input=os.path.join(root, "examples", "polytrope.toml")))

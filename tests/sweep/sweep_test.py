@@ -10,11 +10,9 @@ and the resumed sweep must have kept the runs that had finished, continued those
 and run the others; (e) a finished run whose run.h5 is then truncated is run again.
 usage: sweep_test.py --onion ONION --out DIR
 """
-import argparse
 import csv
 import json
 import os
-import shutil
 import signal
 import subprocess
 import sys
@@ -25,6 +23,8 @@ import h5py
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.join(here, "..", "..")
 sys.path.insert(0, os.path.join(here, "..", "determinism"))
+sys.path.insert(0, os.path.join(here, "..", "cli"))
+from case_runner import fresh_arguments  # noqa: E402
 from check import compare_runs  # noqa: E402
 
 # Each run takes about a second; checkpoints every 2000 steps (some 12 to 24 a run) give the
@@ -91,12 +91,7 @@ def stepping(out):
 
 
 def main():
-    p = argparse.ArgumentParser()
-    p.add_argument("--onion", required=True)
-    p.add_argument("--out", required=True)
-    args = p.parse_args()
-    shutil.rmtree(args.out, ignore_errors=True)
-    os.makedirs(args.out)
+    args = fresh_arguments()
     sweep_file = os.path.join(args.out, "grid.toml")
     with open(sweep_file, "w") as f:
         f.write(SWEEP.format(input=os.path.abspath(os.path.join(root, "examples", "polytrope.toml"))))

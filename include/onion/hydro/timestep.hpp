@@ -1,5 +1,6 @@
 #pragma once
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <span>
@@ -58,6 +59,12 @@ Timestep acceleration_timestep(const GasState& gas, double c_acc);
 // heating rate (Gamma - Lambda) per unit volume of each zone.
 Timestep cooling_timestep(const GasState& gas, std::span<const double> net_heating,
                           std::span<const std::size_t> zones, double c_cool);
+// Its entry for zone i alone.
+[[nodiscard]] inline double zone_cooling_limit(const GasState& gas,
+                                               std::span<const double> net_heating, std::size_t i,
+                                               double c_cool) {
+  return c_cool * std::abs(gas.u[i] * gas.rho[i] / net_heating[i]);  // eq (21)
+}
 
 // eq (19) over the dark shells, with each shell's interior mass m_int (always > 0: it holds
 // half of the shell itself). A plain loop, about 1 ns a shell (bench_dark_step).
