@@ -158,6 +158,7 @@ TEST_CASE(
                                                "limiter_steps",
                                                "zone_updates",
                                                "edge_updates",
+                                               "dark_updates",
                                                "core_mass",
                                                "dark_shells",
                                                "shell_masses",

@@ -23,13 +23,6 @@ void BlockGas::begin(const GasState& gas) {
   viscous_work_.assign(zones, 0.0);
 }
 
-namespace {
-// From `at` to the next multiple of `ticks`: a whole step where `at` is one.
-Tick to_next_multiple(Tick at, Tick ticks) {
-  return (at / ticks + 1) * ticks - at;
-}
-}  // namespace
-
 void BlockGas::start_zone(GasState& gas, const SchemeParams& params, const BlockClock& clock,
                           std::size_t z, Tick at, Tick level_ticks) {
   zone_start_[z] = at;
@@ -68,7 +61,7 @@ BlockGas::Pressure BlockGas::predicted_pressure(const GasState& gas, const Schem
 }
 
 void BlockGas::step_edge(GasState& gas, const SchemeParams& params, const BlockClock& clock,
-                         std::size_t e) {
+                         std::size_t e, const CrossedMass* crossed) {
   const Tick ticks = edge_ticks_[e];
   const std::size_t zones = gas.zones();
   const Pressure inner = pressure_[e - 1];
@@ -78,20 +71,26 @@ void BlockGas::step_edge(GasState& gas, const SchemeParams& params, const BlockC
   const double r_half = r0 + v0 * (0.5 * dt);
   const double r2 = r_half * r_half;
   const double pressure = -4.0 * pi * r2 * (outer.total - inner.total) / gas.dm_edge[e];  // eq (9)
-  const double m = params.gravity ? gas.m[e] : 0.0;
+  const double m_fixed = params.gravity ? gas.m[e] : 0.0;
+  auto mass = [&](double r1) {
+    return crossed != nullptr && params.gravity ? crossed->over(r0, r1) : m_fixed;
+  };
   const double h = params.t_relax > 0.0 ? 0.5 * dt / params.t_relax : 0.0;
   auto kick = [&](double a) {
     return params.t_relax > 0.0 ? (v0 * (1.0 - h) + a * dt) / (1.0 + h) : v0 + a * dt;
   };
   // Gravity as the difference quotient of the potential -m/r between the step's ends,
   // -m / (r^n r^{n+1}), so that the kinetic energy it gives is the potential energy lost to
-  // round-off (gravity/shells.cpp's potential_energy, m fixed while no shell crosses): a fixed
+  // round-off (gravity/shells.cpp's potential_energy; with crossing dark shells, to each
+  // crossing's second-order error, core/crossed_mass.hpp): a fixed
   // point in r^{n+1}, a contraction by about (dt / t_dyn)^2 per pass, from the midpoint's
   // -m / r^2. The global compatible step keeps the midpoint's, second order.
-  double a = pressure - m / r2;
+  double a = pressure - mass(r0 + v0 * dt) / r2;
   double v1 = kick(a);
-  for (int pass = 0; m != 0.0 && pass < 8; ++pass) {
-    const double next = pressure - m / (r0 * (r0 + 0.5 * (v0 + v1) * dt));
+  const bool pulled = params.gravity && (crossed != nullptr || m_fixed != 0.0);
+  for (int pass = 0; pulled && pass < 8; ++pass) {
+    const double r1 = r0 + 0.5 * (v0 + v1) * dt;
+    const double next = pressure - mass(r1) / (r0 * r1);
     const bool converged =
         std::abs(next - a) <= 4.0 * std::numeric_limits<double>::epsilon() * std::abs(next);
     a = next;

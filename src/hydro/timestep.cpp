@@ -239,6 +239,12 @@ double edge_limit(const GasState& gas, const TimestepParams& params, std::size_t
   return limit;
 }
 
+double dark_limit(const DarkShells& dark, const TimestepParams& params, std::size_t j) {
+  double limit = params.dt_max;
+  if (params.gravity) bound(limit, params.c_dyn, dynamical_t2(dark.r[j], dark.m_int[j]));
+  return limit;
+}
+
 double zone_limit(const GasState& gas, const TimestepParams& params, std::size_t i) {
   const double g = params.gamma * (params.gamma - 1.0);
   const double dr = gas.r[i + 1] - gas.r[i];

@@ -64,6 +64,7 @@ nlohmann::ordered_json levels_json(const RunSummary& s) {
                       {"steps", l.steps},
                       {"zone_updates", l.zone_updates},
                       {"edge_updates", l.edge_updates},
+                      {"dark_updates", l.dark_updates},
                       {"zone_time", l.zone_time},
                       {"wall_seconds", l.wall_seconds}});
   }
@@ -266,6 +267,7 @@ nlohmann::ordered_json summary_json(const SummaryInputs& in) {
   s["limiter_steps"] = limiter_steps_json(summary);
   s["zone_updates"] = summary.zone_updates;
   s["edge_updates"] = summary.edge_updates;
+  s["dark_updates"] = summary.dark_updates;
   if (!summary.levels.empty()) s["levels"] = levels_json(summary);
   s["core_mass"] = in.state.core_mass;
   s["dark_shells"] = static_cast<long>(in.state.dark.size());

@@ -121,6 +121,7 @@ hydro::Timestep Simulation::step() {
   if (block_) return block_step();
   summary_.zone_updates += static_cast<long>(state_.gas.zones());
   summary_.edge_updates += static_cast<long>(state_.gas.edges() > 0 ? state_.gas.edges() - 1 : 0);
+  summary_.dark_updates += static_cast<long>(state_.dark.size());
   RunSummary::Parts& parts = summary_.wall_parts;
   sim::PhaseClock clock(parts.timestep);
   if (integrator_) integrator_->begin_step(state_.gas.u);  // u^n until the energy update

@@ -62,7 +62,7 @@ int Simulation::level_of(double limit, int hint) {
         state_.step + 1, b.clock.time(b.now), limit, b.clock.delta));
   if (level > b.clock.depth()) {
     const int more = level - b.clock.depth();
-    b.gas.deepen(more);
+    b.deepen(more);
     b.now <<= more;
     b.clock.set_depth(level);
   }
@@ -180,19 +180,32 @@ void Simulation::block_tick() {
   sim::BlockSteps& b = *block_;
   GasState& gas = state_.gas;
   const auto since = std::chrono::steady_clock::now();
-  const hydro::Tick finest = b.clock.ticks(b.edges_at.finest());
+  const hydro::Tick finest = b.clock.ticks(b.finest());
   b.now = (b.now / finest + 1) * finest;
   const int aligned = hydro::aligned_level(b.now, b.clock);
-  for (int level = aligned; level <= b.edges_at.finest(); ++level) ++summary_.level(level).steps;
+  for (int level = aligned; level <= b.finest(); ++level) ++summary_.level(level).steps;
   b.ended_edges.clear();
   b.ended_zones.clear();
+  b.ended_dark.clear();
   b.edges_at.take_from(aligned, b.ended_edges);
   b.zones_at.take_from(aligned, b.ended_zones);
+  b.dark_at.take_from(aligned, b.ended_dark);
   const bool last = b.now == b.clock.end();
+  if (has_dark_) arrive_dark_shells();
   std::size_t edges_done = 0, zones_done = 0;
   do {
     const std::span<const std::size_t> edges = std::span(b.ended_edges).subspan(edges_done);
-    for (const std::size_t e : edges) b.gas.step_edge(gas, scheme_, b.clock, e);
+    if (has_dark_)  // all that pass them are booked before any takes its step
+      for (const std::size_t e : edges) b.order.arrive(e, static_cast<double>(b.now));
+    for (const std::size_t e : edges) {
+      if (!has_dark_) {
+        b.gas.step_edge(gas, scheme_, b.clock, e);
+        continue;
+      }
+      const CrossedMass crossed = b.order.step_mass(e, static_cast<double>(b.gas.edge_start(e)),
+                                                    static_cast<double>(b.gas.edge_ticks(e)));
+      b.gas.step_edge(gas, scheme_, b.clock, e, &crossed);
+    }
     for (const std::size_t e : edges) {
       b.gas.commit_edge(gas, e);
       ++summary_.level(b.edge_level[e]).edge_updates;
@@ -207,6 +220,7 @@ void Simulation::block_tick() {
     zones_done = b.ended_zones.size();
     if (!b.wake_neighbours(first)) break;
   } while (true);
+  if (has_dark_) step_dark_shells();
   if (!last) start_next_steps();
   book_tick_time(seconds_since(since));
 }
@@ -229,6 +243,7 @@ void Simulation::book_tick_time(double seconds) {
 void Simulation::start_next_steps() {
   sim::BlockSteps& b = *block_;
   GasState& gas = state_.gas;
+  if (has_dark_) start_dark_steps();  // before the edges' levels: their eq (19) needs gas.m
   next_edge_levels();
   const hydro::BlockClock& c = b.clock;
   for (const std::size_t z : b.ended_zones) {
@@ -259,6 +274,8 @@ hydro::Timestep Simulation::block_step() {
   double longest = 0.0;
   for (std::size_t z = 0; z < zones; ++z) longest = std::max(longest, b.limits.zone[z]);
   for (std::size_t e = 1; e < edges; ++e) longest = std::max(longest, b.limits.edge[e]);
+  for (std::size_t j = 0; j < state_.dark.size(); ++j)
+    longest = std::max(longest, hydro::dark_limit(state_.dark, dt_params_, j));
   int span = 0;
   while (span < opts_.scheme.block_levels && std::ldexp(dt.dt, span + 1) <= longest) ++span;
   // A block ends at the next snapshot, so that snapshots show the state where they are due.
@@ -270,7 +287,9 @@ hydro::Timestep Simulation::block_step() {
   b.energy_seconds = 0.0;
   b.gas.begin(gas);
   start_levels();
-  if (integrator_) b.start = gas;
+  if (has_dark_) start_dark_block();
+  b.start = gas;  // what a failed block shows
+  if (has_dark_) b.start_dark = state_.dark;
   work_.rho_old.resize(zones);
   work_.work.resize(zones);
   work_.viscous_work.resize(zones);
@@ -283,8 +302,10 @@ hydro::Timestep Simulation::block_step() {
     while (b.now < b.clock.end()) block_tick();
   } catch (const NumericalError& e) {
     gas = b.start;  // the last snapshot shows the block's start, which the message names
+    if (has_dark_) state_.dark = b.start_dark;
     throw NumericalError(fmt::format("step {}: {}", state_.step + 1, e.what()));
   }
+  if (has_dark_) end_dark_block();
   state_.advance_clock(delta);
   phase.enter(parts.shells);
   parts.dynamics -= b.energy_seconds;  // the energy solves within the block's dynamics

@@ -19,7 +19,7 @@ std::string limiter_key(std::size_t k) {
 // The block timesteps' counts by level, as one array per count (none before they existed).
 template <class Fields>
 void level_fields(Fields& f, std::vector<RunSummary::Level>& levels) {
-  std::vector<long> steps, zones, edges;
+  std::vector<long> steps, zones, edges, dark;
   std::vector<double> zone_time, wall_seconds;
   if constexpr (Fields::reading) {
     if (!f.has_array("levels.steps")) return;
@@ -28,9 +28,12 @@ void level_fields(Fields& f, std::vector<RunSummary::Level>& levels) {
     f.values("levels.edge_updates", edges);
     f.values("levels.zone_time", zone_time);
     f.values("levels.wall_seconds", wall_seconds);
+    if (f.has_array("levels.dark_updates")) f.values("levels.dark_updates", dark);
+    dark.resize(steps.size(), 0);  // none before dark shells took block steps
     levels.resize(steps.size());
     for (std::size_t k = 0; k < levels.size(); ++k)
-      levels[k] = {steps.at(k), zones.at(k), edges.at(k), zone_time.at(k), wall_seconds.at(k)};
+      levels[k] = {steps.at(k),     zones.at(k),        edges.at(k),
+                   zone_time.at(k), wall_seconds.at(k), dark.at(k)};
   } else {
     for (const RunSummary::Level& l : levels) {
       steps.push_back(l.steps);
@@ -38,12 +41,14 @@ void level_fields(Fields& f, std::vector<RunSummary::Level>& levels) {
       edges.push_back(l.edge_updates);
       zone_time.push_back(l.zone_time);
       wall_seconds.push_back(l.wall_seconds);
+      dark.push_back(l.dark_updates);
     }
     f.values("levels.steps", steps);
     f.values("levels.zone_updates", zones);
     f.values("levels.edge_updates", edges);
     f.values("levels.zone_time", zone_time);
     f.values("levels.wall_seconds", wall_seconds);
+    f.values("levels.dark_updates", dark);
   }
 }
 
@@ -89,6 +94,7 @@ void Simulation::checkpoint_fields(Fields& f) {
   // Checkpoints from before the update counts have none.
   f.optional_value("zone_updates", summary_.zone_updates);
   f.optional_value("edge_updates", summary_.edge_updates);
+  f.optional_value("dark_updates", summary_.dark_updates);
   level_fields(f, summary_.levels);
   f.value("next_snapshot", next_snapshot_);
   f.value("last.dt", last_.dt);

@@ -2,6 +2,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "onion/core/crossed_mass.hpp"
 #include "onion/core/state.hpp"
 #include "onion/hydro/gas_scheme.hpp"
 #include "onion/hydro/levels.hpp"
@@ -49,8 +50,10 @@ class BlockGas {
 
   // Edge e >= 1 takes its step, which ends at tick `now`, from its state in `gas`: its end is
   // kept apart until commit_edge (the other edges that end now predict from its start, with its
-  // last acceleration), and its work is booked to its zones.
-  void step_edge(GasState& gas, const SchemeParams& params, const BlockClock& clock, std::size_t e);
+  // last acceleration), and its work is booked to its zones. Its gravity is that of gas.m[e],
+  // or, where dark shells cross it, of `crossed` (core/crossed_mass.hpp).
+  void step_edge(GasState& gas, const SchemeParams& params, const BlockClock& clock, std::size_t e,
+                 const CrossedMass* crossed = nullptr);
   // Edge e's step ends: its end state and the acceleration of the step into gas, from which
   // predictions now start.
   void commit_edge(GasState& gas, std::size_t e);
@@ -60,6 +63,8 @@ class BlockGas {
   // zones.
   void finish_zone(GasState& gas, std::size_t z, ZoneWork& work);
 
+  [[nodiscard]] Tick edge_start(std::size_t e) const { return edge_start_[e]; }
+  [[nodiscard]] Tick edge_ticks(std::size_t e) const { return edge_ticks_[e]; }
   [[nodiscard]] Tick edge_end(std::size_t e) const { return edge_start_[e] + edge_ticks_[e]; }
   [[nodiscard]] Tick zone_end(std::size_t z) const { return zone_start_[z] + zone_ticks_[z]; }
   [[nodiscard]] Tick zone_ticks(std::size_t z) const { return zone_ticks_[z]; }

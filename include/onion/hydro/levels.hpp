@@ -42,6 +42,12 @@ class BlockClock {
   double tick_ = 0.0;
 };
 
+// From tick `at` to the next multiple of `ticks`: a whole step where `at` is one, and what is
+// left of one after a wake-up.
+[[nodiscard]] inline Tick to_next_multiple(Tick at, Tick ticks) {
+  return (at / ticks + 1) * ticks - at;
+}
+
 // The coarsest level whose step fits in `limit`: the smallest k in [0, depth] with
 // delta / 2^k <= limit; depth if none does (NaN too).
 inline constexpr int kMaxDepth = 60;  // ticks are 64-bit, and 2^-60 delta a normal double

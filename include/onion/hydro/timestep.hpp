@@ -86,6 +86,10 @@ void timestep_limits(const GasState& gas, const TimestepParams& params, Timestep
 // timestep_limits' entry of one edge (k >= 1) or one zone.
 [[nodiscard]] double edge_limit(const GasState& gas, const TimestepParams& params, std::size_t k);
 [[nodiscard]] double zone_limit(const GasState& gas, const TimestepParams& params, std::size_t i);
+// dark_timestep's entry of dark shell j, bounded by dt_max (which dark_timestep leaves to
+// choose_timestep): eq (19) with its interior mass; dt_max without gravity.
+[[nodiscard]] double dark_limit(const DarkShells& dark, const TimestepParams& params,
+                                std::size_t j);
 
 // The smaller of two candidates, keeping the limiter of the one that binds.
 inline Timestep min(const Timestep& a, const Timestep& b) {

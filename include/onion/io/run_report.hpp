@@ -35,14 +35,15 @@ struct RunSummary {
   double energy_error = 0.0;    // max |E_tot - E_tot(0)| / (K + U + |W|)(0) over the history
   double entropy_change = 0.0;  // (S - S(0)) / M_gas at the end
   std::array<long, hydro::limiter_names.size()> limiter_steps{};
-  // Steps of single zones and edges (global timesteps: every zone and edge each step).
-  long zone_updates = 0, edge_updates = 0;
+  // Steps of single zones, edges and dark shells (global timesteps: every one each step).
+  long zone_updates = 0, edge_updates = 0, dark_updates = 0;
   // Block timesteps, by level k (steps of a block's length / 2^k): the ticks at which steps of
-  // the level ended, its zone and edge steps, the code time its zones' steps spanned, and its
-  // wall seconds (each tick's shared among the zones and edges whose steps ended in it).
+  // the level ended, its zone, edge and dark shell steps, the code time its zones' steps
+  // spanned, and its wall seconds (each tick's shared among the steps that ended in it).
   struct Level {
     long steps = 0, zone_updates = 0, edge_updates = 0;
     double zone_time = 0.0, wall_seconds = 0.0;
+    long dark_updates = 0;
   };
   std::vector<Level> levels;
   Level& level(int k) {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "onion/core/state.hpp"
+#include "onion/gravity/block_shells.hpp"
 #include "onion/hydro/block_scheme.hpp"
 #include "onion/hydro/levels.hpp"
 #include "onion/hydro/timestep.hpp"
@@ -62,6 +63,23 @@ struct BlockSteps {
   std::vector<int> zone_level, edge_level;
   LevelLists zones_at, edges_at;
   std::vector<std::size_t> ended_edges, ended_zones, group, refined;
+  // Dark shells, in their order at the block's start, which the block keeps: levels from eq (19)
+  // alone (collisionless: no neighbour limiter), steps from their start tick for their ticks.
+  std::vector<int> dark_level;
+  std::vector<hydro::Tick> dark_start, dark_ticks;
+  LevelLists dark_at;
+  std::vector<std::size_t> ended_dark;
+  // With dark shells: every gas edge and dark shell by radius, for their interior masses.
+  gravity::ShellOrder order;
+  // The block's clock gains `levels` finer levels: every tick count scales by 2^levels.
+  void deepen(int levels) {
+    gas.deepen(levels);
+    for (std::vector<hydro::Tick>* ticks : {&dark_start, &dark_ticks})
+      for (hydro::Tick& t : *ticks) t <<= levels;
+    order.deepen(levels);
+  }
+  // The finest level with an edge or a dark shell: the ticks' spacing.
+  [[nodiscard]] int finest() const { return std::max(edges_at.finest(), dark_at.finest()); }
   std::vector<long> level_steps;  // per level, the steps that ended at this tick
   void count_step(int level) {
     const auto k = static_cast<std::size_t>(level);
@@ -70,7 +88,8 @@ struct BlockSteps {
   }
   std::vector<hydro::Tick> lengths;  // the step lengths of the zones that end at a tick
   std::vector<double> cool_limit;    // eq (21) per zone, explicit integrator
-  GasState start;                    // the gas at the block's start, for a failed energy solve
+  GasState start;                    // the gas at the block's start, for a failed block
+  DarkShells start_dark;             // and the dark shells
 
   // The neighbour limiter once the zones that ended now have their levels (ended_zones from
   // `first` on): a zone more than one level coarser than a neighbour is refined, and if it is

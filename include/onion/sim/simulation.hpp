@@ -102,6 +102,12 @@ class Simulation {
   void next_zone_levels(std::size_t first);
   void next_edge_levels();
   void finish_zones(std::span<const std::size_t> ended);
+  // sim/simulation_block_dark.cpp: dark shells on block timesteps.
+  void start_dark_block();
+  void arrive_dark_shells();
+  void step_dark_shells();
+  void start_dark_steps();
+  void end_dark_block();
   // eq (21) of the listed zones into block_->cool_limit (explicit integrator only), and each
   // zone's own limit with it.
   void zone_cooling_limits(std::span<const std::size_t> zones, double redshift);

@@ -1,0 +1,257 @@
+#include "onion/gravity/block_shells.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace onion::gravity {
+
+void ShellOrder::begin(const State& state, double tick, double r_c) {
+  const GasState& gas = state.gas;
+  const DarkShells& dark = state.dark;
+  edges_ = gas.edges();
+  tick_ = tick;
+  r_c_ = r_c;
+  const std::size_t n = edges_ + dark.size();
+  const auto first_dark = static_cast<std::ptrdiff_t>(edges_);
+  auto join = [&](std::vector<double>& to, const std::vector<double>& of_edges,
+                  const std::vector<double>& of_dark) {
+    to.resize(n);
+    std::copy(of_edges.begin(), of_edges.end(), to.begin());
+    std::copy(of_dark.begin(), of_dark.end(), to.begin() + first_dark);
+  };
+  join(r_, gas.r, dark.r);
+  join(v_, gas.v, dark.v);
+  join(a_, gas.accel, dark.accel);
+  join(gives_, gas.dm_edge, dark.m);
+  join(now_, gas.m, dark.m_int);
+  if (edges_ > 0) v_[0] = a_[0] = 0.0;  // the wall
+  t0_.assign(n, 0.0);
+  start_ = now_;
+  jumps_.resize(n);
+  for (std::vector<MassJump>& j : jumps_) j.clear();
+  crossings_ = 0;
+  // interior_masses' merge: at equal radii the gas edge is the inner one.
+  order_.clear();
+  std::size_t k = edges_;
+  for (std::size_t e = 0; e < edges_; ++e) {
+    for (; k < n && r_[k] < r_[e]; ++k) order_.push_back(static_cast<std::uint32_t>(k));
+    order_.push_back(static_cast<std::uint32_t>(e));
+  }
+  for (; k < n; ++k) order_.push_back(static_cast<std::uint32_t>(k));
+  where_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) where_[order_[i]] = i;
+}
+
+double ShellOrder::radius(std::size_t x, double at) const {
+  const double tau = (at - t0_[x]) * tick_;
+  return x < edges_ ? r_[x] + (v_[x] + 0.5 * a_[x] * tau) * tau
+                    : predicted_radius(r_[x], v_[x], a_[x], tau, r_c_);
+}
+
+void ShellOrder::book(std::uint32_t inner, std::uint32_t outer, double at) {
+  // A gas edge gives a gas edge nothing: their part of each other's mass is the zones between,
+  // by index.
+  if (inner < edges_ && outer < edges_) return;
+  const double since = std::max(t0_[inner], t0_[outer]);
+  const double before = radius(inner, since) - radius(outer, since);
+  const double after = radius(inner, at) - radius(outer, at);
+  // Where the separation, straight in time from there, changes sign; at `since` if it had
+  // already (the pair passed while neither's step ended).
+  const double f = before > 0.0 && before > after ? std::min(before / (before - after), 1.0) : 0.0;
+  const double when = since + f * (at - since);
+  const double where = 0.5 * (radius(inner, when) + radius(outer, when));
+  now_[outer] += gives_[inner];
+  jumps_[outer].push_back({when, where, gives_[inner]});
+  now_[inner] -= gives_[outer];
+  jumps_[inner].push_back({when, where, -gives_[outer]});
+  ++crossings_;
+}
+
+void ShellOrder::move(std::size_t x, double at) {
+  const double rx = radius(x, at);
+  const bool edge = x < edges_;
+  std::size_t i = where_[x];
+  const std::size_t n = order_.size();
+  // x lies below y: smaller, or as large and a gas edge below a dark shell.
+  auto x_below = [&](std::uint32_t y) {
+    const double ry = radius(y, at);
+    return rx < ry || (rx == ry && edge && y >= edges_);
+  };
+  auto y_below = [&](std::uint32_t y) {
+    const double ry = radius(y, at);
+    return ry < rx || (ry == rx && y < edges_ && !edge);
+  };
+  const std::size_t from = i;
+  while (i > 0 && x_below(order_[i - 1])) {
+    const std::uint32_t y = order_[i - 1];
+    book(static_cast<std::uint32_t>(x), y, at);
+    order_[i] = y;
+    where_[y] = i;
+    --i;
+  }
+  if (i == from) {
+    while (i + 1 < n && y_below(order_[i + 1])) {
+      const std::uint32_t y = order_[i + 1];
+      book(y, static_cast<std::uint32_t>(x), at);
+      order_[i] = y;
+      where_[y] = i;
+      ++i;
+    }
+  }
+  order_[i] = static_cast<std::uint32_t>(x);
+  where_[x] = i;
+}
+
+bool ShellOrder::out_of_place(std::size_t i, double at) const {
+  // Whether order_[i] and order_[i + 1] are the wrong way round at `at`.
+  const std::uint32_t x = order_[i], y = order_[i + 1];
+  const double rx = radius(x, at), ry = radius(y, at);
+  return ry < rx || (ry == rx && y < edges_ && x >= edges_);
+}
+
+void ShellOrder::settle(std::size_t x, double at) {
+  // x moves to its place, and so does every element next to where it left or arrived that
+  // is out of place with its neighbours: pairs that passed while both were within their steps
+  // are booked now, so that x meets all it passed. Each move undoes inversions at `at`, so the
+  // cascade ends, having touched only the disorder around x.
+  unsettled_.clear();
+  unsettled_.push_back(static_cast<std::uint32_t>(x));
+  const std::size_t n = order_.size();
+  while (!unsettled_.empty()) {
+    const std::uint32_t y = unsettled_.back();
+    unsettled_.pop_back();
+    const std::size_t from = where_[y];
+    if (!((from > 0 && out_of_place(from - 1, at)) || (from + 1 < n && out_of_place(from, at))))
+      continue;
+    move(y, at);
+    const std::size_t to = where_[y];
+    for (const std::size_t i : {from, to}) {
+      if (i > 0) unsettled_.push_back(order_[i - 1]);
+      if (i + 1 < n) unsettled_.push_back(order_[i + 1]);
+      if (i != to) unsettled_.push_back(order_[i]);
+    }
+  }
+}
+
+void ShellOrder::arrive(std::size_t x, double at) {
+  settle(x, at);
+}
+
+void ShellOrder::end_step(std::size_t x, double at, double r, double v, double a) {
+  r_[x] = r;
+  v_[x] = v;
+  a_[x] = a;
+  t0_[x] = at;
+  settle(x, at);
+}
+
+CrossedMass ShellOrder::step_mass(std::size_t x, double t0, double length) const {
+  return {.start = start_[x], .t0 = t0, .length = length, .jumps = jumps_[x]};
+}
+
+long ShellOrder::descents(double at) const {
+  long n = 0;
+  for (std::size_t i = 0; i + 1 < order_.size(); ++i) n += out_of_place(i, at) ? 1 : 0;
+  return n;
+}
+
+double ShellOrder::start_step(std::size_t x) {
+  start_[x] = now_[x];
+  jumps_[x].clear();
+  return now_[x];
+}
+
+void ShellOrder::deepen(int levels) {
+  const double scale = std::ldexp(1.0, levels);
+  tick_ /= scale;
+  for (double& t : t0_) t *= scale;
+  for (std::vector<MassJump>& list : jumps_)
+    for (MassJump& j : list) j.at *= scale;
+}
+
+double predicted_radius(double r, double v, double a, double tau, double r_c) {
+  const double p = r + (v + 0.5 * a * tau) * tau;
+  return p < r_c ? 2.0 * r_c - p : p;
+}
+
+namespace {
+
+// Gravity of the interior mass m as the difference quotient -m / (r0 r1) over a straight path
+// of `dt` from (r0, v0): r1 = r0 + vbar dt, a fixed point in r1 from the midpoint's -m / r^2
+// (a contraction by about (dt / t_dyn)^2 per pass). m_of(r1) is the mass over the path.
+template <class Mass>
+DarkStepEnd straight_step(double r0, double v0, double dt, Mass&& m_of) {
+  const double r_half = r0 + v0 * (0.5 * dt);
+  double a = -m_of(r0 + v0 * dt) / (r_half * r_half);
+  DarkStepEnd s{};
+  for (int pass = 0; pass < 9; ++pass) {
+    const double v1 = v0 + a * dt;
+    s = {r0 + 0.5 * (v0 + v1) * dt, v1, a};
+    const double next = -m_of(s.r) / (r0 * s.r);
+    const bool converged =
+        std::abs(next - a) <= 4.0 * std::numeric_limits<double>::epsilon() * std::abs(next);
+    a = next;
+    if (converged) break;
+  }
+  const double v1 = v0 + a * dt;
+  return {r0 + 0.5 * (v0 + v1) * dt, v1, a};
+}
+
+}  // namespace
+
+DarkStepEnd dark_block_step(double r0, double v0, double dt, const CrossedMass& mass, double r_c,
+                            bool gravity) {
+  if (!gravity) {  // gravity::dark_kick_drift with no kick: a straight drift, folded at r_c
+    const double r1 = r0 + v0 * dt;
+    return r1 < r_c ? DarkStepEnd{2.0 * r_c - r1, -v0, 0.0} : DarkStepEnd{r1, v0, 0.0};
+  }
+  const DarkStepEnd straight =
+      straight_step(r0, v0, dt, [&](double r1) { return mass.over(r0, r1); });
+  if (!(straight.r < r_c)) return straight;
+  // The path reaches r_c within the step: the step is two straight paths, in to r_c and out
+  // again, the speed kept at the bounce, each leg's kinetic energy the potential energy it
+  // loses with the jumps where they happened (core/crossed_mass.hpp), so that a bounce
+  // conserves energy as a straight step does (the midpoint's kick would sample the inward pull
+  // on one side of the bounce only, an error of order dt per bounce). The time of the bounce
+  // from the mean velocity of the first leg; each jump on the leg of its time.
+  auto leg_one = [&](double t_bounce, double& m_bounce) {  // the work of the first leg
+    double m = mass.start, w = mass.start * (1.0 / r_c - 1.0 / r0);
+    for (const MassJump& j : mass.jumps)
+      if (j.at < t_bounce) {
+        m += j.dm;
+        w += j.dm * (1.0 / r_c - 1.0 / std::clamp(j.r, r_c, r0));
+      }
+    m_bounce = m;
+    return w;
+  };
+  double m_bounce = 0.0;
+  // The bounce's time first from the whole step's jumps (then refined once with its own).
+  double tau = dt;
+  for (int pass = 0; pass < 2; ++pass) {
+    const double work = leg_one(mass.t0 + mass.length * (tau / dt), m_bounce);
+    const double v_in = -std::sqrt(std::max(v0 * v0 + 2.0 * work, 0.0));
+    tau = (r_c - r0) / (0.5 * (v0 + v_in));
+    if (!(tau >= 0.0 && tau <= dt)) return {2.0 * r_c - straight.r, -straight.v, straight.a};
+    if (pass == 1) {
+      const double t_bounce = mass.t0 + mass.length * (tau / dt);
+      const DarkStepEnd out = straight_step(r_c, -v_in, dt - tau, [&](double r1) {
+        double m = m_bounce;
+        const double span = 1.0 / r_c - 1.0 / r1;
+        for (const MassJump& j : mass.jumps)
+          if (!(j.at < t_bounce)) {
+            const double w = (1.0 / j.r - 1.0 / r1) / span;
+            m += j.dm * (w >= 0.0 && w <= 1.0
+                             ? w
+                             : 1.0 - (j.at - t_bounce) / (mass.t0 + mass.length - t_bounce));
+          }
+        return m;
+      });
+      if (out.r < r_c) return {2.0 * r_c - straight.r, -straight.v, straight.a};  // two bounces
+      return out;
+    }
+  }
+  return straight;
+}
+
+}  // namespace onion::gravity
