@@ -9,6 +9,7 @@
 #include <cstring>
 #include <ctime>
 #include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -22,7 +23,8 @@ void ignore_signal(int) {}
 
 }  // namespace
 
-ChildProcesses::ChildProcesses() : parent_(::getpid()) {
+ChildProcesses::ChildProcesses(std::filesystem::path executable)
+    : executable_(std::move(executable)), parent_(::getpid()) {
   sigemptyset(&blocked_);
   sigaddset(&blocked_, SIGCHLD);
   sigaddset(&blocked_, SIGINT);
@@ -47,15 +49,14 @@ ChildProcesses::~ChildProcesses() {
   sigprocmask(SIG_SETMASK, &old_mask_, nullptr);
 }
 
-pid_t ChildProcesses::start(const std::filesystem::path& executable,
-                            const std::vector<std::string>& argv, const std::filesystem::path& cwd,
-                            const std::filesystem::path& log) {
+int ChildProcesses::start(const std::vector<std::string>& argv, const std::filesystem::path& cwd,
+                          const std::filesystem::path& log) {
   // Everything the child needs is made before fork: between fork and exec only
   // async-signal-safe calls are allowed.
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
-  const std::string exe = executable.string(), dir = cwd.string(), log_file = log.string();
+  const std::string exe = executable_.string(), dir = cwd.string(), log_file = log.string();
   const std::string exec_failed = fmt::format("onion sweep: cannot execute {}\n", exe);
 
   const pid_t pid = ::fork();
@@ -108,7 +109,7 @@ std::variant<Exited, Interrupted> ChildProcesses::wait() {
   }
 }
 
-void ChildProcesses::terminate_all() const {
+void ChildProcesses::terminate_all() {
   for (const pid_t pid : running_) ::kill(pid, SIGTERM);
 }
 

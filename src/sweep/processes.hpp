@@ -1,6 +1,6 @@
 #pragma once
-// The child processes of a sweep: started with fork/execv, reaped with waitpid, and a wait that
-// also returns when the sweep itself is asked to stop (SIGINT, SIGTERM, SIGHUP).
+// The child processes of a local sweep: started with fork/execv, reaped with waitpid, and a wait
+// that also returns when the sweep itself is asked to stop (SIGINT, SIGTERM, SIGHUP).
 #include <sys/types.h>
 
 #include <csignal>
@@ -11,16 +11,9 @@
 #include <variant>
 #include <vector>
 
-namespace onion::sweep_detail {
+#include "launcher.hpp"
 
-struct Exited {
-  pid_t pid;
-  int code;    // exit code, or -1 when killed by a signal
-  int signal;  // the signal that killed it, or 0
-};
-struct Interrupted {
-  int signal;
-};
+namespace onion::sweep_detail {
 
 // While one exists, SIGCHLD, SIGINT, SIGTERM and SIGHUP are blocked in this process and taken only
 // by wait(), so that none is lost between a check and a sleep. Children start with the
@@ -28,30 +21,28 @@ struct Interrupted {
 // with SIGKILL leaves no run behind that would write into a folder the next sweep reuses.
 // The destructor terminates and reaps every child still running. Not thread-safe; one at a
 // time per process.
-class ChildProcesses {
+class ChildProcesses final : public Launcher {
  public:
-  ChildProcesses();
-  ~ChildProcesses();
-  ChildProcesses(const ChildProcesses&) = delete;
-  ChildProcesses& operator=(const ChildProcesses&) = delete;
+  // Each task runs `executable` with the task's argv; its id is the child's pid.
+  explicit ChildProcesses(std::filesystem::path executable);
+  ~ChildProcesses() override;
 
-  // Runs `executable` with `argv` (argv[0] included) in folder `cwd`, its stdout and stderr
-  // appended to `log`. Throws std::runtime_error if fork fails; a failed exec shows as exit
-  // code 127 with the reason in `log`.
-  pid_t start(const std::filesystem::path& executable, const std::vector<std::string>& argv,
-              const std::filesystem::path& cwd, const std::filesystem::path& log);
+  // Throws std::runtime_error if fork fails; a failed exec shows as exit code 127 with the
+  // reason in `log`.
+  int start(const std::vector<std::string>& argv, const std::filesystem::path& cwd,
+            const std::filesystem::path& log) override;
 
-  // The next child to exit, or the next SIGINT, SIGTERM or SIGHUP, whichever comes first; a stop
-  // request that is already pending wins over exits, so that children killed by the same
-  // Ctrl-C are not mistaken for failed runs. Needs a child running (std::logic_error).
-  std::variant<Exited, Interrupted> wait();
+  // A stop request that is already pending wins over exits, so that children killed by the
+  // same Ctrl-C are not mistaken for failed runs.
+  std::variant<Exited, Interrupted> wait() override;
 
   // SIGTERM to every running child.
-  void terminate_all() const;
+  void terminate_all() override;
 
-  [[nodiscard]] std::size_t running() const { return running_.size(); }
+  [[nodiscard]] std::size_t running() const override { return running_.size(); }
 
  private:
+  std::filesystem::path executable_;
   sigset_t blocked_{};
   sigset_t old_mask_{};
   struct sigaction old_chld_ {};

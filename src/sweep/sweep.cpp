@@ -1,5 +1,6 @@
 // `onion sweep`: checks every run up front, decides which to keep from an earlier sweep, runs
-// the others a few at a time as child processes and keeps OUT/results.csv up to date.
+// the others a few at a time (as child processes, or on the ranks of an MPI job) and keeps
+// OUT/results.csv up to date.
 #include "onion/sweep/sweep.hpp"
 
 #include <chrono>
@@ -7,6 +8,7 @@
 #include <csignal>
 #include <deque>
 #include <map>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -14,6 +16,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "launcher.hpp"
 #include "onion/core/error.hpp"
 #include "onion/io/folder_lock.hpp"
 #include "onion/io/text_file.hpp"
@@ -197,8 +200,9 @@ std::string duration(double seconds) {
 
 class Sweep {
  public:
-  Sweep(const SweepCommand& command, SweepFile sweep)
+  Sweep(const SweepCommand& command, const sweep_detail::Engine& engine, SweepFile sweep)
       : command_(command),
+        engine_(engine),
         sweep_(std::move(sweep)),
         runs_(expand_grid(sweep_)),
         rows_(runs_.size()),
@@ -233,23 +237,23 @@ class Sweep {
     say(fmt::format("{} runs in {}: {} finished before, {} to run, {} at once", runs_.size(),
                     sweep_.out.string(), finished_, queue.size(), sweep_.jobs));
 
-    sweep_detail::ChildProcesses children;
-    std::map<pid_t, std::size_t> running;
+    const std::unique_ptr<sweep_detail::Launcher> tasks = engine_.launch();
+    std::map<int, std::size_t> running;
     int stopped_by = 0;
-    while (children.running() > 0 || (stopped_by == 0 && !queue.empty())) {
-      while (stopped_by == 0 && children.running() < sweep_.jobs && !queue.empty()) {
-        running[start(children, queue.front())] = queue.front();
+    while (tasks->running() > 0 || (stopped_by == 0 && !queue.empty())) {
+      while (stopped_by == 0 && tasks->running() < sweep_.jobs && !queue.empty()) {
+        running[start(*tasks, queue.front())] = queue.front();
         queue.pop_front();
       }
-      const auto event = children.wait();
+      const auto event = tasks->wait();
       if (const auto* stop = std::get_if<sweep_detail::Interrupted>(&event)) {
-        if (stopped_by == 0) children.terminate_all();
+        if (stopped_by == 0) tasks->terminate_all();
         stopped_by = stop->signal;
         continue;
       }
       const auto& exited = std::get<sweep_detail::Exited>(event);
-      const std::size_t i = running.at(exited.pid);
-      running.erase(exited.pid);
+      const std::size_t i = running.at(exited.id);
+      running.erase(exited.id);
       if (stopped_by != 0) continue;  // cut short: stays pending, resumed next time
       // A refused restart (exit 2: the checkpoint is unreadable or does not match) starts over.
       if (tasks_[i].start == Start::restart && exited.code == 2) {
@@ -266,6 +270,7 @@ class Sweep {
 
  private:
   const SweepCommand& command_;
+  const sweep_detail::Engine& engine_;
   SweepFile sweep_;
   std::vector<Run> runs_;
   std::vector<ResultRow> rows_;
@@ -325,13 +330,12 @@ class Sweep {
     write_text_atomic(sweep_.out / "results.csv", results_csv(sweep_.axes, runs_, rows_, with_z_));
   }
 
-  pid_t start(sweep_detail::ChildProcesses& children, std::size_t i) {
+  int start(sweep_detail::Launcher& tasks, std::size_t i) {
     const Task& task = tasks_[i];
     if (task.start == Start::fresh) fs::remove_all(task.dir);  // nothing of an earlier attempt
     fs::create_directories(task.dir);
-    return children.start(command_.executable,
-                          run_command(input_from_out_, sweep_.out, runs_[i], task.start),
-                          sweep_.out, task.dir / "stderr.txt");
+    return tasks.start(run_command(input_from_out_, sweep_.out, runs_[i], task.start), sweep_.out,
+                       task.dir / "stderr.txt");
   }
 
   void finish(std::size_t i, const sweep_detail::Exited& exited) {
@@ -383,17 +387,33 @@ class Sweep {
 
 }  // namespace
 
-int run_sweep(const SweepCommand& command) {
-  SweepFile sweep = read_sweep_file(command.file);
-  if (command.out) sweep.out = *command.out;
-  if (command.jobs) sweep.jobs = *command.jobs;
+}  // namespace onion::sweep
+
+namespace onion::sweep_detail {
+namespace fs = std::filesystem;
+
+int run_sweep(const sweep::SweepCommand& command, const Engine& engine) {
+  sweep::SweepFile file = sweep::read_sweep_file(command.file);
+  if (command.out) file.out = *command.out;
+  if (command.jobs) file.jobs = *command.jobs;
+  if (engine.slots) file.jobs = *engine.slots;
   // Canonical, like the path keys (read_sweep_file): the runs work in OUT and read BASE from
   // there, and what they record must match what the sweep expects.
-  sweep.input = fs::weakly_canonical(fs::absolute(sweep.input));
-  sweep.out = fs::weakly_canonical(fs::absolute(sweep.out));
-  Sweep runner(command, std::move(sweep));
+  file.input = fs::weakly_canonical(fs::absolute(file.input));
+  file.out = fs::weakly_canonical(fs::absolute(file.out));
+  sweep::Sweep runner(command, engine, std::move(file));
   runner.check();
   return runner.execute();
+}
+
+}  // namespace onion::sweep_detail
+
+namespace onion::sweep {
+
+int run_sweep(const SweepCommand& command) {
+  const sweep_detail::Engine local{
+      [&] { return std::make_unique<sweep_detail::ChildProcesses>(command.executable); }, {}};
+  return sweep_detail::run_sweep(command, local);
 }
 
 }  // namespace onion::sweep
