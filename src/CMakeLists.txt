@@ -1,6 +1,8 @@
 # The core library: everything but the command-line front end.
 file(GLOB_RECURSE ONION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER ONION_SOURCES EXCLUDE REGEX "/src/app/")
+# onion sweep --mpi is the command-line program's (src/app): the library does not need MPI.
+list(FILTER ONION_SOURCES EXCLUDE REGEX "/src/sweep/mpi_sweep.cpp$")
 
 add_library(onion_core ${ONION_SOURCES})
 add_library(onion::core ALIAS onion_core)

@@ -1,5 +1,6 @@
 // The onion command-line program: parses the command line and hands over to the library.
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -9,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 #include <system_error>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -34,6 +36,9 @@
 #include "onion/sim/stop_request.hpp"
 #include "onion/sim/wall_limit.hpp"
 #include "onion/sweep/sweep.hpp"
+#if ONION_MPI
+#include "sweep/mpi_sweep.hpp"
+#endif
 
 namespace {
 
@@ -96,17 +101,25 @@ MpiPlace mpi_place() {
   return {};
 }
 
-// `onion run` is one process: N copies under mpirun would all write into one folder (and one
-// died on HDF5's lock). Rank 0 says so; the others exit with it, silently.
-void refuse_under_mpi() {
+// A rank other than 0 refusing what every rank was asked: it exits silently, rank 0 saying why,
+// but not at once: mpirun ends the whole job when the first rank exits with an error, which
+// could be before rank 0 has said anything.
+[[noreturn]] void leave_it_to_rank_0() {
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  std::exit(exit_input);
+}
+
+// `onion run`, and `onion sweep` without --mpi, are one process: N copies under mpirun would
+// all write into one folder (and one died on HDF5's lock). Rank 0 says so, `what` (the command)
+// and `instead` completing the line.
+void refuse_under_mpi(const std::string& what, const std::string& instead) {
   const MpiPlace place = mpi_place();
   if (place.size <= 1) return;
-  if (place.rank != 0) std::exit(exit_input);
+  if (place.rank != 0) leave_it_to_rank_0();
   throw onion::InputError(fmt::format(
-      "onion run is one process, and an MPI launcher started {} of it: they would all write "
-      "into one folder; run it without mpirun (many runs over many machines: onion sweep "
-      "--plan)",
-      place.size));
+      "{} is one process, and an MPI launcher started {} of it: they would all write into one "
+      "folder; {}",
+      what, place.size, instead));
 }
 
 // With --check: the input checked as far as a run would check it before its first step (the
@@ -166,6 +179,103 @@ int restart_command(const std::filesystem::path& dir, const std::string& input,
     return 0;
   }
   return run_and_report(sim, dir, request, false);
+}
+
+// `onion run`'s command line.
+struct RunArguments {
+  std::string input, restart, out, wall_limit;
+  std::vector<std::string> sets;
+  bool quiet = false, check = false;
+};
+
+void add_run_options(CLI::App& run, RunArguments& args) {
+  run.add_option("input", args.input, "input file (TOML); optional with --restart");
+  run.add_option("--restart", args.restart,
+                 "continue the run in this output folder from its checkpoint.h5");
+  run.add_option("--out", args.out, "output directory (default: [output] dir)");
+  run.add_option("--set", args.sets, "override a key: --set section.key=value (repeatable)")
+      ->allow_extra_args(false);
+  run.add_flag("--quiet", args.quiet, "no progress line");
+  run.add_flag("--check", args.check,
+               "check the input (building the initial state) and print it resolved, every key "
+               "with its value, as TOML; run nothing, write nothing");
+  run.add_option("--wall-limit", args.wall_limit,
+                 "stop with a checkpoint (exit code 3) before this much wall time from the "
+                 "start, as sbatch --time writes it (HH:MM:SS, D-HH:MM, minutes, ...)");
+}
+
+// `onion run` once its command line is parsed; `started`: when the program (the job) started.
+int run_subcommand(const RunArguments& args, onion::sim::WallLimit::Clock::time_point started) {
+  RunRequest request{args.out, args.sets, args.quiet, args.check, {}};
+  if (!args.wall_limit.empty())
+    request.wall_limit = onion::sim::WallLimit(
+        onion::sim::parse_wall_limit(args.wall_limit, "--wall-limit"), started, args.wall_limit);
+  if (!args.restart.empty()) {
+    if (!args.out.empty())
+      throw onion::InputError("--restart continues in its own folder: drop --out");
+    return restart_command(args.restart, args.input, request);
+  }
+  if (args.input.empty())
+    throw onion::InputError("run: an input file (or --restart DIR) is required");
+  return run_command(args.input, request);
+}
+
+// A command's errors as its one line on stderr and its exit code.
+template <class Command>
+int exit_code_of(Command&& command) {
+  try {
+    return command();
+  } catch (const onion::InputError& e) {
+    fmt::print(stderr, "onion: error: {}\n", e.what());
+    return exit_input;
+  } catch (const onion::NumericalError& e) {
+    fmt::print(stderr, "onion: run failed: {}\n", e.what());
+    return exit_numerical;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "onion: error: {}\n", e.what());
+    return exit_numerical;
+  }
+}
+
+// A command line CLI11 refused, in one line, as every other input error (its own report takes
+// two).
+int parse_error_exit(const CLI::ParseError& e) {
+  std::string what = e.what();
+  std::replace(what.begin(), what.end(), '\n', ' ');
+  fmt::print(stderr, "onion: error: {} (onion --help lists the commands)\n", what);
+  return exit_input;
+}
+
+#if ONION_MPI
+// A sweep's task (argv as the local sweep would start `onion run` with, argv[0] included) run in
+// this process by an MPI worker of `onion sweep --mpi`: parsed and run as `onion run` parses
+// and runs it, with its messages and its exit code.
+int run_in_process(const std::vector<std::string>& argv) {
+  const auto started = onion::sim::WallLimit::Clock::now();
+  CLI::App app;
+  RunArguments args;
+  add_run_options(*app.add_subcommand("run"), args);
+  // CLI11 takes a vector without argv[0], last argument first.
+  std::vector<std::string> reversed(argv.rbegin(), std::prev(argv.rend()));
+  try {
+    app.parse(reversed);
+  } catch (const CLI::ParseError& e) {
+    return parse_error_exit(e);
+  }
+  return exit_code_of([&] { return run_subcommand(args, started); });
+}
+#endif
+
+// `onion sweep --mpi`.
+int mpi_sweep([[maybe_unused]] const onion::sweep::SweepCommand& command) {
+#if ONION_MPI
+  return onion::sweep::run_sweep_mpi(command, run_in_process,
+                                     [](const auto& sweep) { return exit_code_of(sweep); });
+#else
+  throw onion::InputError(
+      "--mpi: this onion was built without MPI (install libopenmpi-dev and openmpi-bin, "
+      "tools/install-deps does, and configure again)");
+#endif
 }
 
 // The radial modes of the relaxed polytrope of an input file, as JSON on stdout.
@@ -301,24 +411,9 @@ int main(int argc, char** argv) {
 
   std::string input, out;
   std::vector<std::string> sets;
-  bool quiet = false;
   CLI::App* run = app.add_subcommand("run", "run one simulation from an input file");
-  std::string restart;
-  run->add_option("input", input, "input file (TOML); optional with --restart");
-  run->add_option("--restart", restart,
-                  "continue the run in this output folder from its checkpoint.h5");
-  run->add_option("--out", out, "output directory (default: [output] dir)");
-  run->add_option("--set", sets, "override a key: --set section.key=value (repeatable)")
-      ->allow_extra_args(false);
-  run->add_flag("--quiet", quiet, "no progress line");
-  bool check = false;
-  run->add_flag("--check", check,
-                "check the input (building the initial state) and print it resolved, every key "
-                "with its value, as TOML; run nothing, write nothing");
-  std::string wall_limit;
-  run->add_option("--wall-limit", wall_limit,
-                  "stop with a checkpoint (exit code 3) before this much wall time from the "
-                  "start, as sbatch --time writes it (HH:MM:SS, D-HH:MM, minutes, ...)");
+  RunArguments run_args;
+  add_run_options(*run, run_args);
 
   long count = 2;
   CLI::App* modes =
@@ -422,31 +517,30 @@ int main(int argc, char** argv) {
   sweep->add_flag("--plan", sweep_command.plan_only,
                   "write tasks.txt, results.csv and slurm.sh (a Slurm job array of the runs "
                   "not finished yet) and run nothing");
+  bool sweep_mpi = false;
+  sweep
+      ->add_flag("--mpi", sweep_mpi,
+                 "under mpirun -n N (N >= 2): rank 0 hands the runs out one at a time to the "
+                 "N - 1 others, which run them in-process; the same results.csv and runs as a "
+                 "local sweep")
+      ->excludes("--jobs")
+      ->excludes("--plan");
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
-    // One line, as every other input error (CLI11's own report takes two).
-    std::string what = e.what();
-    std::replace(what.begin(), what.end(), '\n', ' ');
-    fmt::print(stderr, "onion: error: {} (onion --help lists the commands)\n", what);
-    return exit_input;
+    // Under an MPI launcher every rank parses the same line.
+    if (mpi_place().rank != 0) leave_it_to_rank_0();
+    return parse_error_exit(e);
   }
-  try {
-    if (*run) refuse_under_mpi();
-    RunRequest request{out, sets, quiet, check, {}};
-    if (*run && !wall_limit.empty())
-      request.wall_limit = onion::sim::WallLimit(
-          onion::sim::parse_wall_limit(wall_limit, "--wall-limit"), started, wall_limit);
-    if (*run && !restart.empty()) {
-      if (!out.empty())
-        throw onion::InputError("--restart continues in its own folder: drop --out");
-      return restart_command(restart, input, request);
+  return exit_code_of([&] {
+    if (*run) {
+      refuse_under_mpi("onion run",
+                       "run it without mpirun (many runs over many machines: mpirun onion sweep "
+                       "--mpi, or onion sweep --plan)");
+      return run_subcommand(run_args, started);
     }
-    if (*run && input.empty())
-      throw onion::InputError("run: an input file (or --restart DIR) is required");
-    if (*run) return run_command(input, request);
     if (*modes) return modes_command(input, sets, count);
     if (*cooling_curve) return cooling_curve_command(config, sets, uvb_file, out, curve);
     if (*similarity) return similarity_command(similarity_gamma, out, trajectory_out);
@@ -454,23 +548,14 @@ int main(int argc, char** argv) {
       sweep_command.file = sweep_file;
       if (!out.empty()) sweep_command.out = out;
       if (sweep_jobs > 0) sweep_command.jobs = sweep_jobs;
+      if (sweep_mpi) return mpi_sweep(sweep_command);
+      refuse_under_mpi("onion sweep without --mpi",
+                       "add --mpi to share the runs out over the ranks");
       return onion::sweep::run_sweep(sweep_command);
     }
     if (*parcel) return parcel_command(config, sets, out, parcel_mode, parcel_request);
     if (*white_frenk) return white_frenk_command(config, sets, out, halo, wf_from, wf_to, wf_step);
-    if (*keys) {
-      fmt::print("{}", onion::key_table_markdown());
-      return 0;
-    }
-  } catch (const onion::InputError& e) {
-    fmt::print(stderr, "onion: error: {}\n", e.what());
-    return exit_input;
-  } catch (const onion::NumericalError& e) {
-    fmt::print(stderr, "onion: run failed: {}\n", e.what());
-    return exit_numerical;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "onion: error: {}\n", e.what());
-    return exit_numerical;
-  }
-  return 0;
+    if (*keys) fmt::print("{}", onion::key_table_markdown());
+    return 0;
+  });
 }
