@@ -22,4 +22,10 @@ if(ONION_PYTHON)
            COMMAND ${ONION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/mpi_test.py --onion $<TARGET_FILE:onion>
                    --out ${CMAKE_CURRENT_BINARY_DIR}/mpi --mpiexec "${_onion_mpiexec}")
   set_tests_properties(sweep.mpi PROPERTIES LABELS sweep SKIP_RETURN_CODE 77 TIMEOUT 300)
+  if(ONION_SANITIZE MATCHES "address")
+    # Open MPI's own leaks at exit (openmpi.supp says which) are not onion's; onion's are still
+    # reported, with an exit code (23) that is none of those the test expects (0, 1, 2).
+    set_tests_properties(sweep.mpi PROPERTIES ENVIRONMENT
+      "ASAN_OPTIONS=fast_unwind_on_malloc=0:exitcode=23;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/openmpi.supp:print_suppressions=0")
+  endif()
 endif()
