@@ -49,13 +49,14 @@ double ShellOrder::radius(std::size_t x, double at) const {
                     : predicted_radius(r_[x], v_[x], a_[x], tau, r_c_);
 }
 
-void ShellOrder::book(std::uint32_t inner, std::uint32_t outer, double at) {
+void ShellOrder::book(std::uint32_t inner, std::uint32_t outer, double at, double r_inner,
+                      double r_outer) {
   // A gas edge gives a gas edge nothing: their part of each other's mass is the zones between,
   // by index.
   if (inner < edges_ && outer < edges_) return;
   const double since = std::max(t0_[inner], t0_[outer]);
   const double before = radius(inner, since) - radius(outer, since);
-  const double after = radius(inner, at) - radius(outer, at);
+  const double after = r_inner - r_outer;
   // Where the separation, straight in time from there, changes sign; at `since` if it had
   // already (the pair passed while neither's step ended).
   const double f = before > 0.0 && before > after ? std::min(before / (before - after), 1.0) : 0.0;
@@ -74,18 +75,19 @@ void ShellOrder::move(std::size_t x, double at) {
   std::size_t i = where_[x];
   const std::size_t n = order_.size();
   // x lies below y: smaller, or as large and a gas edge below a dark shell.
+  double ry = 0.0;
   auto x_below = [&](std::uint32_t y) {
-    const double ry = radius(y, at);
+    ry = radius(y, at);
     return rx < ry || (rx == ry && edge && y >= edges_);
   };
   auto y_below = [&](std::uint32_t y) {
-    const double ry = radius(y, at);
+    ry = radius(y, at);
     return ry < rx || (ry == rx && y < edges_ && !edge);
   };
   const std::size_t from = i;
   while (i > 0 && x_below(order_[i - 1])) {
     const std::uint32_t y = order_[i - 1];
-    book(static_cast<std::uint32_t>(x), y, at);
+    book(static_cast<std::uint32_t>(x), y, at, rx, ry);
     order_[i] = y;
     where_[y] = i;
     --i;
@@ -93,7 +95,7 @@ void ShellOrder::move(std::size_t x, double at) {
   if (i == from) {
     while (i + 1 < n && y_below(order_[i + 1])) {
       const std::uint32_t y = order_[i + 1];
-      book(y, static_cast<std::uint32_t>(x), at);
+      book(y, static_cast<std::uint32_t>(x), at, ry, rx);
       order_[i] = y;
       where_[y] = i;
       ++i;
@@ -206,8 +208,8 @@ DarkStepEnd dark_block_step(double r0, double v0, double dt, const CrossedMass& 
     const double r1 = r0 + v0 * dt;
     return r1 < r_c ? DarkStepEnd{2.0 * r_c - r1, -v0, 0.0} : DarkStepEnd{r1, v0, 0.0};
   }
-  const DarkStepEnd straight =
-      straight_step(r0, v0, dt, [&](double r1) { return mass.over(r0, r1); });
+  const DarkStepEnd straight = straight_step(
+      r0, v0, dt, [path = mass.over_path(r0, r0 + v0 * dt)](double r1) { return path.at(r1); });
   if (!(straight.r < r_c)) return straight;
   // The path reaches r_c within the step: the step is two straight paths, in to r_c and out
   // again, the speed kept at the bounce, each leg's kinetic energy the potential energy it

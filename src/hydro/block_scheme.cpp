@@ -72,22 +72,23 @@ void BlockGas::step_edge(GasState& gas, const SchemeParams& params, const BlockC
   const double r2 = r_half * r_half;
   const double pressure = -4.0 * pi * r2 * (outer.total - inner.total) / gas.dm_edge[e];  // eq (9)
   const double m_fixed = params.gravity ? gas.m[e] : 0.0;
-  auto mass = [&](double r1) {
-    return crossed != nullptr && params.gravity ? crossed->over(r0, r1) : m_fixed;
-  };
+  const bool crossing = crossed != nullptr && params.gravity;
+  const CrossedMass::OverPath path = crossing ? crossed->over_path(r0, r0 + v0 * dt)
+                                              : CrossedMass::OverPath{r0, m_fixed, 0.0, 0.0};
+  auto mass = [&](double r1) { return path.at(r1); };
   const double h = params.t_relax > 0.0 ? 0.5 * dt / params.t_relax : 0.0;
   auto kick = [&](double a) {
     return params.t_relax > 0.0 ? (v0 * (1.0 - h) + a * dt) / (1.0 + h) : v0 + a * dt;
   };
   // Gravity as the difference quotient of the potential -m/r between the step's ends,
   // -m / (r^n r^{n+1}), so that the kinetic energy it gives is the potential energy lost to
-  // round-off (gravity/shells.cpp's potential_energy; with crossing dark shells, to each
-  // crossing's second-order error, core/crossed_mass.hpp): a fixed
-  // point in r^{n+1}, a contraction by about (dt / t_dyn)^2 per pass, from the midpoint's
-  // -m / r^2. The global compatible step keeps the midpoint's, second order.
+  // round-off (gravity/shells.cpp's potential_energy; crossing dark shells too, through the
+  // mass over the step, core/crossed_mass.hpp): a fixed point in r^{n+1}, a contraction by
+  // about (dt / t_dyn)^2 per pass, from the midpoint's -m / r^2. The global compatible step
+  // keeps the midpoint's, second order.
   double a = pressure - mass(r0 + v0 * dt) / r2;
   double v1 = kick(a);
-  const bool pulled = params.gravity && (crossed != nullptr || m_fixed != 0.0);
+  const bool pulled = crossing || m_fixed != 0.0;
   for (int pass = 0; pulled && pass < 8; ++pass) {
     const double r1 = r0 + 0.5 * (v0 + v1) * dt;
     const double next = pressure - mass(r1) / (r0 * r1);

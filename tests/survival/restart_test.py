@@ -50,6 +50,10 @@ cases = {
     "mixed-compatible": (os.path.join(root, "validation", "dark", "discreteness.toml"),
                          ["run.t_end=45", "output.snapshot_every=0.1",
                           "output.checkpoint_every_steps=1000", "scheme.energy_update=compatible"]),
+    # Dark shells on block timesteps: the order of shells and its bookings live within a block.
+    "mixed-block": (os.path.join(root, "validation", "dark", "discreteness.toml"),
+                    ["run.t_end=45", "output.snapshot_every=0.1", "output.checkpoint_every_steps=20",
+                     "scheme.energy_update=compatible", "scheme.timesteps=block"]),
 }
 wall = {"explicit": ["energy.freezing=on", "boundary.cushion=1"],
         "cvode": ["energy.freezing=off", "boundary.accrete=true", "boundary.cushion=1"],

@@ -18,7 +18,10 @@ the global run's answer to within a fraction of the global run's own error:
 - the polytrope's first two radial modes at 1% amplitude (polytrope/mode.toml, N_g = 500, 20
   periods, snapshots every 0.05 so that blocks are short enough for the history to resolve a
   period): the period from the outer radius's crossings within 1e-4 of the global run's, the
-  largest energy and entropy changes at most 1.5 times the global run's (the issue's).
+  largest energy and entropy changes at most 1.5 times the global run's (the issue's);
+- the mixed self-similar collapse of gas and dark shells (examples/mixed_selfsimilar.toml,
+  N_g = 500, N_d = 5000, to tau = 5000): the energy error at most 1.5 times the global run's
+  (the issue's); the shocked mass and the profiles (figure) are shown, not checked.
 Tolerances: the shock positions of these captured shocks converge at first order in the zone
 width (validation/sedov/sedov.py), so a block run within a quarter of the global error is
 indistinguishable from it at this resolution; the 1% and 2% are the issue's.
@@ -145,16 +148,29 @@ for k in (1, 2):
     c.less(f"mode {k}: entropy drift, block / global", drift_s["block"] / drift_s["global"], 1.5)
     modes[k] = runs
 
+# Gas and dark shells: the mixed self-similar collapse.
+mixed = both("mixed", os.path.join(root, "examples", "mixed_selfsimilar.toml"))
+err = {s: run.summary["energy_error"] for s, run in mixed.items()}
+print(f"mixed self-similar: energy error global {err['global']:.3e}, block {err['block']:.3e}")
+c.less("mixed self-similar: energy error, block / global", err["block"] / err["global"], 1.5)
+# Not checked: the shocked gas mass (block 1.8% above global), as no study here says how much
+# of that is the dark shells' discreteness, which changes with every step's rounding.
+m_s = {s: run.summary["shell_masses"]["shocked"] for s, run in mixed.items()}
+print(f"mixed self-similar: M_s global {m_s['global']:.5f}, block {m_s['block']:.5f}")
+
 print(f"  {'problem':>10} {'global zone updates':>20} {'block':>12} {'ratio':>7}")
 for name, runs in (("sedov", sedov), ("noh", noh), ("tube", tube), ("collapse", collapse),
-                   ("mode 1", modes[1]), ("mode 2", modes[2])):
+                   ("mode 1", modes[1]), ("mode 2", modes[2]), ("mixed", mixed)):
     g, b = (runs[s].summary["zone_updates"] for s in ("global", "block"))
     print(f"  {name:>10} {g:>20} {b:>12} {g / b:>7.2f}")
+g, b = (mixed[s].summary["dark_updates"] for s in ("global", "block"))
+print(f"  {'mixed':>10} {'global dark updates':>20} {g:>12} block {b} ratio {g / b:.2f}")
 
-fig, ax = plt.subplots(2, 2, figsize=(11, 8))
+fig, ax = plt.subplots(2, 3, figsize=(16, 8))
 for a, (title, runs) in zip(ax.flat, (("Sedov-Taylor, t = 0.7026", sedov), ("Noh, t = 0.6", noh),
                                       ("Sod shock tube, t = 0.15", tube),
-                                      ("adiabatic 1e12 collapse, z = 0", collapse))):
+                                      ("adiabatic 1e12 collapse, z = 0", collapse),
+                                      ("mixed self-similar, gas, tau = 5000", mixed))):
     for s, style in (("global", "-"), ("block", "--")):
         _, rz, rho = profile(runs[s])
         x = rz - 1000.0 if runs is tube else rz
@@ -163,9 +179,20 @@ for a, (title, runs) in zip(ax.flat, (("Sedov-Taylor, t = 0.7026", sedov), ("Noh
     a.set_xlabel("r - 1000" if runs is tube else "r (code units)")
     a.set_ylabel("density")
     a.legend(fontsize=8)
-ax[1, 1].set_xscale("log")
-ax[1, 1].set_yscale("log")
-ax[1, 0].axvline(x_shock, color="k", lw=0.5)
+for a in (ax[1, 0], ax[1, 1]):
+    a.set_xscale("log")
+    a.set_yscale("log")
+ax[0, 2].axvline(x_shock, color="k", lw=0.5)
+# The dark shells' radii against their index at the end: the halo each scheme made.
+a = ax[1, 2]
+for s, style in (("global", "-"), ("block", "--")):
+    d = mixed[s].snapshot(-1, "dark")
+    a.plot(np.sort(d["r"]), style, label=f"{s}: {mixed[s].summary['dark_updates']:.3g} dark updates")
+a.set_yscale("log")
+a.set_xlabel("dark shell, by radius")
+a.set_ylabel("r (code units)")
+a.set_title("mixed self-similar, dark shells, tau = 5000")
+a.legend(fontsize=8)
 fig.tight_layout()
 figure = os.path.join(args.out, "block.png")
 fig.savefig(figure, dpi=110)

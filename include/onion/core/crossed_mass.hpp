@@ -5,16 +5,20 @@
 // it (gas edges and dark shells; gravity/block_shells.hpp finds the crossings, hydro and
 // gravity both take steps with it).
 //
-// The shell moves from r0 to r1 along r0 + (r1 - r0) s, s the fraction of the step. Its interior
-// mass is m_start until the first crossing, then jumps by each crossing's dm at its s. The
-// kinetic energy gravity gives it is the integral of -m dr / r^2 along that path, piecewise
-// m (1/r1 - 1/r0); written as the difference quotient -m_eff / (r0 r1) over the whole path, each
-// jump weighs (1/r_x - 1/r1) / (1/r0 - 1/r1) = (1 - s) r0 / r_x, with r_x its radius on the path.
-// That weight counts the jump by the share of the path in 1/r after it, not of the time: a shell
-// at rest that another passes gains no energy from the jump, which is right, since the pair's
-// potential -m_a m_b / max(r_a, r_b) is continuous at the crossing and the moving shell does the
-// work. So the energy of each crossing balances to the difference between the crossing radius
-// the two shells' paths meet at and the one each books (second order in the step).
+// The shell moves from r0 to r1. Its interior mass is m_start until the first crossing, then
+// jumps by each crossing's dm where the two shells met, at r_x. The kinetic energy gravity gives
+// it is the integral of -m dr / r^2 along the way, m_start (1/r1 - 1/r0) + sum dm (1/r1 - 1/r_x);
+// written as the difference quotient -m_eff / (r0 r1) over the whole step, each jump weighs
+// (1/r_x - 1/r1) / (1/r0 - 1/r1). Both shells of a pair book the same r_x, so the energy one
+// gains from the other's pull before they meet and the other from its pull after add up to the
+// change of their potential -m_a m_b / max(r_a, r_b): each crossing conserves energy to
+// round-off, however well its time and place were found. A weight outside [0, 1] (a shell that
+// hardly moves, or met the other off its own path) would turn an error in r_x into a kick; the
+// jump then counts by its share of the step's time, and its energy to the error in r_x.
+//
+// The weights are taken apart as (A - B / r1) / (1/r0 - 1/r1), A = sum dm / r_x and B = sum dm,
+// so that the fixed point in r1 of a step costs O(1) a pass however many shells crossed; which
+// jumps are on the path is decided once, from a first estimate of r1.
 namespace onion {
 
 struct MassJump {
@@ -29,14 +33,31 @@ struct CrossedMass {
   double length = 1.0;
   std::span<const MassJump> jumps;
 
-  [[nodiscard]] double over(double r0, double r1) const {
-    double m = start;
-    const double span = 1.0 / r0 - 1.0 / r1;
-    for (const MassJump& j : jumps) {
-      const double w = (1.0 / j.r - 1.0 / r1) / span;
-      // A shell that hardly moves, or met the other off its own path: by its share of the time.
-      m += j.dm * (w >= 0.0 && w <= 1.0 ? w : 1.0 - (j.at - t0) / length);
+  // The mass over a step from r0 to about r1_estimate, as a function of the step's end r1.
+  struct OverPath {
+    double r0, fixed, a, b;
+    [[nodiscard]] double at(double r1) const {
+      return b == 0.0 && a == 0.0 ? fixed : fixed + (a - b / r1) / (1.0 / r0 - 1.0 / r1);
     }
+  };
+  [[nodiscard]] OverPath over_path(double r0, double r1_estimate) const {
+    OverPath p{r0, start, 0.0, 0.0};
+    const double span = 1.0 / r0 - 1.0 / r1_estimate;
+    for (const MassJump& j : jumps) {
+      const double w = (1.0 / j.r - 1.0 / r1_estimate) / span;
+      if (w >= 0.0 && w <= 1.0) {
+        p.a += j.dm / j.r;
+        p.b += j.dm;
+      } else {
+        p.fixed += j.dm * (1.0 - (j.at - t0) / length);
+      }
+    }
+    return p;
+  }
+  // Each jump by its share of the step's time (a path that is not straight: a bounce).
+  [[nodiscard]] double by_time() const {
+    double m = start;
+    for (const MassJump& j : jumps) m += j.dm * (1.0 - (j.at - t0) / length);
     return m;
   }
 };

@@ -16,10 +16,14 @@
 // among the others' paths there, and each pair it passes is booked to both as a MassJump: the
 // interior mass of each changes by what the other gives it (gravity/shells.hpp's convention: a
 // dark shell gives its mass to every shell outside it, a gas edge its edge mass to the dark
-// shells outside it; gas edges never pass each other), at the time their paths cross. A
-// shell's gravity over its step is then the CrossedMass of its start and the jumps since. Only
-// the elements whose steps end are moved, O(steps + crossings) per tick: a pair that passes
-// while both are within their steps is booked, with its time, when the first of them ends.
+// shells outside it; gas edges never pass each other), at the time and radius their paths meet.
+// A shell's gravity over its step is then the CrossedMass of its start and the jumps since.
+// Only the elements whose steps end are moved, and those next to where they left or arrived
+// that are out of place (a pair that passed while both were within their steps is booked, with
+// its time, then): O(steps + crossings) per tick, where re-sorting the whole list at every tick
+// would cost O(N) (measured: a 1e12 mixed collapse on block steps took 44 s so, against 20 s).
+// Every element whose step ends at a tick must arrive before any takes its step, or a pair
+// booked after one of them has stepped is lost to that step (docs/block-timesteps.md).
 namespace onion::gravity {
 
 class ShellOrder {
@@ -42,6 +46,8 @@ class ShellOrder {
   void deepen(int levels);
   // Pairs booked since begin(): the crossings of this block.
   [[nodiscard]] long crossings() const { return crossings_; }
+  // Neighbours in the list the wrong way round at `at` (0 once every element has arrived
+  // there), and an element's interior mass now: for the tests.
   [[nodiscard]] long descents(double at) const;
   [[nodiscard]] double mass_now(std::size_t x) const { return now_[x]; }
 
@@ -59,9 +65,9 @@ class ShellOrder {
   long crossings_ = 0;
 
   [[nodiscard]] double radius(std::size_t x, double at) const;
-  // x, just moved inside y at `at`, books the pair at the time their paths crossed since the
-  // later of their steps' starts.
-  void book(std::uint32_t inner, std::uint32_t outer, double at);
+  // `inner` has just been found inside `outer` at `at` (their radii there given): the pair is
+  // booked at the time their paths crossed since the later of their steps' starts.
+  void book(std::uint32_t inner, std::uint32_t outer, double at, double r_inner, double r_outer);
   void move(std::size_t x, double at);
   [[nodiscard]] bool out_of_place(std::size_t i, double at) const;
   void settle(std::size_t x, double at);
