@@ -145,7 +145,7 @@ void ShellOrder::end_step(std::size_t x, double at, double r, double v, double a
   v_[x] = v;
   a_[x] = a;
   t0_[x] = at;
-  settle(x, at);
+  move(x, at);
 }
 
 CrossedMass ShellOrder::step_mass(std::size_t x, double t0, double length) const {
@@ -180,17 +180,24 @@ double predicted_radius(double r, double v, double a, double tau, double r_c) {
 namespace {
 
 // Gravity of the interior mass m as the difference quotient -m / (r0 r1) over a straight path
-// of `dt` from (r0, v0): r1 = r0 + vbar dt, a fixed point in r1 from the midpoint's -m / r^2
-// (a contraction by about (dt / t_dyn)^2 per pass). m_of(r1) is the mass over the path.
+// of `dt` from (r0, v0), r1 = r0 + vbar dt. With m fixed, r1 = c - m dt^2 / (2 r0 r1), c = r0 +
+// v0 dt, is the larger root of r1^2 - c r1 + m dt^2 / (2 r0) = 0: no iteration (a fixed point
+// from the midpoint's -m / r^2 contracts by only about (dt / t_dyn)^2 a pass, and took most of a
+// step's time). Where shells crossed, m depends on r1 (core/crossed_mass.hpp): a fixed point from
+// that root.
 template <class Mass>
-DarkStepEnd straight_step(double r0, double v0, double dt, Mass&& m_of) {
-  const double r_half = r0 + v0 * (0.5 * dt);
-  double a = -m_of(r0 + v0 * dt) / (r_half * r_half);
-  DarkStepEnd s{};
-  for (int pass = 0; pass < 9; ++pass) {
+DarkStepEnd straight_step(double r0, double v0, double dt, Mass&& m_of, bool fixed_mass) {
+  const double c = r0 + v0 * dt;
+  auto root = [&](double m) {
+    const double d = c * c - 2.0 * m * dt * dt / r0;
+    return c > 0.0 && d > 0.0 ? 0.5 * (c + std::sqrt(d)) : c;  // else: through the centre
+  };
+  double r1 = root(m_of(c));
+  double a = -m_of(r1) / (r0 * r1);
+  for (int pass = 0; !fixed_mass && pass < 8; ++pass) {
     const double v1 = v0 + a * dt;
-    s = {r0 + 0.5 * (v0 + v1) * dt, v1, a};
-    const double next = -m_of(s.r) / (r0 * s.r);
+    r1 = r0 + 0.5 * (v0 + v1) * dt;
+    const double next = -m_of(r1) / (r0 * r1);
     const bool converged =
         std::abs(next - a) <= 4.0 * std::numeric_limits<double>::epsilon() * std::abs(next);
     a = next;
@@ -208,52 +215,43 @@ DarkStepEnd dark_block_step(double r0, double v0, double dt, const CrossedMass& 
     const double r1 = r0 + v0 * dt;
     return r1 < r_c ? DarkStepEnd{2.0 * r_c - r1, -v0, 0.0} : DarkStepEnd{r1, v0, 0.0};
   }
+  const CrossedMass::OverPath path = mass.over_path(r0, r0 + v0 * dt);
   const DarkStepEnd straight = straight_step(
-      r0, v0, dt, [path = mass.over_path(r0, r0 + v0 * dt)](double r1) { return path.at(r1); });
+      r0, v0, dt, [&](double r1) { return path.at(r1); }, path.fixed_mass());
   if (!(straight.r < r_c)) return straight;
   // The path reaches r_c within the step: the step is two straight paths, in to r_c and out
   // again, the speed kept at the bounce, each leg's kinetic energy the potential energy it
   // loses with the jumps where they happened (core/crossed_mass.hpp), so that a bounce
   // conserves energy as a straight step does (the midpoint's kick would sample the inward pull
-  // on one side of the bounce only, an error of order dt per bounce). The time of the bounce
-  // from the mean velocity of the first leg; each jump on the leg of its time.
-  auto leg_one = [&](double t_bounce, double& m_bounce) {  // the work of the first leg
-    double m = mass.start, w = mass.start * (1.0 / r_c - 1.0 / r0);
+  // on one side of the bounce only, an error of order dt per bounce). The jumps before the
+  // bounce are on the first leg (its time first estimated from all of them), the others on the
+  // second; the time of the bounce from the first leg's mean velocity.
+  const DarkStepEnd folded{2.0 * r_c - straight.r, -straight.v, straight.a};
+  const double t_end = mass.t0 + mass.length;
+  double m_bounce = 0.0;
+  auto speed_in = [&](double t_bounce) {
+    double m = mass.start, work = mass.start * (1.0 / r_c - 1.0 / r0);
     for (const MassJump& j : mass.jumps)
       if (j.at < t_bounce) {
         m += j.dm;
-        w += j.dm * (1.0 / r_c - 1.0 / std::clamp(j.r, r_c, r0));
+        work += j.dm * (1.0 / r_c - 1.0 / std::clamp(j.r, r_c, r0));
       }
     m_bounce = m;
-    return w;
+    return -std::sqrt(std::max(v0 * v0 + 2.0 * work, 0.0));
   };
-  double m_bounce = 0.0;
-  // The bounce's time first from the whole step's jumps (then refined once with its own).
-  double tau = dt;
-  for (int pass = 0; pass < 2; ++pass) {
-    const double work = leg_one(mass.t0 + mass.length * (tau / dt), m_bounce);
-    const double v_in = -std::sqrt(std::max(v0 * v0 + 2.0 * work, 0.0));
-    tau = (r_c - r0) / (0.5 * (v0 + v_in));
-    if (!(tau >= 0.0 && tau <= dt)) return {2.0 * r_c - straight.r, -straight.v, straight.a};
-    if (pass == 1) {
-      const double t_bounce = mass.t0 + mass.length * (tau / dt);
-      const DarkStepEnd out = straight_step(r_c, -v_in, dt - tau, [&](double r1) {
-        double m = m_bounce;
-        const double span = 1.0 / r_c - 1.0 / r1;
-        for (const MassJump& j : mass.jumps)
-          if (!(j.at < t_bounce)) {
-            const double w = (1.0 / j.r - 1.0 / r1) / span;
-            m += j.dm * (w >= 0.0 && w <= 1.0
-                             ? w
-                             : 1.0 - (j.at - t_bounce) / (mass.t0 + mass.length - t_bounce));
-          }
-        return m;
-      });
-      if (out.r < r_c) return {2.0 * r_c - straight.r, -straight.v, straight.a};  // two bounces
-      return out;
-    }
-  }
-  return straight;
+  auto time_in = [&](double v_in) { return (r_c - r0) / (0.5 * (v0 + v_in)); };
+  double tau = time_in(speed_in(t_end));
+  if (!(tau >= 0.0 && tau <= dt)) return folded;
+  const double t_bounce = mass.t0 + mass.length * (tau / dt);
+  const double v_in = speed_in(t_bounce);
+  tau = time_in(v_in);
+  if (!(tau >= 0.0 && tau <= dt)) return folded;
+  const CrossedMass after{
+      .start = m_bounce, .t0 = t_bounce, .length = t_end - t_bounce, .jumps = mass.jumps};
+  const CrossedMass::OverPath out_path = after.over_path(r_c, r_c - v_in * (dt - tau), t_bounce);
+  const DarkStepEnd out = straight_step(
+      r_c, -v_in, dt - tau, [&](double r1) { return out_path.at(r1); }, out_path.fixed_mass());
+  return out.r < r_c ? folded : out;  // a second bounce within the step: not resolved
 }
 
 }  // namespace onion::gravity

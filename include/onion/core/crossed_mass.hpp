@@ -36,14 +36,18 @@ struct CrossedMass {
   // The mass over a step from r0 to about r1_estimate, as a function of the step's end r1.
   struct OverPath {
     double r0, fixed, a, b;
+    [[nodiscard]] bool fixed_mass() const { return b == 0.0 && a == 0.0; }
     [[nodiscard]] double at(double r1) const {
-      return b == 0.0 && a == 0.0 ? fixed : fixed + (a - b / r1) / (1.0 / r0 - 1.0 / r1);
+      return fixed_mass() ? fixed : fixed + (a - b / r1) / (1.0 / r0 - 1.0 / r1);
     }
   };
-  [[nodiscard]] OverPath over_path(double r0, double r1_estimate) const {
+  // The jumps from tick `from` on (all by default: a step's second leg after a bounce takes
+  // only its own).
+  [[nodiscard]] OverPath over_path(double r0, double r1_estimate, double from = -1.0) const {
     OverPath p{r0, start, 0.0, 0.0};
     const double span = 1.0 / r0 - 1.0 / r1_estimate;
     for (const MassJump& j : jumps) {
+      if (j.at < from) continue;
       const double w = (1.0 / j.r - 1.0 / r1_estimate) / span;
       if (w >= 0.0 && w <= 1.0) {
         p.a += j.dm / j.r;
