@@ -20,13 +20,13 @@ void ShellOrder::begin(const State& state, double tick, double r_c) {
     std::copy(of_edges.begin(), of_edges.end(), to.begin());
     std::copy(of_dark.begin(), of_dark.end(), to.begin() + first_dark);
   };
-  join(r_, gas.r, dark.r);
-  join(v_, gas.v, dark.v);
-  join(a_, gas.accel, dark.accel);
   join(gives_, gas.dm_edge, dark.m);
   join(now_, gas.m, dark.m_int);
-  if (edges_ > 0) v_[0] = a_[0] = 0.0;  // the wall
-  t0_.assign(n, 0.0);
+  path_.resize(n);
+  for (std::size_t e = 0; e < edges_; ++e) path_[e] = {gas.r[e], gas.v[e], gas.accel[e], 0.0};
+  for (std::size_t j = 0; j < dark.size(); ++j)
+    path_[edges_ + j] = {dark.r[j], dark.v[j], dark.accel[j], 0.0};
+  if (edges_ > 0) path_[0] = {gas.r[0], 0.0, 0.0, 0.0};  // the wall
   start_ = now_;
   jumps_.resize(n);
   for (std::vector<MassJump>& j : jumps_) j.clear();
@@ -35,7 +35,7 @@ void ShellOrder::begin(const State& state, double tick, double r_c) {
   order_.clear();
   std::size_t k = edges_;
   for (std::size_t e = 0; e < edges_; ++e) {
-    for (; k < n && r_[k] < r_[e]; ++k) order_.push_back(static_cast<std::uint32_t>(k));
+    for (; k < n && path_[k].r < path_[e].r; ++k) order_.push_back(static_cast<std::uint32_t>(k));
     order_.push_back(static_cast<std::uint32_t>(e));
   }
   for (; k < n; ++k) order_.push_back(static_cast<std::uint32_t>(k));
@@ -44,9 +44,10 @@ void ShellOrder::begin(const State& state, double tick, double r_c) {
 }
 
 double ShellOrder::radius(std::size_t x, double at) const {
-  const double tau = (at - t0_[x]) * tick_;
-  return x < edges_ ? r_[x] + (v_[x] + 0.5 * a_[x] * tau) * tau
-                    : predicted_radius(r_[x], v_[x], a_[x], tau, r_c_);
+  const Path& p = path_[x];
+  const double tau = (at - p.t0) * tick_;
+  return x < edges_ ? p.r + (p.v + 0.5 * p.a * tau) * tau
+                    : predicted_radius(p.r, p.v, p.a, tau, r_c_);
 }
 
 void ShellOrder::book(std::uint32_t inner, std::uint32_t outer, double at, double r_inner,
@@ -54,7 +55,7 @@ void ShellOrder::book(std::uint32_t inner, std::uint32_t outer, double at, doubl
   // A gas edge gives a gas edge nothing: their part of each other's mass is the zones between,
   // by index.
   if (inner < edges_ && outer < edges_) return;
-  const double since = std::max(t0_[inner], t0_[outer]);
+  const double since = std::max(path_[inner].t0, path_[outer].t0);
   const double before = radius(inner, since) - radius(outer, since);
   const double after = r_inner - r_outer;
   // Where the separation, straight in time from there, changes sign; at `since` if it had
@@ -141,10 +142,7 @@ void ShellOrder::arrive(std::size_t x, double at) {
 }
 
 void ShellOrder::end_step(std::size_t x, double at, double r, double v, double a) {
-  r_[x] = r;
-  v_[x] = v;
-  a_[x] = a;
-  t0_[x] = at;
+  path_[x] = {r, v, a, at};
   move(x, at);
 }
 
@@ -167,7 +165,7 @@ double ShellOrder::start_step(std::size_t x) {
 void ShellOrder::deepen(int levels) {
   const double scale = std::ldexp(1.0, levels);
   tick_ /= scale;
-  for (double& t : t0_) t *= scale;
+  for (Path& p : path_) p.t0 *= scale;
   for (std::vector<MassJump>& list : jumps_)
     for (MassJump& j : list) j.at *= scale;
 }

@@ -56,8 +56,12 @@ class ShellOrder {
   double tick_ = 0.0, r_c_ = 0.0;
   std::vector<std::uint32_t> order_;
   std::vector<std::size_t> where_;  // each element's place in order_
-  // Each element's path: its step's start (radius, velocity, acceleration, tick).
-  std::vector<double> r_, v_, a_, t0_;
+  // Each element's path: its step's start (radius, velocity, acceleration, tick), together, as
+  // a radius reads all four.
+  struct Path {
+    double r, v, a, t0;
+  };
+  std::vector<Path> path_;
   std::vector<double> gives_;  // what each adds to the interior mass of one outside it
   std::vector<double> now_;    // interior mass now
   std::vector<double> start_;
