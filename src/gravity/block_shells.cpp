@@ -62,7 +62,11 @@ void ShellOrder::book(std::uint32_t inner, std::uint32_t outer, double at, doubl
   // already (the pair passed while neither's step ended).
   const double f = before > 0.0 && before > after ? std::min(before / (before - after), 1.0) : 0.0;
   const double when = since + f * (at - since);
-  const double where = 0.5 * (radius(inner, when) + radius(outer, when));
+  // Where the slower of the two is then: its radius lies on the faster one's path, which
+  // passed it, and near its own, so both weigh the jump by where they were
+  // (core/crossed_mass.hpp) rather than by time.
+  const double where = std::abs(path_[inner].v) < std::abs(path_[outer].v) ? radius(inner, when)
+                                                                           : radius(outer, when);
   now_[outer] += gives_[inner];
   jumps_[outer].push_back({when, where, gives_[inner]});
   now_[inner] -= gives_[outer];
