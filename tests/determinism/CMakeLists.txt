@@ -13,4 +13,11 @@ if(ONION_PYTHON)
                    --out ${CMAKE_CURRENT_BINARY_DIR}/mixed_compatible
                    --set scheme.energy_update=compatible)
   set_tests_properties(determinism.mixed_compatible PROPERTIES LABELS determinism)
+  # Block timesteps with dark shells: the order of shells and its cascades.
+  add_test(NAME determinism.mixed_block
+           COMMAND ${ONION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check.py --onion $<TARGET_FILE:onion>
+                   --input ${PROJECT_SOURCE_DIR}/tests/regression/mixed_tophat.toml
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/mixed_block
+                   --set scheme.energy_update=compatible --set scheme.timesteps=block)
+  set_tests_properties(determinism.mixed_block PROPERTIES LABELS determinism)
 endif()

@@ -3,7 +3,9 @@
 The 2-sigma peak of examples/collapse.toml (pure fluid, z_c = 2, N_g = 1000, to z = 0) at
 M_f = 1e9, 1e12, 1e14 and 1e16 M_sun, with the compatible update, each run with global and
 with block timesteps: explicit with freezing (the paper's scheme), arkode-imex and cvode
-without freezing (the wall accreting cold gas). Checks, per run: the shocked and cooled masses
+without freezing (the wall accreting cold gas), and explicit with freezing for the mixed peak
+of Figs 11-12 (Omega_b = 0.1, N_g = 500 and N_d = 10^4 dark shells, which cross as the halo
+virialises: the dark shells' steps and bookings of block timesteps). Checks, per run: the shocked and cooled masses
 M_s and M_c of the block run within 2% of the global run's, and its energy error no worse
 than 1.5 times the global run's (the issue's tolerances). Printed: zone updates and wall
 seconds of both, and their ratios. Figure: M_s and M_c against M_f, both schemes.
@@ -15,8 +17,14 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import onion_validation as ov  # noqa: E402
 from onion_validation import np, plt  # noqa: E402
 
-args = ov.arguments(__doc__, lambda p: p.add_argument(
-    "--masses", default="1e9,1e12,1e14,1e16", help="filter masses in M_sun, comma-separated"))
+def options(p):
+    p.add_argument("--masses", default="1e9,1e12,1e14,1e16",
+                   help="filter masses in M_sun, comma-separated")
+    p.add_argument("--integrators", default="explicit,arkode-imex,cvode,mixed",
+                   help="which series, comma-separated")
+
+
+args = ov.arguments(__doc__, options)
 here = os.path.dirname(os.path.abspath(__file__))
 toml = os.path.join(here, "..", "..", "examples", "collapse.toml")
 masses = [float(m) for m in args.masses.split(",")]
@@ -24,7 +32,10 @@ integrators = {"explicit": ["energy.integrator=\"explicit\"", "energy.freezing=\
                "arkode-imex": ["energy.integrator=\"arkode-imex\"", "energy.freezing=\"off\"",
                                "boundary.accrete=true"],
                "cvode": ["energy.integrator=\"cvode\"", "energy.freezing=\"off\"",
-                         "boundary.accrete=true"]}
+                         "boundary.accrete=true"],
+               "mixed": ["energy.integrator=\"explicit\"", "energy.freezing=\"on\"",
+                         "cosmology.omega_b=0.1", "initial.n_shells=500", "dark.n_shells=10000"]}
+integrators = {k: v for k, v in integrators.items() if k in args.integrators.split(",")}
 
 c = ov.Checks("Cooling collapses on block timesteps against global (compatible update)")
 table = []
@@ -56,8 +67,9 @@ for mass, name, g, b in table:
           f"{g['shell_masses']['shocked']:>7.3f} {b['shell_masses']['shocked']:>7.3f} "
           f"{g['shell_masses']['cooled']:>7.3f} {b['shell_masses']['cooled']:>7.3f}")
 
-fig, ax = plt.subplots(1, 3, figsize=(14, 4.2), sharey=True)
-for a, name in zip(ax, integrators):
+fig, ax = plt.subplots(1, len(integrators), figsize=(4.7 * len(integrators), 4.2), sharey=True,
+                       squeeze=False)
+for a, name in zip(ax[0], integrators):
     rows = [(m, g, b) for m, n, g, b in table if n == name]
     x = [m for m, _, _ in rows]
     for key, colour in (("shocked", "C0"), ("cooled", "C1")):
@@ -68,7 +80,7 @@ for a, name in zip(ax, integrators):
     a.set_title(name)
     a.set_xlabel("M_f (M_sun)")
     a.legend(fontsize=8)
-ax[0].set_ylabel("mass / M_f at z = 0")
+ax[0, 0].set_ylabel("mass / M_f at z = 0")
 fig.tight_layout()
 figure = os.path.join(args.out, "collapses.png")
 fig.savefig(figure, dpi=110)
