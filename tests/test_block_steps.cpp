@@ -240,13 +240,9 @@ TEST_CASE("a Sedov blast on block steps: fewer zone updates, energy to round-off
   CHECK(shock_zone(block.state().gas) == shock);
 }
 
-TEST_CASE("block steps need the compatible update and a reflecting centre (for now)") {
+TEST_CASE("block steps need the compatible update") {
   CHECK_THROWS_AS(default_options({"scheme.timesteps=\"block\"", "scheme.energy_update=\"paper\""}),
                   InputError);
-  CHECK_THROWS_WITH_AS(default_options({"scheme.timesteps=\"block\"", "initial.profile=\"tophat\"",
-                                        "dark.n_shells=10", "dark.centre=\"absorb\"",
-                                        "cosmology.omega_b=0.5", "boundary.r_min=0.05"}),
-                       doctest::Contains("centre = \"reflect\""), InputError);
 }
 
 TEST_CASE("the neighbour limiter wakes sleeping zones, by hand") {

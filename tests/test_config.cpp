@@ -270,11 +270,6 @@ TEST_CASE("keys that contradict each other") {
                 {"input.toml:",
                  "[scheme] timesteps = \"block\" needs [scheme] energy_update = "
                  "\"compatible\", not \"paper\""});
-  check_message(
-      error_for("[scheme]\ntimesteps = \"block\"\n[initial]\nprofile = \"tophat\"\n"
-                "[dark]\nn_shells = 10\nr_c = 0.1\ncentre = \"absorb\"\n"
-                "[cosmology]\nomega_b = 0.5\n"),
-      {"input.toml:", "[scheme] timesteps = \"block\" needs [dark] centre = \"reflect\""});
   // An override can settle what the file left contradictory.
   const TempDir dir;
   CHECK(load_error(dir.write("[boundary]\np_ext = 0.5\n"), {"boundary.outer=pressure"}).empty());

@@ -49,13 +49,17 @@ TEST_CASE("snapshot_groups: gas velocities at t^n, ids as doubles, no dark group
   const ThreeZones run;
   io::ComputedArrays computed;
   const std::vector<double> T = {1e4};
-  const auto groups = io::snapshot_groups(run.state, T, run.ids, false, run.units, computed);
+  const auto groups = io::snapshot_groups(run.state, T, run.ids, false, false, run.units, computed);
   REQUIRE(groups.size() == 1);
   CHECK(groups[0].first == "gas");
   std::vector<std::string> names;
   for (const Field& f : groups[0].second) names.push_back(f.name);
   CHECK(names == std::vector<std::string>{"r", "v", "m", "dm", "rho", "u", "p", "q", "T", "id"});
   CHECK(groups[0].second[1].data[1] == -1.0 + 0.5 * 0.5 * 2.0);  // v + a dt^{n-1/2} / 2
+  // The compatible update's are at t^n already.
+  const auto synchronous =
+      io::snapshot_groups(run.state, T, run.ids, false, true, run.units, computed);
+  CHECK(synchronous[0].second[1].data[1] == -1.0);
   CHECK(groups[0].second[8].unit.unit == "K");
   CHECK(groups[0].second[8].unit.to_cgs == 1.0);
   CHECK(groups[0].second[9].data[0] == 2.0);

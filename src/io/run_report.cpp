@@ -129,7 +129,9 @@ nlohmann::ordered_json physical_json(const nlohmann::ordered_json& s, const Unit
 
 std::vector<FieldGroup> snapshot_groups(const State& state, std::span<const double> temperatures,
                                         std::span<const std::size_t> zone_ids, bool has_dark,
-                                        const Units& units, ComputedArrays& computed) {
+                                        bool synchronous, const Units& units,
+                                        ComputedArrays& computed) {
+  const double dt_prev = synchronous ? 0.0 : state.dt_prev;
   const GasState& gas = state.gas;
   const UnitOf L = code_unit("length", units.length_cm, "cm");
   const UnitOf V = code_unit("velocity", units.velocity_cm_s(), "cm/s");
@@ -140,7 +142,7 @@ std::vector<FieldGroup> snapshot_groups(const State& state, std::span<const doub
   const UnitOf number = cgs_unit("");
   std::vector<FieldGroup> groups;
   if (gas.edges() > 0) {
-    const auto v = computed.keep(velocity_at_t(gas.v, gas.accel, state.dt_prev));
+    const auto v = computed.keep(velocity_at_t(gas.v, gas.accel, dt_prev));
     groups.push_back({"gas",
                       {{"r", gas.r, L},
                        {"v", v, V},
@@ -158,7 +160,7 @@ std::vector<FieldGroup> snapshot_groups(const State& state, std::span<const doub
     const DarkShells& dark = state.dark;
     groups.push_back({"dark",
                       {{"r", dark.r, L},
-                       {"v", computed.keep(velocity_at_t(dark.v, dark.accel, state.dt_prev)), V},
+                       {"v", computed.keep(velocity_at_t(dark.v, dark.accel, dt_prev)), V},
                        {"m", dark.m, M},
                        {"m_int", dark.m_int, M},
                        {"id", computed.keep(as_doubles(dark.id)), number}}});

@@ -72,7 +72,7 @@ std::vector<KeySpec> make_registry() {
     scheme.key(&S::dt_max, "dt_max", at_least(0), "code time", "", "upper bound on the timestep; 0: none"),
     scheme.choice(&S::energy_update, "energy_update", energy_update_names, "-", "eq 14", "paper: eq (14) as printed, first order in time; compatible: a midpoint step whose internal-energy change comes from the same forces and edge displacements as the kinetic energy's, so that without gravity and cooling the total energy is conserved to round-off; dark shells by drift-kick-drift. The examples and the paper's validations set paper"),
 
-    scheme.choice(&S::timesteps, "timesteps", timesteps_names, "-", "§2.4", "global: one step for all shells, the smallest of eqs (18)-(22) (the paper's scheme); block: each gas edge, gas zone and dark shell on its own power-of-two fraction of a block's step, from its own criteria, neighbouring zones at most one level apart (needs energy_update = \"compatible\"; dark shells with centre = \"reflect\")"),
+    scheme.choice(&S::timesteps, "timesteps", timesteps_names, "-", "§2.4", "global: one step for all shells, the smallest of eqs (18)-(22) (the paper's scheme); block: each gas edge, gas zone and dark shell on its own power-of-two fraction of a block's step, from its own criteria, neighbouring zones at most one level apart (needs energy_update = \"compatible\")"),
     scheme.key(&S::block_safety, "block_safety", between(excl(0), incl(1)), "-", "", "timesteps = \"block\": each edge and zone steps at most this fraction of its own limit from eqs (19)-(22); the paper's factors were set for one step for all, which the zones at the wall make far shorter than most zones' own limits (docs/block-timesteps.md)"),
     scheme.key(&S::block_levels, "block_levels", between(incl(0), incl(40)), "levels", "", "timesteps = \"block\": a block spans at most 2^block_levels of the shortest step at its start (and ends at the next snapshot); steps may fall to any finer level within it"),
 
@@ -569,10 +569,6 @@ void check_block_timesteps(const Options& options, const std::string& origin) {
     fail(origin +
          ": [scheme] timesteps = \"block\" needs [scheme] energy_update = \"compatible\", not "
          "\"paper\": its edges and zones book the same work on their own steps");
-  if (options.dark.n_shells > 0 && options.dark.centre == CentreRule::absorb)
-    fail(origin +
-         ": [scheme] timesteps = \"block\" needs [dark] centre = \"reflect\", not \"absorb\" "
-         "(not built yet): use timesteps = \"global\"");
 }
 
 void check_consistency(const Options& options, const std::string& origin) {

@@ -291,7 +291,8 @@ void Simulation::write_snapshot() {
   if (!dm0_.empty())
     out_->write_shells(io::shell_fields(dm0_, state_.core_mass, events_, units_, computed));
   out_->write_snapshot(state_.t, redshift(),
-                       io::snapshot_groups(state_, T, wall_->ids(), has_dark_, units_, computed));
+                       io::snapshot_groups(state_, T, wall_->ids(), has_dark_, scheme_.compatible,
+                                           units_, computed));
 }
 
 void Simulation::record_history(const hydro::Timestep& dt) {

@@ -2,6 +2,7 @@
 // order of every gas edge and dark shell by radius, from which each one's gravity over its step
 // comes.
 #include <algorithm>
+#include <limits>
 
 #include "onion/gravity/block_shells.hpp"
 #include "onion/gravity/shells.hpp"
@@ -9,6 +10,13 @@
 #include "onion/sim/simulation.hpp"
 
 namespace onion {
+
+namespace {
+// Where paths fold back: at the hard sphere r_c, nowhere for an absorbing centre.
+double fold_radius(const gravity::DarkCentre& centre) {
+  return centre.absorbing ? -std::numeric_limits<double>::infinity() : centre.r_c;
+}
+}  // namespace
 
 // At the block's start: each dark shell's level from eq (19), its first step, and the order.
 void Simulation::start_dark_block() {
@@ -25,7 +33,8 @@ void Simulation::start_dark_block() {
     b.dark_ticks[j] = b.clock.ticks(b.dark_level[j]);
     b.dark_at.add(j, b.dark_level[j]);
   }
-  b.order.begin(state_, b.clock.duration(1), centre_.r_c);
+  b.dark_absorbed.assign(n, 0);
+  b.order.begin(state_, b.clock.duration(1), fold_radius(centre_));
 }
 
 // The dark shells whose steps end now move to their places, booking what they passed, before
@@ -52,10 +61,17 @@ void Simulation::step_dark_shells() {
                                                static_cast<double>(b.dark_ticks[j]));
     const gravity::DarkStepEnd end =
         gravity::dark_block_step(dark.r[j], dark.v[j], b.clock.duration(b.dark_ticks[j]), mass,
-                                 centre_.r_c, scheme_.gravity);
+                                 fold_radius(centre_), scheme_.gravity);
     dark.r[j] = end.r;
     dark.v[j] = end.v;
     dark.accel[j] = end.a;
+    if (centre_.absorbing && end.r < centre_.r_c) {
+      // Absorbed (§3.3): it waits at the centre, still, until the block's end adds its mass to
+      // the core (gravity::absorb_inside), and everything it passed on the way there counts it
+      // inside from now on, as it will count the core.
+      dark.r[j] = dark.v[j] = dark.accel[j] = 0.0;
+      b.dark_absorbed[j] = 1;
+    }
     b.dark_start[j] = b.now;
     b.dark_ticks[j] = 0;
     ++summary_.level(b.dark_level[j]).dark_updates;
@@ -77,6 +93,7 @@ void Simulation::start_dark_steps() {
   for (const std::size_t e : b.ended_edges) state_.gas.m[e] = b.order.start_step(e);
   for (const std::size_t j : b.ended_dark) {
     dark.m_int[j] = b.order.start_step(edges + j);
+    if (b.dark_absorbed[j] != 0) continue;
     const int wanted = level_of(hydro::dark_limit(dark, dt_params_, j), b.dark_level[j]);
     b.dark_level[j] = hydro::next_level(b.dark_level[j], wanted, b.now, b.clock);
     b.dark_ticks[j] = hydro::to_next_multiple(b.now, b.clock.ticks(b.dark_level[j]));
@@ -87,6 +104,7 @@ void Simulation::start_dark_steps() {
 // At the block's end, everything in step: the interior masses of all from one merge, as the
 // global step leaves them, and the dark shells in order of radius again.
 void Simulation::end_dark_block() {
+  if (centre_.absorbing) gravity::absorb_inside(state_, centre_.r_c);
   gravity::interior_masses(state_);
   if (!scheme_.gravity) std::fill(state_.dark.accel.begin(), state_.dark.accel.end(), 0.0);
 }

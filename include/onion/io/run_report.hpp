@@ -74,13 +74,15 @@ class ComputedArrays {
 };
 
 // A snapshot's groups: "gas" if the run has gas (T: each zone's temperature in K; zone_ids:
-// each zone's index at t = 0), "dark" if it started with dark shells. Velocities are brought
-// to t^n, as the energies are (analysis/energies.hpp).
+// each zone's index at t = 0), "dark" if it started with dark shells. Velocities are at t^n,
+// as the energies' are (analysis/energies.hpp): brought there from t^{n-1/2} (the paper's
+// update), or as they are where they already are (`synchronous`: the compatible update, on
+// global or block steps).
 [[nodiscard]] std::vector<FieldGroup> snapshot_groups(const State& state,
                                                       std::span<const double> temperatures,
                                                       std::span<const std::size_t> zone_ids,
-                                                      bool has_dark, const Units& units,
-                                                      ComputedArrays& computed);
+                                                      bool has_dark, bool synchronous,
+                                                      const Units& units, ComputedArrays& computed);
 
 // /shells: every gas shell by its index at t = 0 (dm0 its mass), with the mass inside it at
 // t = 0 (core_mass: what was inside the wall then) and the times of its events.

@@ -69,6 +69,7 @@ struct BlockSteps {
   std::vector<hydro::Tick> dark_start, dark_ticks;
   LevelLists dark_at;
   std::vector<std::size_t> ended_dark;
+  std::vector<char> dark_absorbed;  // by an absorbing centre within the block
   // With dark shells: every gas edge and dark shell by radius, for their interior masses.
   gravity::ShellOrder order;
   // The block's clock gains `levels` finer levels: every tick count scales by 2^levels.
