@@ -7,12 +7,14 @@
 //
 //   bench_zone_solve [zones [arkode_zones [repetitions]]]     (default 10000, 1000 and 3)
 //
-// arkode-imex solves its zones as one system, whose steps every zone pays for, so it is
-// measured on the first `arkode_zones` of the set (the same zones in the same order: the
-// per-zone figures of the two are then of the same population to within sampling). Each
-// integrator advances all the zones in one call, as the step loop does, from the same
-// start each repetition; the first call (in which cvode has no first steps of an earlier
-// hydro step to start from) is reported apart from the best of the later ones. The error of
+// arkode-imex is measured on the first `arkode_zones` of the set (the same zones in the same
+// order: the per-zone figures of the two are then of the same population to within
+// sampling; it solves its zones as one system, whose steps every zone pays for, and the full
+// set takes too long). Each integrator advances all the zones in one call, as the step loop
+// does, from the same start each repetition; the first call (in which cvode has no first
+// steps of an earlier hydro step to start from) is reported apart from the best of the
+// later ones. Besides the internal steps and rate evaluations per zone, the solvers' error
+// test failures, Newton iterations, Newton convergence failures and Jacobian evaluations. The error of
 // zone i is |u_i - u_ref,i| / u_ref,i against cvode at rtol = 1e-12 (and atol_rel = 1e-14),
 // whose own error is shown by the same comparison with rtol = 1e-11 (reference_check). Times
 // are the thread's CPU time in us per zone. Prints JSON on stdout.
@@ -191,6 +193,10 @@ int main(int argc, char** argv) {
       r["explicit_fraction"] = static_cast<double>(o.stats.explicit_zones) / n;
       r["internal_steps_per_zone"] = static_cast<double>(o.stats.steps) / n;
       r["rate_evals_per_zone"] = static_cast<double>(o.stats.rate_evals) / n;
+      r["error_test_fails_per_zone"] = static_cast<double>(o.stats.error_test_fails) / n;
+      r["newton_iters_per_zone"] = static_cast<double>(o.stats.nonlinear_iters) / n;
+      r["newton_conv_fails_per_zone"] = static_cast<double>(o.stats.nonlinear_conv_fails) / n;
+      r["jacobians_per_zone"] = static_cast<double>(o.stats.jac_evals) / n;
       row[name] = r;
     }
     results.push_back(row);
