@@ -9,13 +9,13 @@
 //
 // arkode-imex is measured on the first `arkode_zones` of the set (the same zones in the same
 // order: the per-zone figures of the two are then of the same population to within
-// sampling; it solves its zones as one system, whose steps every zone pays for, and the full
-// set takes too long). Each integrator advances all the zones in one call, as the step loop
-// does, from the same start each repetition; the first call (in which cvode has no first
-// steps of an earlier hydro step to start from) is reported apart from the best of the
+// sampling; when it solved its zones as one system, whose steps every zone paid for, the full
+// set took too long). Each integrator advances all the zones in one call, as the step loop
+// does, from the same start each repetition; the first call (in which the solvers have no
+// step sizes of an earlier hydro step to start from) is reported apart from the best of the
 // later ones. Besides the internal steps and rate evaluations per zone, the solvers' error
-// test failures, Newton iterations, Newton convergence failures and Jacobian evaluations. The error of
-// zone i is |u_i - u_ref,i| / u_ref,i against cvode at rtol = 1e-12 (and atol_rel = 1e-14),
+// test failures, Newton iterations, Newton convergence failures and Jacobian evaluations. The error
+// of zone i is |u_i - u_ref,i| / u_ref,i against cvode at rtol = 1e-12 (and atol_rel = 1e-14),
 // whose own error is shown by the same comparison with rtol = 1e-11 (reference_check). Times
 // are the thread's CPU time in us per zone. Prints JSON on stdout.
 #include <algorithm>

@@ -151,9 +151,7 @@ TEST_CASE("the block-diagonal pattern: each column holds the rows of its zone's 
 
 TEST_CASE("zones with steps of their own: each as if advanced alone over its step") {
   // du/dt = -k u + w/dt, three zones with three step lengths in one call against each zone in
-  // a call of its own. cvode and explicit solve zone by zone, so they give the same bits;
-  // arkode-imex solves one system per step length, which starts from the last system's step
-  // size, so it agrees to its tolerance (and with the exact solution).
+  // a call of its own. Every integrator solves zone by zone, so they give the same bits.
   const double k = 0.3;  // k dt <= 0.6: within what eq (14) can take in one step
   const std::vector<double> dts = {0.5, 2.0, 0.5}, u0s = {1.0, 2.0, 3.0}, ws = {0.1, -0.2, 0.0};
   for (const std::string& name : all) {
@@ -172,15 +170,11 @@ TEST_CASE("zones with steps of their own: each as if advanced alone over its ste
       Zones one;
       one.add(u0s[i], 1.0, 1.0, ws[i]);
       radiated_alone += alone->advance(one.step(dts[i]));
-      if (name == "arkode-imex") {
-        const double exact = linear_solution(u0s[i], ws[i], k, dts[i]);
-        CHECK(std::abs(z.u[i] - one.u[0]) <= 1e-6 * one.u[0]);
-        CHECK(std::abs(z.u[i] - exact) <= 1e-6 * exact);
-      } else {
-        CHECK(z.u[i] == one.u[0]);
-      }
+      CHECK(z.u[i] == one.u[0]);
+      if (name != "explicit")
+        CHECK(std::abs(z.u[i] - linear_solution(u0s[i], ws[i], k, dts[i])) <= 1e-6 * z.u[i]);
     }
-    if (name != "arkode-imex") CHECK(radiated == radiated_alone);
+    CHECK(radiated == radiated_alone);
   }
   // A step length that is not positive is refused like dt.
   TestCooling model = linear_cooling(k);
@@ -381,10 +375,10 @@ void check_names_state(const std::string& m, const std::string& name, const char
 TEST_CASE("heating from far below equilibrium, with a long step carried over: the first step") {
   // Gamma/rho = C u^-1/2 (photoheating of cold gas rises as it turns neutral): u(t) =
   // (u0^3/2 + 3/2 C t)^2/3 from u0 = 1e-12, a heating time u0 / (C u0^-1/2) = 1e-18 against a
-  // step of 0.1 carried over from the last hydro step (restore), as arkode-imex carries its
-  // system's and cvode each zone's. Before the first step was bounded by the heating time,
-  // Newton did not converge at any step tried: both stopped after 9 cuts by 4, at h = 3.8e-7
-  // (ARK_CONV_FAILURE, CV_CONV_FAILURE); see first_step in src/energy/arkode_imex_integrator.cpp.
+  // step of 0.1 carried over from the last hydro step (restore), as both carry each zone's. Before
+  // the first step was bounded by the heating time, Newton did not converge at any step tried: both
+  // stopped after 9 cuts by 4, at h = 3.8e-7 (ARK_CONV_FAILURE, CV_CONV_FAILURE); see first_step in
+  // src/energy/arkode_imex_integrator.cpp.
   const double C = 1.0, u0 = 1e-12, dt = 1.0;
   TestCooling model([C](double, double u) {
     const double f = C / std::sqrt(u);
@@ -443,7 +437,7 @@ TEST_CASE("cold gas under a UV background: photoheated from the seed, then a car
     CHECK(temperature(z, 1) > 1e4);  // photoheated, from 0 K
     CHECK(temperature(z, 1) < 3e4);
     CHECK(radiated < 0.0);  // the seed and the heating are booked as negative radiation
-    if (name == "arkode-imex") CHECK(integrator->state().at(0) > 0.0);  // carried over
+    if (name == "arkode-imex") CHECK(integrator->state().at(1) > 0.0);  // carried over
     z.rho_old = z.rho_new;
     z.rho_new = {30.0540, 49.3863};
     z.work = {7.34286e-4, 3.11180e-6};
@@ -468,13 +462,12 @@ TEST_CASE("a solver failure names the zone and its state, and does not crash") {
   }
   // NaN once a zone has cooled below half its energy (Gamma - Lambda = -rho^2 u, so that
   // du/dt = -rho u): over a step of 5 cooling times every zone gets there, and the solver meets
-  // it on the way. cvode, zone by zone, meets it in zone 0; arkode-imex, all zones at once, in
-  // zone 2, the densest, which cools fastest.
+  // it on the way. Both, zone by zone, meet it in zone 0.
   TestCooling nan_cold([](double rho, double u) {
     return u < 0.5 ? NetRate{std::nan(""), -rho * rho} : NetRate{-rho * rho * u, -rho * rho};
   });
   check_names_state(failure_message("cvode", nan_cold, 5.0), "cvode", "zone 0:");
-  check_names_state(failure_message("arkode-imex", nan_cold, 5.0), "arkode-imex", "zone 2:");
+  check_names_state(failure_message("arkode-imex", nan_cold, 5.0), "arkode-imex", "zone 0:");
 }
 
 TEST_CASE("statistics are counted, and a restored integrator continues bit for bit") {

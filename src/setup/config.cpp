@@ -122,10 +122,10 @@ std::vector<KeySpec> make_registry() {
     cooling.key(&C::table_nh_points_per_dex, "table_nh_points_per_dex", at_least(1), "-", "", "cooling table with a UV background: nodes per decade of n_H"),
     cooling.key(&C::table_max_dln_rate, "table_max_dln_rate", above(0), "-", "", "cooling table with a table background: largest change of ln(any rate) between its redshift slices"),
 
-    energy.key(&E::integrator, "integrator", one_of(energy::energy_integrator_names()), "-", "", "with cooling on: eq 14 as printed with the cooling timestep eq 21, CVODE per zone, or one ARKODE IMEX system over all zones (KLU)"),
+    energy.key(&E::integrator, "integrator", one_of(energy::energy_integrator_names()), "-", "", "with cooling on: eq 14 as printed with the cooling timestep eq 21, CVODE per zone, or ARKODE IMEX per zone"),
     energy.key(&E::rtol, "rtol", between(excl(0), excl(1)), "-", "", "relative tolerance of the stiff integrators"),
     energy.key(&E::atol, "atol", between(excl(0), excl(1)), "-", "", "absolute tolerance of each zone, as a fraction of its u at the start of the step"),
-    energy.key(&E::max_internal_steps, "max_internal_steps", at_least(1), "steps", "", "internal steps a stiff integrator may take per zone (cvode) or system (arkode-imex) and hydro step before the run fails"),
+    energy.key(&E::max_internal_steps, "max_internal_steps", at_least(1), "steps", "", "internal steps a stiff integrator may take per zone and hydro step before the run fails"),
     energy.choice(&E::freezing, "freezing", freezing_names, "-", "", "freezing of shells whose cooling time falls below c_f t_dyn (§2.4); auto: on for explicit, off for the stiff integrators"),
     energy.key(&E::c_f, "c_f", between(excl(0), excl(1)), "-", "c_f, §2.4", "freezing threshold t_cool / t_dyn"),
     energy.key(&E::freeze_lapse, "freeze_lapse", anything(), "-", "", "a shell flagged to freeze that has not cooled, is above 1.2e4 K and has t_cool > t_dyn (heated by its shock after the flag) loses the flag until t_cool < c_f t_dyn again; false: the flag stays, as onion reads §2.4"),

@@ -35,8 +35,10 @@
 //   "cvode"        (*) zone by zone with CVODE (BDF, Newton, analytic 1x1 Jacobian), one solver
 //                  reused across zones; each zone's first step size is kept for its next
 //                  hydro step.
-//   "arkode-imex"  all active zones as one ARKStep system, the work explicit and the cooling
-//                  implicit, Newton with a sparse (diagonal) Jacobian solved by KLU.
+//   "arkode-imex"  (*) zone by zone with ARKStep (additive Runge-Kutta, the work explicit and
+//                  the cooling implicit, Newton with the analytic 1x1 Jacobian), one solver
+//                  reused across zones; each zone's last step size is kept for its next
+//                  hydro step.
 //
 // Tolerances, per zone and hydro step: the stiff solvers hold each zone's local errors to
 // rtol_i |u| + atol_i, with
@@ -93,14 +95,14 @@
 // where it says nothing). So the trial is made only where dt |d/du (Gamma - Lambda)/rho| <= 1/4
 // at both ends of the step; a stiffer zone goes to the solver. Cost: four rate evaluations
 // (and one more, at the adiabatic end, for a zone that fails). Only the zones that fail go to
-// the solver: cvode solves them one by one, arkode-imex makes its system of them alone.
+// the solver, which solves them one by one.
 // Without cooling the step returns u^n + w bit for bit.
 //
 // Cold gas: a zone with u^n = 0 exactly (cold initial conditions) has nothing to radiate and
 // takes u^n + w, the viscous heating of a shock or nothing; it cools from its next step on.
 //
 // Heating from cold: the stiff solvers start each hydro step with a step size carried over
-// (cvode: the zone's first step of its last hydro step; arkode-imex: the system's last step),
+// (cvode: the zone's first step of its last hydro step; arkode-imex: the zone's last step),
 // cut to the heating time u^n / ((Gamma - Lambda)/rho) of a zone that is being heated
 // (first_step_limit). Gas far below its equilibrium temperature, such as cold gas that a shock
 // has just warmed to a fraction of a kelvin under a UV background, gains many times its energy
@@ -124,7 +126,7 @@ struct IntegratorOptions {
   std::string name = "explicit";  // "explicit", "cvode" or "arkode-imex"
   double rtol = 1e-6;             // relative tolerance of the stiff solvers
   double atol_rel = 1e-8;         // absolute tolerance of zone i: atol_rel * u_i^n
-  // Internal steps allowed per zone (cvode) or per system (arkode-imex) and hydro step; more
+  // Internal steps allowed per zone and hydro step; more
   // means the solver is grinding on something it cannot resolve, which is reported.
   long max_internal_steps = 20000;
 };
@@ -240,7 +242,7 @@ class EnergyIntegrator {
   [[nodiscard]] std::span<const double> end_rates() const { return end_rates_; }
 
   // The integrator's state that affects later results (cvode: each zone's first internal step
-  // of its last hydro step; arkode-imex: the system's next step size; explicit: none), for
+  // of its last hydro step; arkode-imex: each zone's next step size; explicit: none), for
   // checkpoints. restore() takes what state() gave, with the statistics to continue from; a
   // restored integrator continues bit-identically to one that was never interrupted.
   [[nodiscard]] virtual std::vector<double> state() const { return {}; }

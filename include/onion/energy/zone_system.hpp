@@ -5,10 +5,11 @@
 // block_size() unknowns (today one, u; with a chemistry network, u and the species), with an
 // explicit right-hand side (the work), an implicit one (cooling and heating; reactions) and the
 // Jacobian of the implicit one. Zones exchange nothing within the energy step, so the
-// Jacobian is one dense block per zone on the diagonal. The solvers see only this: cvode one
-// zone at a time, arkode-imex a step's zones as one system whose sparsity pattern is
-// block_diagonal_pattern. Each zone may have its own step length (EnergyStep::dt_zone); the
-// system is built for zones that share one.
+// Jacobian is one dense block per zone on the diagonal. The solvers see only this, one zone at
+// a time (as one system, the zones would share one step size: docs/benchmarks.md, "The stiff
+// solve per zone"); block_diagonal_pattern is the sparsity pattern of such a system. Each zone
+// may have its own step length (EnergyStep::dt_zone); the system is built for zones that share
+// one.
 namespace onion::energy {
 
 class ZoneSystem {

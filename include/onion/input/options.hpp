@@ -141,7 +141,7 @@ struct EnergyOptions {
   std::string integrator = "explicit";  // "explicit" (eq 14), "cvode" or "arkode-imex"
   double rtol = 1e-6;                   // relative tolerance of the stiff solvers
   double atol = 1e-8;                   // absolute tolerance, relative to each zone's u^n
-  long max_internal_steps = 20000;      // per zone (cvode) or system (arkode-imex) and step
+  long max_internal_steps = 20000;      // per zone and step
   Freezing freezing = Freezing::automatic;
   double c_f = 1e-2;          // freeze where t_cool < c_f t_dyn (§2.4)
   bool freeze_lapse = false;  // a flag lapses if the gas is hot with t_cool > t_dyn
