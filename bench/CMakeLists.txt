@@ -11,3 +11,8 @@ foreach(name bench_gas_step bench_cooling bench_dark_step bench_output bench_zon
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
   target_link_libraries(${name} PRIVATE onion::core onion_warnings)
 endforeach()
+
+# Drives CVODE itself, one internal step at a time, to see where the steps of the stiff solve go.
+add_executable(bench_zone_steps bench_zone_steps.cpp)
+target_link_libraries(bench_zone_steps PRIVATE onion::core onion_warnings SUNDIALS::cvode
+                                               SUNDIALS::nvecserial)
