@@ -8,16 +8,16 @@
 // Zone by zone, not all solved zones as one system: one adaptive step size for a system is
 // set by whichever zone changes fastest at each moment, so every zone paid for the steps of
 // all the others (docs/benchmarks.md, "The stiff solve per zone": 7300 system steps per
-// hydro step for 1000 zones cooling at f = 1, against some 20 per zone alone). Zones exchange
+// hydro step for 1000 zones cooling at f = 1, against 38 per zone alone). Zones exchange
 // nothing within the energy step, so nothing couples them but the step size. The solver
 // solves only the zones that the explicit 3(2) step did not advance (integrator.hpp, Slow
 // cooling).
 //
 // Each zone keeps the step size it would have taken next at the end of its last hydro step
 // (state() for checkpoints) as its first step of the next, cut to its heating time if it is
-// being heated (first_step). A Runge-Kutta method has its full order from its first step, so
-// the last step size suits the start of the next hydro step (BDF restarts at first order,
-// hence cvode's different choice).
+// being heated and to a tenth of its cooling time if it is being cooled (first_step). A Runge-Kutta
+// method has its full order from its first step, so the last step size suits the start of the next
+// hydro step (BDF restarts at first order, hence cvode's different choice).
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -193,9 +193,9 @@ void ArkodeImexIntegrator::solve_zone(const EnergyStep& step, std::size_t i, con
 // estimate. Solved one by one, the zones of bench_zone_solve needed it: zone 501 of its set
 // (2e4 K, n_H = 0.08 cm^-3, on the steep side of the hydrogen peak), from ARKODE's estimate
 // of the first step, failed as the heated zone above did (ARK_CONV_FAILURE after 10 cuts, at
-// h = 1.2e5 s against dt = 1.7e11 s); with the bound every zone of the set converges, with a
-// third fewer convergence failures and the same errors. (As one system, the stiffest zone
-// had set a short first step for all.)
+// h = 2.2e5 against dt = 2.0e11, code units); with the bound every zone of the set converges, with
+// a third fewer convergence failures and the same errors. (As one system, the stiffest zone had set
+// a short first step for all.)
 constexpr double kCoolingTimeShare = 0.1;
 
 double ArkodeImexIntegrator::first_step(const EnergyStep& step, std::size_t i,
