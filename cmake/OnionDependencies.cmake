@@ -1,8 +1,7 @@
 # Every dependency comes from a Debian 12 package through find_package; nothing is downloaded.
 # cmake/onionConfig.cmake.in finds those that onion_core links again for a consumer of the
 # installed package: keep the versions and components there in step with these.
-find_package(SUNDIALS 6.4 REQUIRED
-             COMPONENTS arkode cvode nvecserial sunmatrixsparse sunlinsolklu)
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS arkode cvode nvecserial)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(toml11 3.7 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
@@ -21,10 +20,6 @@ if(ONION_BUILD_TESTS)
   find_package(doctest 2.4 REQUIRED)
 endif()
 
-# SuiteSparse 5 ships no CMake package; klu.h is what SUNLinSol_KLU needs. cmake/FindKLU.cmake
-# finds it and makes the imported target KLU::KLU (and is installed with onion's package).
-list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_LIST_DIR})
-find_package(KLU REQUIRED)
 
 # The figure scripts need numpy, scipy, matplotlib and h5py. Debian installs them into the
 # system interpreter, and an earlier python3 on PATH (pyenv, conda) may lack them, so pick

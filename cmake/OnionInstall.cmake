@@ -5,7 +5,6 @@
 #   P/lib/cmake/onion/onionConfig.cmake       the CMake package: find_package(onion CONFIG)
 #                    onionConfigVersion.cmake   gives the imported target onion::core
 #                    onionTargets[-<config>].cmake
-#                    FindKLU.cmake            (SuiteSparse 5 has no CMake package of its own)
 # (lib is CMAKE_INSTALL_LIBDIR from GNUInstallDirs: lib/<multiarch> when the prefix is /usr.)
 # tests/install/ installs the build into a scratch prefix and builds a consumer against it.
 include(CMakePackageConfigHelpers)
@@ -42,5 +41,4 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/cmake/onionConfigVersion.
                                  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/cmake/onionConfig.cmake
               ${PROJECT_BINARY_DIR}/cmake/onionConfigVersion.cmake
-              ${CMAKE_CURRENT_LIST_DIR}/FindKLU.cmake
         DESTINATION ${ONION_INSTALL_CMAKEDIR} COMPONENT onion_Development)

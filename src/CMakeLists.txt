@@ -34,8 +34,7 @@ target_compile_features(onion_core PUBLIC cxx_std_20)
 target_link_libraries(onion_core
   PUBLIC fmt::fmt Eigen3::Eigen nlohmann_json::nlohmann_json onion_sanitizers
   PRIVATE $<BUILD_INTERFACE:onion_warnings> toml11::toml11 hdf5::hdf5 ZLIB::ZLIB
-          SUNDIALS::arkode SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixsparse
-          SUNDIALS::sunlinsolklu KLU::KLU)
+          SUNDIALS::arkode SUNDIALS::cvode SUNDIALS::nvecserial)
 
 # The batch lookups of the cooling table with a UV background vectorise only where gcc may
 # compute both sides of a select (a clamp, the edge cases of the stencil) and keep one, which

@@ -136,19 +136,6 @@ TEST_CASE("stiff integrators on du/dt = -k u + w/dt hold their tolerance at any 
   }
 }
 
-TEST_CASE("the block-diagonal pattern: each column holds the rows of its zone's block") {
-  // 3 zones of 2 unknowns: columns 0-1 rows {0, 1}, columns 2-3 rows {2, 3}, columns 4-5
-  // rows {4, 5}; 12 nonzeros, a block's column-major values in a row.
-  std::vector<long> starts(7), rows(12);
-  block_diagonal_pattern(3, 2, starts.data(), rows.data());
-  CHECK(starts == std::vector<long>{0, 2, 4, 6, 8, 10, 12});
-  CHECK(rows == std::vector<long>{0, 1, 0, 1, 2, 3, 2, 3, 4, 5, 4, 5});
-  std::vector<long> diagonal_starts(4), diagonal_rows(3);
-  block_diagonal_pattern(3, 1, diagonal_starts.data(), diagonal_rows.data());
-  CHECK(diagonal_starts == std::vector<long>{0, 1, 2, 3});
-  CHECK(diagonal_rows == std::vector<long>{0, 1, 2});
-}
-
 TEST_CASE("zones with steps of their own: each as if advanced alone over its step") {
   // du/dt = -k u + w/dt, three zones with three step lengths in one call against each zone in
   // a call of its own. Every integrator solves zone by zone, so they give the same bits.

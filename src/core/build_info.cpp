@@ -1,7 +1,6 @@
 #include "onion/core/build_info.hpp"
 
 #include <H5public.h>
-#include <klu.h>
 #include <sundials/sundials_config.h>
 #include <zlib.h>
 
@@ -27,7 +26,6 @@ const BuildInfo& build_info() {
     b.libraries = {
         {"SUNDIALS", SUNDIALS_VERSION},
         {"HDF5", fmt::format("{}.{}.{}", H5_VERS_MAJOR, H5_VERS_MINOR, H5_VERS_RELEASE)},
-        {"KLU", fmt::format("{}.{}.{}", KLU_MAIN_VERSION, KLU_SUB_VERSION, KLU_SUBSUB_VERSION)},
         {"Eigen",
          fmt::format("{}.{}.{}", EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION)},
         {"fmt",

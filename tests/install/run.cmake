@@ -36,7 +36,6 @@ foreach(file ${BINDIR}/onion
              ${CMAKEDIR}/onionConfig.cmake
              ${CMAKEDIR}/onionConfigVersion.cmake
              ${CMAKEDIR}/onionTargets.cmake
-             ${CMAKEDIR}/FindKLU.cmake
              lib/python3/dist-packages/onion/__init__.py
              lib/python3/dist-packages/onion/run.py)
   if(NOT EXISTS ${prefix}/${file})

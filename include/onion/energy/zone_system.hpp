@@ -7,7 +7,7 @@
 // Jacobian of the implicit one. Zones exchange nothing within the energy step, so the
 // Jacobian is one dense block per zone on the diagonal. The solvers see only this, one zone at
 // a time (as one system, the zones would share one step size: docs/benchmarks.md, "The stiff
-// solve per zone"); block_diagonal_pattern is the sparsity pattern of such a system. Each zone
+// solve per zone"). Each zone
 // may have its own step length (EnergyStep::dt_zone); the system is built for zones that share
 // one.
 namespace onion::energy {
@@ -28,24 +28,9 @@ class ZoneSystem {
   // The whole right-hand side, implicit and explicit parts, for a solver that does not split
   // them (cvode).
   virtual int rhs(double t, const double* y, double* f) = 0;
-  // zones() blocks of block_size()^2 values, each column-major: the nonzeros of the
-  // block-diagonal Jacobian in the order of block_diagonal_pattern.
+  // zones() blocks of block_size()^2 values, each column-major, zone after zone: the
+  // block-diagonal Jacobian.
   virtual int implicit_jacobian(double t, const double* y, double* blocks) = 0;
 };
-
-// The compressed-sparse-column pattern of `zones` dense k x k blocks on the diagonal (as
-// SUNDIALS' cvRoberts_block_klu example builds it): column z k + j holds rows z k .. z k + k - 1,
-// so the nonzeros are the blocks of implicit_jacobian in their order. starts: zones k + 1
-// values, rows: zones k^2.
-template <class Index>
-void block_diagonal_pattern(std::size_t zones, std::size_t k, Index* starts, Index* rows) {
-  std::size_t nonzero = 0;
-  for (std::size_t z = 0; z < zones; ++z)
-    for (std::size_t j = 0; j < k; ++j) {
-      starts[z * k + j] = static_cast<Index>(nonzero);
-      for (std::size_t r = 0; r < k; ++r) rows[nonzero++] = static_cast<Index>(z * k + r);
-    }
-  starts[zones * k] = static_cast<Index>(nonzero);
-}
 
 }  // namespace onion::energy

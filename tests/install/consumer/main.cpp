@@ -1,5 +1,5 @@
 // Uses the installed onion through its public headers: the code units (onion_core and fmt)
-// and one gas parcel cooled by the arkode-imex integrator (SUNDIALS and KLU), so that the
+// and one gas parcel cooled by the arkode-imex integrator (SUNDIALS), so that the
 // link needs the static library's private dependencies from onionConfig.cmake.
 #include <cmath>
 #include <cstdio>
