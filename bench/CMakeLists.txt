@@ -14,5 +14,6 @@ endforeach()
 
 # Drives CVODE itself, one internal step at a time, to see where the steps of the stiff solve go.
 add_executable(bench_zone_steps bench_zone_steps.cpp)
+target_include_directories(bench_zone_steps PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_link_libraries(bench_zone_steps PRIVATE onion::core onion_warnings SUNDIALS::cvode
                                                SUNDIALS::nvecserial)

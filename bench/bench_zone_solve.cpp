@@ -20,15 +20,14 @@
 // are the thread's CPU time in us per zone. Prints JSON on stdout.
 #include <algorithm>
 #include <cmath>
-#include <ctime>
 #include <iostream>
 #include <limits>
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "bench_common.hpp"
+#include "cooling_zones.hpp"
 #include "onion/cooling/cooling_model.hpp"
 #include "onion/cooling/cooling_options.hpp"
 #include "onion/cooling/primordial_gas.hpp"
@@ -51,26 +50,12 @@ struct ZoneSet {
 
 ZoneSet make_zones(const cooling::CoolingModel& model, const cooling::CodeUnitScales& scales,
                    std::size_t n) {
-  std::mt19937_64 rng(20261221);
-  std::uniform_real_distribution<double> log_n(-4.0, 2.0), log_t(4.0, 8.0);
-  const double x_h = cooling::CoolingPhysics{}.composition.hydrogen_fraction;
+  const onion::bench::CoolingZones c = onion::bench::cooling_zones(model, n);
   ZoneSet z;
-  while (z.u.size() < n) {
-    const double rho_cgs = std::pow(10.0, log_n(rng)) * cgs::m_p / x_h;
-    const double t = std::pow(10.0, log_t(rng));
-    // u(T) at this density: bisect the model's temperature in log u.
-    double lo = std::log(1e8), hi = std::log(1e18);
-    for (int k = 0; k < 200; ++k) {
-      const double mid = 0.5 * (lo + hi);
-      (model.temperature(rho_cgs, std::exp(mid)) < t ? lo : hi) = mid;
-    }
-    const double u_cgs = std::exp(0.5 * (lo + hi));
-    const double net = model.net_rate(rho_cgs, u_cgs).rate;  // erg cm^-3 s^-1
-    if (!(net < 0.0)) continue;                              // only zones that cool
-    z.rho.push_back(rho_cgs / scales.density);
-    z.u.push_back(u_cgs / scales.specific_energy);
-    z.t_cool.push_back(rho_cgs * u_cgs / -net /
-                       (scales.specific_energy * scales.density / scales.rate));
+  for (std::size_t i = 0; i < n; ++i) {
+    z.rho.push_back(c.rho[i] / scales.density);
+    z.u.push_back(c.u[i] / scales.specific_energy);
+    z.t_cool.push_back(c.t_cool[i] / (scales.specific_energy * scales.density / scales.rate));
   }
   z.work.assign(n, 0.0);
   z.dm.assign(n, 1.0);

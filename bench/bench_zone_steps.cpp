@@ -28,10 +28,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <ctime>
 #include <map>
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -47,42 +45,12 @@
 #include "onion/core/constants.hpp"
 #include "onion/core/units.hpp"
 
+#include "bench_common.hpp"
+#include "cooling_zones.hpp"
+
 namespace {
 
 using namespace onion;
-
-double cpu() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
-
-struct Zones {
-  std::vector<double> u, rho, tcool;  // cgs
-};
-
-Zones make_zones(const cooling::CoolingModel& model, std::size_t n) {
-  std::mt19937_64 rng(20261221);
-  std::uniform_real_distribution<double> log_n(-4.0, 2.0), log_t(4.0, 8.0);
-  const double x_h = cooling::CoolingPhysics{}.composition.hydrogen_fraction;
-  Zones z;
-  while (z.u.size() < n) {
-    const double rho = std::pow(10.0, log_n(rng)) * cgs::m_p / x_h;
-    const double t = std::pow(10.0, log_t(rng));
-    double lo = std::log(1e8), hi = std::log(1e18);
-    for (int k = 0; k < 200; ++k) {
-      const double mid = 0.5 * (lo + hi);
-      (model.temperature(rho, std::exp(mid)) < t ? lo : hi) = mid;
-    }
-    const double u = std::exp(0.5 * (lo + hi));
-    const double net = model.net_rate(rho, u).rate;
-    if (!(net < 0.0)) continue;
-    z.rho.push_back(rho);
-    z.u.push_back(u);
-    z.tcool.push_back(rho * u / -net);
-  }
-  return z;
-}
 
 struct Variant {
   std::string var = "u";  // u | lnu
@@ -187,13 +155,11 @@ struct ZoneResult {
   std::vector<int> q_hist;
 };
 
-// solve one zone over dt; one-step mode if `trace`
-ZoneResult solve(Solver& s, Problem& p, double u0, double dt, double rtol_i, double atol_i,
-                 double h0, FILE* trace) {
+// The solver from u0 for a zone over dt, at the tolerances and first step given.
+void restart(Solver& s, Problem& p, double u0, double dt, double rtol_i, double atol_i, double h0) {
   s.p = &p;
   s.rtol_i = rtol_i;
   s.atol_i = atol_i;
-  p.evals = 0;
   NV_Ith_S(s.y, 0) = s.v.var == "lnu" ? std::log(u0) : u0;
   CVodeReInit(s.mem, 0.0, s.y);
   if (s.v.var == "lnu")
@@ -202,6 +168,18 @@ ZoneResult solve(Solver& s, Problem& p, double u0, double dt, double rtol_i, dou
     CVodeSStolerances(s.mem, rtol_i, atol_i);
   CVodeSetInitStep(s.mem, h0);
   CVodeSetStopTime(s.mem, dt);
+}
+
+// u from the solver's unknown (u or ln u).
+double energy_of(const Solver& s) {
+  return s.v.var == "lnu" ? std::exp(NV_Ith_S(s.y, 0)) : NV_Ith_S(s.y, 0);
+}
+
+// solve one zone over dt; one-step mode if `trace`
+ZoneResult solve(Solver& s, Problem& p, double u0, double dt, double rtol_i, double atol_i,
+                 double h0, FILE* trace) {
+  p.evals = 0;
+  restart(s, p, u0, dt, rtol_i, atol_i, h0);
   ZoneResult r;
   double t = 0;
   int qprev = 1;
@@ -223,7 +201,7 @@ ZoneResult solve(Solver& s, Problem& p, double u0, double dt, double rtol_i, dou
       CVodeGetLastStep(s.mem, &h);
       long etf;
       CVodeGetNumErrTestFails(s.mem, &etf);
-      const double u = s.v.var == "lnu" ? std::exp(NV_Ith_S(s.y, 0)) : NV_Ith_S(s.y, 0);
+      const double u = energy_of(s);
       std::fprintf(trace, "%.6e %.6e %d %ld %.10e\n", t / dt, h / dt, q, etf, u);
     }
   }
@@ -233,26 +211,16 @@ ZoneResult solve(Solver& s, Problem& p, double u0, double dt, double rtol_i, dou
   CVodeGetNumNonlinSolvIters(s.mem, &r.nni);
   CVodeGetActualInitStep(s.mem, &r.h0);
   r.evals = p.evals;
-  r.u = s.v.var == "lnu" ? std::exp(NV_Ith_S(s.y, 0)) : NV_Ith_S(s.y, 0);
+  r.u = energy_of(s);
   return r;
 }
 
 double timed_solve(Solver& s, Problem& p, double u0, double dt, double rtol_i, double atol_i,
                    double h0, double* u_out) {
-  s.p = &p;
-  s.rtol_i = rtol_i;
-  s.atol_i = atol_i;
-  NV_Ith_S(s.y, 0) = s.v.var == "lnu" ? std::log(u0) : u0;
-  CVodeReInit(s.mem, 0.0, s.y);
-  if (s.v.var == "lnu")
-    CVodeWFtolerances(s.mem, ewt_ln);
-  else
-    CVodeSStolerances(s.mem, rtol_i, atol_i);
-  CVodeSetInitStep(s.mem, h0);
-  CVodeSetStopTime(s.mem, dt);
+  restart(s, p, u0, dt, rtol_i, atol_i, h0);
   double t;
   CVode(s.mem, dt, s.y, &t, CV_NORMAL);
-  *u_out = s.v.var == "lnu" ? std::exp(NV_Ith_S(s.y, 0)) : NV_Ith_S(s.y, 0);
+  *u_out = energy_of(s);
   double h;
   CVodeGetActualInitStep(s.mem, &h);
   return h;
@@ -361,8 +329,8 @@ int main(int argc, char** argv) {
   }
   CoolingOptions table_opts;
   auto table = cooling::make_cooling_model(table_opts, 5.0 / 3.0);
-  const Zones z = make_zones(*table, n);
-  const double t_med = med(z.tcool);
+  const bench::CoolingZones z = bench::cooling_zones(*table, n);
+  const double t_med = med(z.t_cool);
   const double dt = f * t_med;
   CoolingOptions opts;
   opts.table_points_per_dex = ppd;
@@ -422,7 +390,7 @@ int main(int argc, char** argv) {
       if (pass == 0) continue;
       if (zlog)
         std::fprintf(zlog, "%zu %ld %ld %.4e %.4e %.4e %.4e\n", i, r.steps, r.etf, z.u[i], uref[i],
-                     dt / z.tcool[i], z.rho[i]);
+                     dt / z.t_cool[i], z.rho[i]);
       const double u = r.u > 0 ? r.u : pl.atol;
       err.push_back(std::abs(u - uref[i]) / uref[i]);
       steps_all.push_back(double(r.steps));
@@ -435,13 +403,13 @@ int main(int argc, char** argv) {
       const double c = std::abs(std::log(uref[i] / z.u[i])) / dx;
       cells.push_back(c);
       for (int q = 1; q <= 5; ++q) qh[q] += r.q_hist[q];
-      const int b = int(std::floor(std::log10(dt / z.tcool[i])));
+      const int b = int(std::floor(std::log10(dt / z.t_cool[i])));
       by_bucket[b].push_back(double(r.steps));
       cells_steps.push_back({c, double(r.steps)});
     }
   }
   // timing: pass 3 in normal mode over solved zones
-  double t0 = cpu();
+  double t0 = bench::cpu_seconds();
   long solved = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (plans[i].expl) continue;
@@ -450,7 +418,7 @@ int main(int argc, char** argv) {
     h0[i] = timed_solve(s, p, z.u[i], dt, plans[i].rtol, plans[i].atol, std::min(h0[i], dt), &u);
     ++solved;
   }
-  const double us = (cpu() - t0) * 1e6 / double(n);
+  const double us = (bench::cpu_seconds() - t0) * 1e6 / double(n);
   auto mean = [](const std::vector<double>& x) {
     double sum = 0;
     for (double a : x) sum += a;

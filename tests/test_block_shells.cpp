@@ -95,7 +95,6 @@ TEST_CASE("the mass over a step gives each jump's energy to round-off") {
   const std::vector<MassJump> off{{4.0, 2.5, 1.0}};
   const CrossedMass o{.start = 2.0, .t0 = 0.0, .length = 10.0, .jumps = off};
   CHECK(o.over_path(r0, r1).at(r1) == doctest::Approx(2.6).epsilon(1e-15));
-  CHECK(o.by_time() == doctest::Approx(2.6).epsilon(1e-15));
 }
 
 TEST_CASE("a mixed collapse on block steps keeps its energy far better than on global steps") {

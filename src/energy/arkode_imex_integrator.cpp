@@ -132,17 +132,8 @@ void ArkodeImexIntegrator::restore(std::span<const double> state, const SolverSt
 
 void ArkodeImexIntegrator::integrate(const EnergyStep& step) {
   if (h_next_.empty()) h_next_.assign(step.u.size(), h_restored_);
-  if (h_next_.size() != step.u.size())
-    throw std::invalid_argument(fmt::format("energy (arkode-imex): state for {} zones, step of {}",
-                                            h_next_.size(), step.u.size()));
-  for (const std::size_t i : radiating_zones()) {
-    const ZonePlan plan = plan_zone(step, i);
-    if (plan.explicit_step) {
-      step.u[i] = *plan.explicit_step;
-      continue;
-    }
-    solve_zone(step, i, plan);
-  }
+  check_state_size(h_next_.size(), step.u.size());
+  solve_each_zone(step, [&](std::size_t i, const ZonePlan& plan) { solve_zone(step, i, plan); });
 }
 
 void ArkodeImexIntegrator::solve_zone(const EnergyStep& step, std::size_t i, const ZonePlan& plan) {

@@ -95,17 +95,8 @@ CvodeIntegrator::CvodeIntegrator(const IntegratorOptions& options, cooling::Cool
 
 void CvodeIntegrator::integrate(const EnergyStep& step) {
   if (h_first_.empty()) h_first_.assign(step.u.size(), 0.0);
-  if (h_first_.size() != step.u.size())
-    throw std::invalid_argument(fmt::format("energy (cvode): state for {} zones, step of {}",
-                                            h_first_.size(), step.u.size()));
-  for (const std::size_t i : radiating_zones()) {
-    const ZonePlan plan = plan_zone(step, i);
-    if (plan.explicit_step) {
-      step.u[i] = *plan.explicit_step;
-      continue;
-    }
-    solve_zone(step, i, plan);
-  }
+  check_state_size(h_first_.size(), step.u.size());
+  solve_each_zone(step, [&](std::size_t i, const ZonePlan& plan) { solve_zone(step, i, plan); });
 }
 
 void CvodeIntegrator::solve_zone(const EnergyStep& step, std::size_t i, const ZonePlan& plan) {

@@ -200,6 +200,12 @@ hydro::Timestep EnergyIntegrator::cooling_timestep(const GasState& gas, double r
   return dt;
 }
 
+void EnergyIntegrator::check_state_size(std::size_t held, std::size_t zones) const {
+  if (held != zones)
+    throw std::invalid_argument(
+        fmt::format("energy ({}): state for {} zones, step of {}", name(), held, zones));
+}
+
 // Cooling changes u over the step by about c = dt (Gamma - Lambda)/rho, largest of the two
 // ends of the zone's path: the size of c sets the zone's tolerances (integrator.hpp). First
 // one step of the Bogacki-Shampine 3(2) pair over the whole hydro step (Slow cooling), whose

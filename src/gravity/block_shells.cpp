@@ -6,6 +6,15 @@
 
 namespace onion::gravity {
 
+namespace {
+// A dark shell's radius tau after its step's start from its start (r, v) and its last
+// acceleration: r + v tau + a tau^2 / 2, folded back at the hard sphere r_c.
+double predicted_radius(double r, double v, double a, double tau, double r_c) {
+  const double p = r + (v + 0.5 * a * tau) * tau;
+  return p < r_c ? 2.0 * r_c - p : p;
+}
+}  // namespace
+
 void ShellOrder::begin(const State& state, double tick, double r_c) {
   const GasState& gas = state.gas;
   const DarkShells& dark = state.dark;
@@ -172,11 +181,6 @@ void ShellOrder::deepen(int levels) {
   for (Path& p : path_) p.t0 *= scale;
   for (std::vector<MassJump>& list : jumps_)
     for (MassJump& j : list) j.at *= scale;
-}
-
-double predicted_radius(double r, double v, double a, double tau, double r_c) {
-  const double p = r + (v + 0.5 * a * tau) * tau;
-  return p < r_c ? 2.0 * r_c - p : p;
 }
 
 namespace {

@@ -274,8 +274,11 @@ hydro::Timestep Simulation::block_step() {
   double longest = 0.0;
   for (std::size_t z = 0; z < zones; ++z) longest = std::max(longest, b.limits.zone[z]);
   for (std::size_t e = 1; e < edges; ++e) longest = std::max(longest, b.limits.edge[e]);
-  for (std::size_t j = 0; j < state_.dark.size(); ++j)
-    longest = std::max(longest, hydro::dark_limit(state_.dark, dt_params_, j));
+  b.dark_limits.resize(state_.dark.size());
+  for (std::size_t j = 0; j < state_.dark.size(); ++j) {
+    b.dark_limits[j] = hydro::dark_limit(state_.dark, dt_params_, j);
+    longest = std::max(longest, b.dark_limits[j]);
+  }
   int span = 0;
   while (span < opts_.scheme.block_levels && std::ldexp(dt.dt, span + 1) <= longest) ++span;
   // A block ends at the next snapshot, so that snapshots show the state where they are due.

@@ -26,8 +26,7 @@ void Simulation::start_dark_block() {
   b.dark_start.assign(n, 0);
   b.dark_ticks.assign(n, 0);
   b.dark_level.resize(n);
-  for (std::size_t j = 0; j < n; ++j)
-    b.dark_level[j] = level_of(hydro::dark_limit(dark, dt_params_, j), -1);
+  for (std::size_t j = 0; j < n; ++j) b.dark_level[j] = level_of(b.dark_limits[j], -1);
   b.dark_at.clear();
   for (std::size_t j = 0; j < n; ++j) {
     b.dark_ticks[j] = b.clock.ticks(b.dark_level[j]);

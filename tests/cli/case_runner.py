@@ -6,12 +6,14 @@ import shutil
 import sys
 
 
-def fresh_arguments():
-    """--onion ONION --out DIR from the command line, DIR emptied: what every script of the
-    CLI and sweep tests starts from."""
+def fresh_arguments(extra=None):
+    """--onion ONION --out DIR from the command line (and what `extra(parser)` adds), DIR
+    emptied: what every script of the CLI and sweep tests starts from."""
     ap = argparse.ArgumentParser()
     ap.add_argument("--onion", required=True)
     ap.add_argument("--out", required=True)
+    if extra:
+        extra(ap)
     args = ap.parse_args()
     shutil.rmtree(args.out, ignore_errors=True)
     os.makedirs(args.out)

@@ -12,7 +12,6 @@ with --jobs or --plan, --mpi on one rank or without mpirun, and onion sweep with
 mpirun -n 2; nothing is written.
 usage: mpi_test.py --onion ONION --out DIR --mpiexec MPIEXEC ('' if the build has no MPI)
 """
-import argparse
 import csv
 import os
 import shutil
@@ -23,6 +22,8 @@ import time
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.join(here, "..", "..")
 sys.path.insert(0, os.path.join(here, "..", "determinism"))
+sys.path.insert(0, os.path.join(here, "..", "cli"))
+from case_runner import fresh_arguments  # noqa: E402
 from check import compare_runs  # noqa: E402
 
 # Under half a second a run, on a scheme coarse enough (no artificial viscosity, timesteps up
@@ -49,17 +50,6 @@ BOOKKEEPING = ("wall_seconds", "origin")
 ROOT_OK = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1"}
 
 
-def arguments():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--onion", required=True)
-    ap.add_argument("--out", required=True)
-    ap.add_argument("--mpiexec", required=True)
-    args = ap.parse_args()
-    shutil.rmtree(args.out, ignore_errors=True)
-    os.makedirs(args.out)
-    return args
-
-
 def rows(out):
     with open(os.path.join(out, "results.csv"), newline="") as f:
         return list(csv.DictReader(f))
@@ -75,7 +65,7 @@ def onion_lines(stderr):
 
 
 def main():
-    args = arguments()
+    args = fresh_arguments(lambda ap: ap.add_argument("--mpiexec", required=True))
     if not args.mpiexec:
         print("skipped: this build found no MPI (Debian: libopenmpi-dev openmpi-bin)")
         sys.exit(77)

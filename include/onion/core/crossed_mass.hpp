@@ -58,12 +58,6 @@ struct CrossedMass {
     }
     return p;
   }
-  // Each jump by its share of the step's time (a path that is not straight: a bounce).
-  [[nodiscard]] double by_time() const {
-    double m = start;
-    for (const MassJump& j : jumps) m += j.dm * (1.0 - (j.at - t0) / length);
-    return m;
-  }
 };
 
 }  // namespace onion

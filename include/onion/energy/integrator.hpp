@@ -271,6 +271,21 @@ class EnergyIntegrator {
     double start_rate = 0.0;              // (Gamma - Lambda)/rho at (rho^n, u^n), 0 if unknown
   };
   ZonePlan plan_zone(const EnergyStep& step, std::size_t i);
+  // Each of radiating_zones() by its plan: the explicit step where it passed, else
+  // solve(i, plan), the stiff integrators' zone by zone.
+  template <class Solve>
+  void solve_each_zone(const EnergyStep& step, Solve&& solve) {
+    for (const std::size_t i : radiating_zones()) {
+      const ZonePlan plan = plan_zone(step, i);
+      if (plan.explicit_step)
+        step.u[i] = *plan.explicit_step;
+      else
+        solve(i, plan);
+    }
+  }
+  // A per-zone state (kept step sizes) of `held` zones for a step of `zones`: std::invalid_argument
+  // if they differ.
+  void check_state_size(std::size_t held, std::size_t zones) const;
   // The longest first step for a zone of energy u_n with this plan (Heating from cold above):
   // its heating time u_n / start_rate if it is being heated, infinity otherwise.
   [[nodiscard]] static double first_step_limit(double u_n, const ZonePlan& plan) {

@@ -78,10 +78,6 @@ class ShellOrder {
   std::vector<std::uint32_t> unsettled_;
 };
 
-// A dark shell's radius tau after its step's start from its start (r, v) and its last
-// acceleration: r + v tau + a tau^2 / 2, folded back at the hard sphere r_c.
-[[nodiscard]] double predicted_radius(double r, double v, double a, double tau, double r_c);
-
 // A dark shell's step of length dt on block timesteps, taken at its end from its start (r0, v0)
 // with the mass it felt over the step: the compatible update's drift-kick-drift (r^{n+1} = r^n +
 // vbar dt), gravity as the difference quotient -m / (r^n r^{n+1}) of the potential along the

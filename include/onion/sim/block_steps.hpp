@@ -66,6 +66,7 @@ struct BlockSteps {
   // Dark shells, in their order at the block's start, which the block keeps: levels from eq (19)
   // alone (collisionless: no neighbour limiter), steps from their start tick for their ticks.
   std::vector<int> dark_level;
+  std::vector<double> dark_limits;  // eq (19) per shell at the block's start
   std::vector<hydro::Tick> dark_start, dark_ticks;
   LevelLists dark_at;
   std::vector<std::size_t> ended_dark;
