@@ -72,6 +72,30 @@ cases["cooling-block"] = (
      "scheme.energy_update=compatible", "scheme.timesteps=block", "output.snapshot_every=0.01",
      "output.checkpoint_every_steps=20"])
 rng = random.Random(2026)
+
+
+def kill_and_restart(toml, overrides, broken, duration):
+    """Runs into `broken`, killed args.kills times at random moments and restarted from its
+    checkpoint each time (from scratch if none was written); returns how many kills landed."""
+    cmd = [args.onion, "run", toml, "--out", broken, "--quiet", *overrides]
+    kills = 0
+    for attempt in range(args.kills + 1):
+        proc = subprocess.Popen(cmd)
+        if attempt < args.kills:
+            time.sleep(rng.uniform(0.15, 0.45) * duration)
+            if proc.poll() is None:
+                proc.send_signal(signal.SIGKILL)
+                kills += 1
+        proc.wait()
+        if proc.returncode == 0:
+            return kills
+        if not os.path.exists(os.path.join(broken, "checkpoint.h5")):
+            cmd = [args.onion, "run", toml, "--out", broken, "--quiet", *overrides]
+        else:
+            cmd = [args.onion, "run", "--restart", broken, "--quiet"]
+    raise RuntimeError(f"{broken}: the run did not finish after {args.kills} restarts")
+
+
 failed = 0
 for name, (toml, sets) in cases.items():
     if args.case and name not in args.case:
@@ -85,22 +109,15 @@ for name, (toml, sets) in cases.items():
     subprocess.run([args.onion, "run", toml, "--out", whole, "--quiet", *overrides], check=True)
     duration = time.time() - start
 
-    cmd = [args.onion, "run", toml, "--out", broken, "--quiet", *overrides]
-    kills = 0
-    for attempt in range(args.kills + 1):
-        proc = subprocess.Popen(cmd)
-        if attempt < args.kills:
-            time.sleep(rng.uniform(0.15, 0.45) * duration)
-            if proc.poll() is None:
-                proc.send_signal(signal.SIGKILL)
-                kills += 1
-        proc.wait()
-        if proc.returncode == 0:
+    # The first run's wall time only estimates the next ones' on a loaded machine: a run that ends
+    # before its first kill is started over with the kills earlier, not counted as survived.
+    scale = 1.0
+    for _ in range(5):
+        shutil.rmtree(broken, ignore_errors=True)
+        kills = kill_and_restart(toml, overrides, broken, duration * scale)
+        if kills:
             break
-        if not os.path.exists(os.path.join(broken, "checkpoint.h5")):
-            cmd = [args.onion, "run", toml, "--out", broken, "--quiet", *overrides]  # start over
-        else:
-            cmd = [args.onion, "run", "--restart", broken, "--quiet"]
+        scale /= 2
     differences = compare_runs(whole, broken)
     verdict = "bit-identical" if not differences else f"{len(differences)} differences"
     print(f"{name}: {kills} kills and restarts -> {verdict}")
