@@ -68,7 +68,7 @@ TEST_CASE("the registry is consistent with Options") {
     CHECK_FALSE(key.unit.empty());
     CHECK_FALSE(key.meaning.empty());
   }
-  CHECK(names.size() == 114);
+  CHECK(names.size() == 116);
   CHECK(find_key("scheme", "c_qq") == nullptr);
   // The defaults satisfy their own ranges and each other.
   CHECK_NOTHROW(validate_options(Options{}));
@@ -249,7 +249,7 @@ TEST_CASE("keys that contradict each other") {
                 {"input.toml:", "[boundary] r_min = 2.0 must be < [polytrope] radius = 1.0"});
   // Gas and dark shells against their mass shares, the profile and the central sphere.
   check_message(error_for("[initial]\nprofile = \"tophat\"\n[dark]\nn_shells = 100\nr_c = 0.1\n"),
-                {"input.toml:", "[dark] n_shells = 100 needs [cosmology] omega_b < 1"});
+                {"input.toml:", "[dark] n_shells = 100 needs [cosmology] omega_b < omega_m = 1"});
   check_message(error_for("[initial]\nprofile = \"tophat\"\n[cosmology]\nomega_b = 0.5\n"),
                 {"input.toml:", "[cosmology] omega_b = 0.5 needs [dark] n_shells > 0"});
   check_message(error_for("[initial]\nprofile = \"tophat\"\nn_shells = 0\n[dark]\nn_shells = 10\n"

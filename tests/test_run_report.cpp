@@ -193,6 +193,8 @@ TEST_CASE(
   CHECK(keys[3] == "failure");
   CHECK(s["integrator"] == "explicit");
   CHECK(s["solver_stats"]["advances"] == 7);
-  CHECK(keys[keys.size() - 4] == "z");
+  CHECK(keys[keys.size() - 5] == "z");
+  CHECK(keys[keys.size() - 4] == "virial");
+  CHECK(s["virial"]["collapse"]["V_c_km_s"].is_null());  // not reached
   CHECK(keys.back() == "build");
 }

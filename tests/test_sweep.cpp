@@ -297,6 +297,7 @@ TEST_CASE("a run's record comes from its summary.json") {
         {"gas", 1.0},
         {"unit_msun", 1e12}}},
       {"z", 0.0},
+      {"virial", {{"collapse", {{"V_c_km_s", nullptr}}}, {"end", {{"V_c_km_s", 210.5}}}}},
       {"profile", {1.0, 2.0}}};
   write_text_atomic(dir.path() / "summary.json", json_text(summary));
   const auto r = read_run_record(dir.path() / "summary.json");
@@ -309,6 +310,9 @@ TEST_CASE("a run's record comes from its summary.json") {
   CHECK(r->unit_msun == 1e12);
   REQUIRE(r->z);
   CHECK(*r->z == 0.0);
+  CHECK(!r->v_c_collapse);  // null: none found there
+  REQUIRE(r->v_c_end);
+  CHECK(*r->v_c_end == 210.5);
 
   std::ofstream(dir.path() / "torn.json") << json_text(summary).substr(0, 100);
   CHECK_FALSE(read_run_record(dir.path() / "torn.json"));
@@ -336,12 +340,13 @@ TEST_CASE("results.csv: one row per run in grid order, unfinished runs pending")
   record.gas = 1.0;
   record.unit_msun = 1e12;
   record.z = 0.5;
+  record.v_c_end = 150.0;  // and none found at the collapse
   const std::vector<ResultRow> rows = {{"ok", "ran", record}, {}};
   const std::string csv = results_csv(s.axes, runs, rows, true);
   CHECK(csv ==
         "name,run.name,status,origin,steps,wall_seconds,energy_error,M_s_msun,M_c_msun,"
-        "M_c_dyn_msun,M_s,M_c,M_c_dyn,M_gas,unit_msun,z\n"
+        "M_c_dyn_msun,M_s,M_c,M_c_dyn,M_gas,unit_msun,z,V_c_collapse_km_s,V_c_end_km_s\n"
         "0000_run.name=a-b,\"a,b\",ok,ran,10,0.5,1e-06,500000000000,250000000000,125000000000,"
-        "0.5,0.25,0.125,1,1000000000000,0.5\n"
-        "0001_run.name=c,c,pending,,,,,,,,,,,,,\n");  // 16 fields, as the header
+        "0.5,0.25,0.125,1,1000000000000,0.5,,150\n"
+        "0001_run.name=c,c,pending,,,,,,,,,,,,,,,\n");  // 18 fields, as the header
 }

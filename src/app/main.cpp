@@ -442,6 +442,18 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   cooling_curve->add_option("--out", out, "CSV file (default: stdout)");
 
+  onion::CosmologyRequest cosmology_request;
+  CLI::App* cosmology = app.add_subcommand(
+      "cosmology", "the background of a peak run against redshift: t, H, D, f, Delta_vir (CSV)");
+  cosmology->add_option("--z-min", cosmology_request.z_min, "lowest redshift (default 0)");
+  cosmology->add_option("--z-max", cosmology_request.z_max, "highest redshift (default 30)");
+  cosmology->add_option("--points", cosmology_request.points,
+                        "redshifts, equally spaced in ln(1 + z) (default 100)");
+  cosmology->add_option("--config", config, "input file whose [cosmology] keys to use");
+  cosmology->add_option("--set", sets, "override a key: --set cosmology.key=value (repeatable)")
+      ->allow_extra_args(false);
+  cosmology->add_option("--out", out, "CSV file (default: stdout)");
+
   onion::energy::ParcelRequest parcel_request;
   CLI::App* parcel = app.add_subcommand(
       "parcel", "one gas parcel cooled through an energy integrator (CSV: t, T, u, rho, ...)");
@@ -554,6 +566,10 @@ int main(int argc, char** argv) {
       return onion::sweep::run_sweep(sweep_command);
     }
     if (*parcel) return parcel_command(config, sets, out, parcel_mode, parcel_request);
+    if (*cosmology) {
+      write_output("--out", out, onion::cosmology_csv(config, sets, cosmology_request));
+      return 0;
+    }
     if (*white_frenk) return white_frenk_command(config, sets, out, halo, wf_from, wf_to, wf_step);
     if (*keys) fmt::print("{}", onion::key_table_markdown());
     return 0;

@@ -125,6 +125,23 @@ nlohmann::ordered_json physical_json(const nlohmann::ordered_json& s, const Unit
   return out;
 }
 
+// One virial sphere, in code and physical units; null values where it was not reached or not
+// found.
+nlohmann::ordered_json virial_json(const RunSummary::Virial& v, const Units& units) {
+  const auto number = [](double x) -> nlohmann::ordered_json {
+    return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr);
+  };
+  return {{"t", number(v.t)},
+          {"z", number(v.z)},
+          {"delta_vir", number(v.delta)},
+          {"r_vir", number(v.r)},
+          {"M_vir", number(v.m)},
+          {"V_c", number(v.v_c)},
+          {"r_vir_kpc", number(v.r * units.length_cm / cgs::kpc)},
+          {"M_vir_msun", number(v.m * units.mass_g / cgs::M_sun)},
+          {"V_c_km_s", number(v.v_c * units.velocity_cm_s() / cgs::km)}};
+}
+
 }  // namespace
 
 std::vector<FieldGroup> snapshot_groups(const State& state, std::span<const double> temperatures,
@@ -275,6 +292,15 @@ nlohmann::ordered_json summary_json(const SummaryInputs& in) {
   s["dark_shells"] = static_cast<long>(in.state.dark.size());
   s["shell_masses"] = shell_masses_json(in);
   if (in.z) s["z"] = *in.z;
+  if (in.z) {
+    s["virial"] = {
+        {"definition",
+         "r_vir: the largest radius within which the mean density of all the mass is Delta_vir "
+         "(Bryan & Norman 1998) times the critical density 3 H^2 / (8 pi G); M_vir the mass "
+         "within it, V_c = (G M_vir / r_vir)^(1/2)"},
+        {"collapse", virial_json(summary.virial_collapse, in.units)},
+        {"end", virial_json(summary.virial_end, in.units)}};
+  }
   s["code_units"] = code_units_json(in.units);
   s["physical"] = physical_json(s, in.units);
   const nlohmann::ordered_json derived = problems::of(in.options).summary(in.options);

@@ -18,7 +18,8 @@ PeakPerturbation peak_perturbation(const Options& opts, const PeakCollapse& pc) 
   const PeakOptions& o = opts.problem<PeakOptions>();
   const PeakProfile shape(o.n, o.nu);
   const std::unique_ptr<Cosmology> cosmology = run_cosmology(opts);
-  const Background bg{pc.t_i, cosmology->background_density(pc.t_i), cosmology->hubble(pc.t_i)};
+  const Background bg{pc.t_i, cosmology->background_density(pc.t_i), cosmology->hubble(pc.t_i),
+                      cosmology->growth_rate(pc.z_i)};
   return PeakPerturbation(shape, o.delta_p, pc.filter_radius, bg);
 }
 
@@ -60,7 +61,7 @@ class Peak final : public Problem {
       s.key(&PK::delta_p, "delta_p", between(excl(0), excl(1)), "-", "delta_p, eq 41", "initial central contrast; fixes the initial redshift z_i"),
       s.key(&PK::mass, "mass", above(1), "M_f", "", "total (gas + dark) mass simulated, in shells of equal mass"),
       s.key(&PK::wall, "wall", between(excl(0), excl(1)), "-", "", "inner wall r_min as a fraction of the initial outer radius of the innermost shell (0.99 in §4.2)"),
-      s.choice(&PK::velocity, "velocity", initial_velocity_names, {InitialVelocity::growing, InitialVelocity::hubble}, "-", "", "initial velocities: the linear growing mode v = H_i r (1 - deltabar/3) (§4.1) or the Hubble flow"),
+      s.choice(&PK::velocity, "velocity", initial_velocity_names, {InitialVelocity::growing, InitialVelocity::hubble}, "-", "", "initial velocities: the linear growing mode v = H_i r (1 - f deltabar/3) (§4.1; f = dln D/dln a, 1 in Einstein-de Sitter) or the Hubble flow"),
       s.key(&PK::temperature, "temperature", at_least(0), "K", "", "initial gas temperature (through [gas] mu); 0: cold gas, u = 0"),
     };
     // clang-format on
@@ -85,6 +86,10 @@ class Peak final : public Problem {
                  state);
   }
 
+  [[nodiscard]] std::optional<double> collapse_time(const Options& opts) const override {
+    return peak_parameters(opts).t_c;
+  }
+
   // The derived parameters in physical units: what eqs (39)-(41) made of the input.
   [[nodiscard]] nlohmann::ordered_json summary(const Options& opts) const override {
     const PeakCollapse pc = peak_parameters(opts);
@@ -94,6 +99,9 @@ class Peak final : public Problem {
     nlohmann::ordered_json c;
     c["model"] = cosmology->name();
     c["h0_km_s_Mpc"] = opts.cosmology.h0;
+    c["omega_m"] = opts.cosmology.omega_m;
+    c["omega_lambda"] = opts.cosmology.omega_lambda;
+    c["omega_b"] = opts.cosmology.omega_b;
     c["t0_yr"] = cosmology->age() * yr;
     c["z_i"] = pc.z_i;
     c["t_i_yr"] = pc.t_i * yr;

@@ -19,6 +19,8 @@ CosmologyParams cosmology_params(const Options& opts) {
   CosmologyParams p;
   p.model = opts.cosmology.model;
   p.h0_km_s_Mpc = opts.cosmology.h0;
+  p.omega_m = opts.cosmology.omega_m;
+  p.omega_lambda = opts.cosmology.omega_lambda;
   return p;
 }
 

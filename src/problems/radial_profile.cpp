@@ -52,8 +52,9 @@ double RadialProfile::radius_enclosing(double m) const {
 }
 
 double RadialProfile::velocity(double r, bool growing_mode) const {
-  const double v = bg_.hubble * r;                                  // eq (24)
-  return growing_mode ? v * (1.0 - mean_overdensity(r) / 3.0) : v;  // §4.1
+  const double v = bg_.hubble * r;  // eq (24)
+  // §4.1, with the growth rate f of the background (1 in Einstein-de Sitter)
+  return growing_mode ? v * (1.0 - bg_.growth_rate * mean_overdensity(r) / 3.0) : v;
 }
 
 Tophat::Tophat(double delta_i, double radius, Background background)
@@ -161,7 +162,7 @@ ShellLayout layout_of(const Options& opts, double r_min, double r_outer, Initial
   l.r_min = r_min;
   l.r_c = opts.dark.r_c < 0.0 ? r_min : opts.dark.r_c;  // §2.4: r_min = r_c
   l.r_outer = r_outer;
-  l.omega_b = opts.cosmology.omega_b;
+  l.omega_b = opts.cosmology.omega_b / opts.cosmology.omega_m;
   l.growing_mode = velocity == InitialVelocity::growing;
   l.u_gas = specific_energy(temperature, opts);
   return l;

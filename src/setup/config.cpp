@@ -18,6 +18,9 @@
 
 #include "../input/input_text.hpp"
 #include "key_values.hpp"
+#include "onion/core/constants.hpp"
+#include "onion/core/cosmology.hpp"
+#include "onion/core/units.hpp"
 #include "onion/energy/integrator.hpp"
 #include "onion/problems/problem.hpp"
 
@@ -90,9 +93,11 @@ std::vector<KeySpec> make_registry() {
     dark.key(&D::r_c, "r_c", anything(), "code length", "r_c, §2.4", "radius of the central sphere of the dark shells; negative: [boundary] r_min, as the paper adopts"),
     dark.choice(&D::centre, "centre", centre_rule_names, "-", "", "dark shells reaching r_c bounce off a hard sphere (§2.4), or are absorbed into a central point mass (§3.3)"),
 
-    cosmology.key(&CO::model, "model", one_of({"eds"}), "-", "", "background: Einstein-de Sitter (Omega = 1)"),
-    cosmology.key(&CO::h0, "h0", above(0), "km/s/Mpc", "H_0", "present Hubble rate (sets t0 = 2/(3 H_0), and with it the redshifts of the peak profile)"),
-    cosmology.key(&CO::omega_b, "omega_b", between(incl(0), incl(1)), "-", "Omega_b", "gas share of the initial mass profile; the dark shells carry Omega_d = 1 - Omega_b"),
+    cosmology.key(&CO::model, "model", one_of({"eds", "lcdm", "open"}), "-", "", "background: Einstein-de Sitter (Omega_m = 1, the paper's), flat Lambda-CDM (Omega_Lambda = 1 - Omega_m), or open (Omega_m < 1, no Lambda); h0, omega_m and omega_lambda, where an input leaves them unset, take the model's values (lcdm: Planck 2018, H_0 = 67.66, Omega_m = 0.3111; open: H_0 = 70, Omega_m = 0.3; docs/physics.md)"),
+    cosmology.key(&CO::h0, "h0", above(0), "km/s/Mpc", "H_0", "present Hubble rate (sets the age t0, and with it the redshifts of the peak profile)"),
+    cosmology.key(&CO::omega_m, "omega_m", between(excl(0), incl(1)), "-", "Omega_m", "matter density today over the critical density (1 for eds)"),
+    cosmology.key(&CO::omega_lambda, "omega_lambda", between(incl(0), excl(1)), "-", "Omega_Lambda", "cosmological constant today over the critical density (0 for eds and open, 1 - omega_m for lcdm)"),
+    cosmology.key(&CO::omega_b, "omega_b", between(incl(0), incl(1)), "-", "Omega_b", "baryon density today over the critical density, at most omega_m: the gas is omega_b / omega_m of each initial mass profile, the dark shells the rest; unset: omega_m (gas alone; Planck 2018's is 0.04897)"),
 
     output.key(&O::dir, "dir", anything(), "-", "", "output directory"),
     output.key(&O::snapshot_every, "snapshot_every", at_least(0), "code time", "", "time between snapshots; 0: first and last only"),
@@ -345,6 +350,7 @@ void apply(Options& options, const KeySpec& key, KeyValue value, const std::stri
   if (const auto problem = violation(key, value)) fail(label + ": " + *problem);
   if (key.kind == KeyKind::path) value = resolve_path(base, std::get<std::string>(value));
   key.set(options, value);
+  options.given_keys.insert(fmt::format("{}.{}", key.section, key.name));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -514,22 +520,55 @@ std::string quoted_names(Predicate has) {
   return out;
 }
 
+// The [cosmology] keys the input left unset take the model's values (the key table's defaults
+// are Einstein-de Sitter's).
+void apply_model_defaults(Options& options) {
+  CosmologyOptions& c = options.cosmology;
+  const CosmologyDefaults d = cosmology_defaults(c.model);
+  const auto unset = [&](const char* key) {
+    return !options.given_keys.contains(std::string("cosmology.") + key);
+  };
+  if (unset("h0")) c.h0 = d.h0_km_s_Mpc;
+  if (unset("omega_m")) c.omega_m = d.omega_m;
+  if (unset("omega_lambda")) c.omega_lambda = c.model == "lcdm" ? 1.0 - c.omega_m : d.omega_lambda;
+  if (unset("omega_b")) c.omega_b = c.omega_m;  // gas alone, as the paper's pure-fluid runs
+}
+
+// The background model and its density parameters.
+void check_cosmology(const Options& options, const std::string& origin) {
+  const CosmologyOptions& c = options.cosmology;
+  if (c.omega_b > c.omega_m)
+    fail(fmt::format("{}: [cosmology] omega_b = {} must be <= omega_m = {}", origin,
+                     format_real(c.omega_b), format_real(c.omega_m)));
+  if (c.model != "eds" && !problems::has_redshift(options))
+    fail(fmt::format(
+        "{}: [cosmology] model = \"{}\" needs [initial] profile = \"peak\", whose clock is the "
+        "background's; the other profiles start in Einstein-de Sitter",
+        origin, c.model));
+  try {
+    (void)make_cosmology({c.model, c.h0, c.omega_m, c.omega_lambda},
+                         Units::from_cgs(cgs::kpc, cgs::M_sun));
+  } catch (const std::invalid_argument& e) {
+    fail(fmt::format("{}: [cosmology] model = \"{}\": {}", origin, c.model, e.what()));
+  }
+}
+
 // Gas and dark shells: which of them a run has must agree with the mass share of each.
 void check_dark_consistency(const Options& options, const std::string& origin) {
   const long n_gas = options.initial.n_shells, n_dark = options.dark.n_shells;
-  const double omega_b = options.cosmology.omega_b;
-  const std::string ob = format_real(omega_b);
+  const double omega_b = options.cosmology.omega_b, omega_m = options.cosmology.omega_m;
+  const std::string ob = format_real(omega_b), om = format_real(omega_m);
   if (n_gas == 1) fail(origin + ": [initial] n_shells = 1: must be 0 (no gas) or at least 2");
-  if (n_dark > 0 && omega_b == 1.0)
-    fail(
-        fmt::format("{}: [dark] n_shells = {} needs [cosmology] omega_b < 1: with omega_b = 1 the "
-                    "dark shells carry no mass",
-                    origin, n_dark));
-  if (n_dark == 0 && omega_b < 1.0)
-    fail(
-        fmt::format("{}: [cosmology] omega_b = {} needs [dark] n_shells > 0 to carry the dark "
-                    "share 1 - omega_b",
-                    origin, ob));
+  if (n_dark > 0 && omega_b == omega_m)
+    fail(fmt::format(
+        "{}: [dark] n_shells = {} needs [cosmology] omega_b < omega_m = {}: with omega_b = "
+        "omega_m the dark shells carry no mass",
+        origin, n_dark, om));
+  if (n_dark == 0 && omega_b < omega_m)
+    fail(fmt::format(
+        "{}: [cosmology] omega_b = {} needs [dark] n_shells > 0 to carry the dark share "
+        "omega_m - omega_b (omega_m = {}), or omega_b = omega_m for gas alone",
+        origin, ob, om));
   if (n_gas == 0 && omega_b > 0.0)
     fail(fmt::format("{}: [initial] n_shells = 0 (no gas) needs [cosmology] omega_b = 0, not {}",
                      origin, ob));
@@ -588,6 +627,7 @@ void check_consistency(const Options& options, const std::string& origin) {
   if (cooling.table_nh_min >= cooling.table_nh_max)
     fail(fmt::format("{}: [cooling] table_nh_min = {} must be < table_nh_max = {}", origin,
                      format_real(cooling.table_nh_min), format_real(cooling.table_nh_max)));
+  check_cosmology(options, origin);
   check_dark_consistency(options, origin);
   check_units(options, origin);
   check_block_timesteps(options, origin);
@@ -700,6 +740,7 @@ Options load_options(const fs::path& file, const std::vector<std::string>& overr
   options.source_file = name;
   apply_file(options, root, name, file.parent_path());
   for (const std::string& text : overrides) apply_override(options, text);
+  apply_model_defaults(options);
   validate_options(options);
   return options;
 }
@@ -707,6 +748,7 @@ Options load_options(const fs::path& file, const std::vector<std::string>& overr
 Options default_options(const std::vector<std::string>& overrides) {
   Options options;
   for (const std::string& text : overrides) apply_override(options, text);
+  apply_model_defaults(options);
   validate_options(options);
   return options;
 }

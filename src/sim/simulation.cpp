@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "onion/analysis/virial.hpp"
 #include "onion/core/constants.hpp"
 #include "onion/core/error.hpp"
 #include "onion/energy/preheat.hpp"
@@ -67,7 +68,10 @@ Simulation::Simulation(Options opts, State state)
       centre_(problems::dark_centre(opts_)),
       state_(std::move(state)),
       temperatures_([this](std::size_t i) { return temperature_of(i); }) {
-  if (problems::has_redshift(opts_)) cosmology_ = problems::run_cosmology(opts_);
+  if (problems::has_redshift(opts_)) {
+    cosmology_ = problems::run_cosmology(opts_);
+    t_collapse_ = problems::of(opts_).collapse_time(opts_);
+  }
   if (opts_.scheme.timesteps == Timesteps::block) block_ = std::make_unique<sim::BlockSteps>();
 }
 
@@ -89,6 +93,25 @@ Simulation::~Simulation() = default;
 std::optional<double> Simulation::redshift() const {
   if (!cosmology_) return std::nullopt;
   return cosmology_->redshift_of_time(state_.t);
+}
+
+RunSummary::Virial Simulation::virial_now() const {
+  RunSummary::Virial v;
+  v.t = state_.t;
+  v.z = cosmology_->redshift_of_time(v.t);
+  v.delta = cosmology_->virial_overdensity(v.z);
+  if (const auto sphere =
+          analysis::virial_sphere(state_, v.delta * cosmology_->critical_density(v.t))) {
+    v.r = sphere->r;
+    v.m = sphere->m;
+    v.v_c = sphere->v_c;
+  }
+  return v;
+}
+
+void Simulation::note_collapse(double t_before) {
+  if (t_collapse_ && t_before < *t_collapse_ && state_.t >= *t_collapse_)
+    summary_.virial_collapse = virial_now();
 }
 
 // eqs (18)-(22): the smallest of the criteria over every gas edge and zone and dark shell,
@@ -379,8 +402,10 @@ RunSummary Simulation::run(const std::filesystem::path& out_dir) {
                         state_.step, state_.t);
         break;
       }
+      const double t_before = state_.t;
       last = step();
       check_invariants();
+      note_collapse(t_before);
       const sim::PhaseClock clock(summary_.wall_parts.output);
       if (state_.step % opts_.output.history_every == 0) record_history(last);
       if (state_.t >= next_snapshot_ && more_steps()) {
@@ -419,6 +444,7 @@ RunSummary Simulation::run(const std::filesystem::path& out_dir) {
   }
   summary_.steps = state_.step;
   summary_.t = state_.t;
+  if (cosmology_) summary_.virial_end = virial_now();
   summary_.wall_seconds = wall_before_ + progress.wall_seconds() - last_checkpoint_wall;
   const double gas_mass = total_mass(state_.gas);
   summary_.entropy_change =

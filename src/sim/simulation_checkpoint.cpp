@@ -1,6 +1,7 @@
 #include "onion/sim/simulation.hpp"
 
 #include <string>
+#include <utility>
 
 #include "onion/io/checkpoint.hpp"
 #include "onion/setup/config.hpp"
@@ -95,6 +96,14 @@ void Simulation::checkpoint_fields(Fields& f) {
   f.optional_value("zone_updates", summary_.zone_updates);
   f.optional_value("edge_updates", summary_.edge_updates);
   f.optional_value("dark_updates", summary_.dark_updates);
+  RunSummary::Virial& v = summary_.virial_collapse;
+  for (const auto& [key, value] : {std::pair{"virial_collapse.t", &v.t},
+                                   {"virial_collapse.z", &v.z},
+                                   {"virial_collapse.delta", &v.delta},
+                                   {"virial_collapse.r", &v.r},
+                                   {"virial_collapse.m", &v.m},
+                                   {"virial_collapse.v_c", &v.v_c}})
+    f.optional_value(key, *value);
   level_fields(f, summary_.levels);
   f.value("next_snapshot", next_snapshot_);
   f.value("last.dt", last_.dt);

@@ -88,6 +88,8 @@ std::optional<RunRecord> read_run_record(const fs::path& summary_json) {
   r.gas = *gas;
   r.unit_msun = *unit;
   r.z = number_at(json, "/z");
+  r.v_c_collapse = number_at(json, "/virial/collapse/V_c_km_s");
+  r.v_c_end = number_at(json, "/virial/end/V_c_km_s");
   return r;
 }
 
@@ -137,7 +139,7 @@ std::string results_csv(const std::vector<Axis>& axes, const std::vector<Run>& r
   out +=
       ",status,origin,steps,wall_seconds,energy_error,M_s_msun,M_c_msun,M_c_dyn_msun,M_s,M_c,"
       "M_c_dyn,M_gas,unit_msun";
-  out += with_z ? ",z\n" : "\n";
+  out += with_z ? ",z,V_c_collapse_km_s,V_c_end_km_s\n" : "\n";
   for (std::size_t i = 0; i < runs.size(); ++i) {
     out += csv_field(runs[i].name);
     for (const KeyValue& value : runs[i].values) out += fmt::format(",{}", csv_value(value));
@@ -148,9 +150,11 @@ std::string results_csv(const std::vector<Axis>& axes, const std::vector<Run>& r
                          r->energy_error, r->shocked * r->unit_msun, r->cooled * r->unit_msun,
                          r->cooled_within_dynamical_time * r->unit_msun, r->shocked, r->cooled,
                          r->cooled_within_dynamical_time, r->gas, r->unit_msun);
-      if (with_z) out += r->z ? fmt::format(",{}", *r->z) : ",";
+      if (with_z)
+        for (const std::optional<double>& x : {r->z, r->v_c_collapse, r->v_c_end})
+          out += x ? fmt::format(",{}", *x) : ",";
     } else {
-      out += std::string(with_z ? 12 : 11, ',');
+      out += std::string(with_z ? 14 : 11, ',');
     }
     out += '\n';
   }

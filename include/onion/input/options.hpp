@@ -1,6 +1,7 @@
 #pragma once
 #include <any>
 #include <map>
+#include <set>
 #include <string>
 #include <typeindex>
 
@@ -115,11 +116,14 @@ struct DarkOptions {
   CentreRule centre = CentreRule::reflect;
 };
 
+// Einstein-de Sitter's values are the defaults; keys an input leaves unset take the model's own
+// (cosmology_defaults in core/cosmology.hpp, applied by the input's loader).
 struct CosmologyOptions {
-  std::string model = "eds";  // background model; only Einstein-de Sitter so far
+  std::string model = "eds";  // background model
   double h0 = 50.0;           // H0, km/s/Mpc
-  double omega_b =
-      1.0;  // Omega_b: the gas share of each initial mass profile; Omega_d = 1 - Omega_b
+  double omega_m = 1.0;       // Omega_m
+  double omega_lambda = 0.0;  // Omega_Lambda
+  double omega_b = 1.0;       // Omega_b: the gas share of the matter is Omega_b / Omega_m
 };
 
 struct OutputOptions {
@@ -159,8 +163,9 @@ struct Options {
   OutputOptions output;
   CoolingOptions cooling;
   EnergyOptions energy;
-  ProblemInputs problems;   // [polytrope], [table], [tophat], [gaussian], [peak], ...
-  std::string source_file;  // the input file these came from ("" for defaults)
+  ProblemInputs problems;            // [polytrope], [table], [tophat], [gaussian], [peak], ...
+  std::string source_file;           // the input file these came from ("" for defaults)
+  std::set<std::string> given_keys;  // "section.key" of each key the input or an override set
 
   // The keys of one problem's own section (problems/): its defaults until a key is set.
   template <class Inputs>

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstddef>
 #include <deque>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -57,6 +58,13 @@ struct RunSummary {
   struct Parts {
     double timestep = 0.0, dynamics = 0.0, energy = 0.0, shells = 0.0, output = 0.0;
   } wall_parts;
+  // The virial sphere (analysis/virial.hpp) where the first step ends at or past the problem's
+  // collapse time, and at the run's end: time, redshift, Delta_vir, r_vir, M_vir and V_c in code
+  // units; t NaN: not reached, r NaN: no virial sphere there.
+  struct Virial {
+    double t = std::numeric_limits<double>::quiet_NaN(), z = t, delta = t, r = t, m = t, v_c = t;
+  };
+  Virial virial_collapse, virial_end;
 };
 
 namespace io {

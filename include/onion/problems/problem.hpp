@@ -52,6 +52,11 @@ class Problem {
   [[nodiscard]] virtual nlohmann::ordered_json summary(const Options& /*opts*/) const {
     return nlohmann::ordered_json::object();
   }
+  // The code time at which the problem's perturbation collapses (the peak's z_c), where runs
+  // report their virial sphere; nothing for a problem without one.
+  [[nodiscard]] virtual std::optional<double> collapse_time(const Options& /*opts*/) const {
+    return std::nullopt;
+  }
   // Fills the primitive gas arrays (r, v, dm, rho, u), the dark shells, the core mass and the
   // clock; initial_state completes the rest.
   virtual void build(const Options& opts, State& state) const = 0;

@@ -22,6 +22,7 @@ struct Background {
   double t_i = 1.0;
   double rho_H = 1.0 / (6.0 * pi);
   double hubble = 2.0 / 3.0;
+  double growth_rate = 1.0;  // f = dln D / dln a at t_i: the growing mode's velocities
 
   static Background einstein_de_sitter(double t_i);
 };
@@ -92,7 +93,8 @@ struct ShellLayout {
   double r_min = 0.0;    // the gas's inner wall
   double r_c = 0.0;      // the dark shells' central sphere
   double r_outer = 1.0;  // outer edge of the sphere simulated
-  double omega_b = 1.0;  // gas share of every mass; the dark shells carry 1 - omega_b
+  double omega_b = 1.0;  // gas share of every mass ([cosmology] omega_b / omega_m); the dark
+                         // shells carry 1 - omega_b
   bool growing_mode = false;
   double u_gas = 0.0;  // initial specific internal energy of the gas, code units
 };

@@ -69,6 +69,10 @@ class Simulation {
   [[nodiscard]] const analysis::ShellEvents& shell_events() const { return events_; }
   // The redshift of the current time in a run with a cosmological clock (the peak profile).
   [[nodiscard]] std::optional<double> redshift() const;
+  // The virial sphere now (a run with a cosmological clock), and where the step from
+  // `t_before` crossed the collapse time, the summary's record of it.
+  [[nodiscard]] RunSummary::Virial virial_now() const;
+  void note_collapse(double t_before);
 
  private:
   // What both public constructors share: the run's parameters from `opts`, and `state`.
@@ -121,6 +125,7 @@ class Simulation {
 
   Options opts_;
   Units units_;
+  std::optional<double> t_collapse_;                // the problem's collapse time, where it has one
   std::unique_ptr<Cosmology> cosmology_;            // null unless the run has a cosmological clock
   std::unique_ptr<cooling::CoolingModel> cooling_;  // null without cooling
   cooling::CodeUnitScales scales_;                  // code units <-> cgs of its rates

@@ -82,6 +82,8 @@ struct RunRecord {
   double gas = 0.0;
   double unit_msun = 0.0;
   std::optional<double> z;  // final redshift, cosmological runs only
+  // V_c (km/s) at the collapse redshift and at the end (summary.json "virial"), where found
+  std::optional<double> v_c_collapse, v_c_end;
 };
 
 // Nothing if the file is missing, not JSON or lacks one of the fields above.
