@@ -4,7 +4,8 @@ and summary.json bit-identical, apart from wall-clock fields, to the same run le
 
 Cases: gas only (the pulsating polytrope, with each [scheme] energy_update, and on block
 timesteps), a cooling collapse on block timesteps (arkode-imex, accretion, the cushion), mixed gas and dark matter (the §3.4 top hat), and
-a cooling collapse (examples/collapse.toml at N_g = 200) with each energy integrator, whose
+a cooling collapse (examples/collapse.toml at N_g = 200) with each energy integrator (and the
+explicit one in a Lambda-CDM background, whose checkpoint carries the virial sphere at z_c), whose
 checkpoints carry the integrator's state, the shell events and the zones removed at the wall:
 frozen (freezing on) for explicit and arkode-imex, absorbed by the wall ([boundary] accrete,
 freezing off) for cvode; with explicit and cvode cooled zones also sink through the hot
@@ -63,6 +64,11 @@ for integrator, every in (("explicit", 20000), ("cvode", 5000), ("arkode-imex", 
         os.path.join(root, "examples", "collapse.toml"),
         ["initial.n_shells=200", "cooling.enabled=true", f"energy.integrator={integrator}", *wall[integrator],
          "output.snapshot_every=0.01", f"output.checkpoint_every_steps={every}"])
+# A Lambda-CDM background (issue 23): its clock, and the virial sphere at z_c in the checkpoint.
+cases["cooling-lcdm"] = (
+    os.path.join(root, "examples", "collapse.toml"),
+    ["initial.n_shells=200", "cooling.enabled=true", "energy.integrator=explicit", *wall["explicit"],
+     "cosmology.model=lcdm", "output.snapshot_every=0.01", "output.checkpoint_every_steps=20000"])
 # Block timesteps with cooling: the integrator's kept step sizes, the events of zones ending
 # their steps within blocks, zones reordered and absorbed at the wall at blocks' ends.
 cases["cooling-block"] = (
