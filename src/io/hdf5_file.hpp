@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -105,27 +107,40 @@ inline void write_bytes(const fs::path& path, std::span<const char> image, Sync 
   }
 }
 
+// The bytes of an HDF5 file: `size` of them in `data`.
+struct FileImage {
+  std::unique_ptr<char[]> data;
+  std::size_t size = 0;
+  [[nodiscard]] std::span<const char> bytes() const { return {data.get(), size}; }
+};
+
 // The bytes of an HDF5 file that `fill` builds in memory (the core driver, no backing
 // store): HDF5 itself never writes to disk, so a full disk cannot fail it halfway, when it
-// leaves a file open that it later crashes closing at exit.
+// leaves a file open that it later crashes closing at exit. The driver grows its memory by
+// `expected` bytes at a time (rounded up to 64 KiB): at least the file's size, one
+// allocation; every growth copies what is there and zeroes the rest.
 template <class Fill>
-std::vector<char> file_image(const fs::path& name, Fill&& fill) {
+FileImage file_image(const fs::path& name, Fill&& fill, std::size_t expected = 0) {
   auto fail_with = [&](std::string_view what) {
     throw std::runtime_error(fmt::format("cannot {} '{}': {}", what, name.string(), hdf5_reason()));
   };
+  constexpr std::size_t block = std::size_t{1} << 16;
+  const std::size_t increment =
+      std::max<std::size_t>(block, (expected + block - 1) / block * block);
   const Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-  if (access.get() < 0 || H5Pset_fapl_core(access.get(), 1 << 16, false) < 0) fail_with("create");
+  if (access.get() < 0 || H5Pset_fapl_core(access.get(), increment, false) < 0) fail_with("create");
   const hid_t id = H5Fcreate(name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get());
   if (id < 0) fail_with("create");
-  std::vector<char> image;
+  FileImage image;
   {
     const Handle file(id, H5Fclose);
     fill(file.get(), name);
     if (H5Fflush(id, H5F_SCOPE_LOCAL) < 0) fail_with("write");
     const ssize_t size = H5Fget_file_image(id, nullptr, 0);
     if (size < 0) fail_with("write");
-    image.resize(static_cast<std::size_t>(size));
-    if (H5Fget_file_image(id, image.data(), image.size()) != size) fail_with("write");
+    image.size = static_cast<std::size_t>(size);
+    image.data = std::make_unique_for_overwrite<char[]>(image.size);
+    if (H5Fget_file_image(id, image.data.get(), image.size) != size) fail_with("write");
   }
   return image;
 }
@@ -134,11 +149,13 @@ std::vector<char> file_image(const fs::path& name, Fill&& fill) {
 // previous version or the new one, never a torn file: the file is built in memory, written
 // under a temporary name, every call checked, then renamed over the final name (rename is
 // atomic within a directory). With Sync::now the file is fsync'ed before the rename and the
-// directory after it, so that the new version also survives a power cut.
+// directory after it, so that the new version also survives a power cut. `expected`: the
+// file's size, roughly, if known (file_image).
 template <class Fill>
-void write_file_atomically(const fs::path& path, Fill&& fill, Sync sync = Sync::now) {
+void write_file_atomically(const fs::path& path, Fill&& fill, Sync sync = Sync::now,
+                           std::size_t expected = 0) {
   const fs::path tmp = path.string() + ".tmp";
-  write_bytes(tmp, file_image(tmp, std::forward<Fill>(fill)), sync);
+  write_bytes(tmp, file_image(tmp, std::forward<Fill>(fill), expected).bytes(), sync);
   std::error_code ec;
   fs::rename(tmp, path, ec);
   if (ec) {
@@ -153,9 +170,24 @@ void write_file_atomically(const fs::path& path, Fill&& fill, Sync sync = Sync::
   throw std::runtime_error(
       fmt::format("{} in '{}'{}{}", what, path.string(), reason.empty() ? "" : ": ", reason));
 }
-// The checks and small writers of one file being written; failures name the file.
+// The checks and small writers of one file being written; failures name the file. The
+// string type, the scalar dataspace and the property lists are made once per writer; objects
+// are created without HDF5's access and modification times (one header message fewer, and
+// files that differ only in when they were written are the same bytes).
 struct H5Writer {
+  explicit H5Writer(const fs::path& file)
+      : path(file),
+        text(check(H5Tcopy(H5T_C_S1), H5Tclose, "cannot create the string type")),
+        scalar(check(H5Screate(H5S_SCALAR), H5Sclose, "cannot create a dataspace")),
+        group_props(check(H5Pcreate(H5P_GROUP_CREATE), H5Pclose, "cannot create a group")),
+        dataset_props(check(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "cannot create a dataset")) {
+    check(H5Tset_size(text.get(), H5T_VARIABLE), "cannot create the string type");
+    check(H5Tset_cset(text.get(), H5T_CSET_UTF8), "cannot create the string type");
+    check(H5Pset_obj_track_times(group_props.get(), false), "cannot create a group");
+    check(H5Pset_obj_track_times(dataset_props.get(), false), "cannot create a dataset");
+  }
   const fs::path& path;
+
   Handle check(hid_t id, Handle::Closer close, std::string_view what) const {
     if (id < 0) fail(path, what);
     return Handle(id, close);
@@ -164,53 +196,38 @@ struct H5Writer {
     if (status < 0) fail(path, what);
   }
   Handle create_group(hid_t parent, const std::string& name) const {
-    return check(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
-                 fmt::format("cannot create group {}", name));
+    return check(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, group_props.get(), H5P_DEFAULT),
+                 H5Gclose, fmt::format("cannot create group {}", name));
   }
-  Handle string_type() const {
-    Handle type = check(H5Tcopy(H5T_C_S1), H5Tclose, "cannot create the string type");
-    check(H5Tset_size(type.get(), H5T_VARIABLE), "cannot create the string type");
-    check(H5Tset_cset(type.get(), H5T_CSET_UTF8), "cannot create the string type");
-    return type;
-  }
-  Handle scalar_space() const {
-    return check(H5Screate(H5S_SCALAR), H5Sclose, "cannot create a dataspace");
-  }
+  // The variable-length UTF-8 string type of every string written.
+  [[nodiscard]] hid_t string_type() const { return text.get(); }
+  [[nodiscard]] hid_t scalar_space() const { return scalar.get(); }
   void string_attribute(hid_t object, const char* name, const std::string& value) const {
-    const std::string what = fmt::format("cannot write attribute {}", name);
-    const Handle type = string_type();
-    const Handle space = scalar_space();
-    const Handle attr =
-        check(H5Acreate2(object, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
-              what);
-    const char* text = value.c_str();
-    check(H5Awrite(attr.get(), type.get(), &text), what);
+    const Handle attr(H5Acreate2(object, name, text.get(), scalar.get(), H5P_DEFAULT, H5P_DEFAULT),
+                      H5Aclose);
+    const char* chars = value.c_str();
+    if (attr.get() < 0 || H5Awrite(attr.get(), text.get(), &chars) < 0)
+      fail(path, fmt::format("cannot write attribute {}", name));
   }
   void double_attribute(hid_t object, const char* name, double value) const {
-    const std::string what = fmt::format("cannot write attribute {}", name);
-    const Handle space = scalar_space();
-    const Handle attr =
-        check(H5Acreate2(object, name, H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-              H5Aclose, what);
-    check(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value), what);
+    const Handle attr(
+        H5Acreate2(object, name, H5T_IEEE_F64LE, scalar.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+    if (attr.get() < 0 || H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value) < 0)
+      fail(path, fmt::format("cannot write attribute {}", name));
   }
   void u32_attribute(hid_t object, const char* name, std::uint32_t value) const {
-    const std::string what = fmt::format("cannot write attribute {}", name);
-    const Handle space = scalar_space();
-    const Handle attr =
-        check(H5Acreate2(object, name, H5T_STD_U32LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-              H5Aclose, what);
-    check(H5Awrite(attr.get(), H5T_NATIVE_UINT32, &value), what);
+    const Handle attr(
+        H5Acreate2(object, name, H5T_STD_U32LE, scalar.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+    if (attr.get() < 0 || H5Awrite(attr.get(), H5T_NATIVE_UINT32, &value) < 0)
+      fail(path, fmt::format("cannot write attribute {}", name));
   }
   Handle string_dataset(hid_t parent, const char* name, const std::string& value) const {
     const std::string what = fmt::format("cannot write dataset {}", name);
-    const Handle type = string_type();
-    const Handle space = scalar_space();
-    Handle set = check(
-        H5Dcreate2(parent, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-        H5Dclose, what);
-    const char* text = value.c_str();
-    check(H5Dwrite(set.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &text), what);
+    Handle set = check(H5Dcreate2(parent, name, text.get(), scalar.get(), H5P_DEFAULT,
+                                  dataset_props.get(), H5P_DEFAULT),
+                       H5Dclose, what);
+    const char* chars = value.c_str();
+    check(H5Dwrite(set.get(), text.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &chars), what);
     return set;
   }
   // A 1-D dataset of `values` stored as `file_type` (HDF5 converts from double). With
@@ -221,19 +238,31 @@ struct H5Writer {
     const std::string what = fmt::format("cannot write dataset {}", name);
     const hsize_t n = values.size();
     const Handle space = check(H5Screate_simple(1, &n, nullptr), H5Sclose, what);
-    const Handle props = check(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, what);
+    std::optional<Handle> chunked;
     if (checksum && n > 0) {
+      chunked.emplace(check(H5Pcopy(dataset_props.get()), H5Pclose, what));
       const hsize_t chunk = std::min<hsize_t>(n, hsize_t{1} << 16);
-      check(H5Pset_chunk(props.get(), 1, &chunk), what);
-      check(H5Pset_fletcher32(props.get()), what);
+      check(H5Pset_chunk(chunked->get(), 1, &chunk), what);
+      check(H5Pset_fletcher32(chunked->get()), what);
     }
     Handle set = check(H5Dcreate2(parent, name.c_str(), file_type, space.get(), H5P_DEFAULT,
-                                  props.get(), H5P_DEFAULT),
+                                  chunked ? chunked->get() : dataset_props.get(), H5P_DEFAULT),
                        H5Dclose, what);
     // An empty span may have no storage, and H5Dwrite rejects a null buffer.
     if (n > 0)
       check(H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
             what);
+    return set;
+  }
+  // A dataset of `type` and `space` holding `bytes` as stored (of that type).
+  Handle raw_dataset(hid_t parent, const char* name, hid_t type, hid_t space,
+                     std::span<const char> bytes) const {
+    const std::string what = fmt::format("cannot write dataset {}", name);
+    Handle set =
+        check(H5Dcreate2(parent, name, type, space, H5P_DEFAULT, dataset_props.get(), H5P_DEFAULT),
+              H5Dclose, what);
+    if (!bytes.empty())
+      check(H5Dwrite(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()), what);
     return set;
   }
   void field(hid_t parent, const std::string& name, std::span<const double> data,
@@ -247,6 +276,12 @@ struct H5Writer {
     string_attribute(object, "unit", unit.unit);
     double_attribute(object, "to_cgs", unit.to_cgs);
   }
+
+ private:
+  Handle text;
+  Handle scalar;
+  Handle group_props;
+  Handle dataset_props;
 };
 
 }  // namespace onion::io_detail

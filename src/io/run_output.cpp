@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <ctime>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string_view>
@@ -59,6 +60,17 @@ struct SnapshotSource {
   std::string file;  // relative to the run folder
   std::string path;
 };
+
+// Snapshot `t`, `z`, groups of fields, at `h5` (the root of a part or /snapshots/NNNNNN).
+void write_snapshot_group(const H5Writer& w, hid_t h5, double t, std::optional<double> z,
+                          const std::vector<FieldGroup>& groups) {
+  w.double_attribute(h5, "t", t);
+  if (z) w.double_attribute(h5, "z", *z);
+  for (const auto& [group_name, fields] : groups) {
+    const Handle group = w.create_group(h5, group_name);
+    for (const Field& f : fields) w.field(group.get(), f.name, f.data, f.unit);
+  }
+}
 
 using Clock = std::chrono::steady_clock;
 
@@ -169,7 +181,7 @@ struct RunOutput::Impl {
                                          H5P_DEFAULT),
                       "cannot link a snapshot");
           },
-          sync);
+          sync, index_size());
     });
     index_written = Clock::now();
     index_cost = index_written - start;
@@ -198,20 +210,40 @@ struct RunOutput::Impl {
     for (const StoredField& f : shells) w.field(shell_group.get(), f.name, f.data, f.unit);
   }
 
+  // The self-contained run.h5, sized from its parts: the core driver's growth by 64 KiB at
+  // a time copied the file over and over.
   void write_finished_file() const {
-    write_file_atomically(index_path(), [&](hid_t file, const fs::path& p) {
-      const H5Writer w{p};
-      write_common(w, file, "self-contained");
-      const Handle snaps = w.create_group(file, "snapshots");
-      for (std::size_t i = 0; i < snapshots.size(); ++i) {
-        const fs::path part = dir / snapshots[i].file;
-        const Handle source(H5Fopen(part.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-        if (source.get() < 0) fail(part, "cannot open snapshot");
-        w.check(H5Ocopy(source.get(), snapshots[i].path.c_str(), snaps.get(),
-                        snapshot_name(i).c_str(), H5P_DEFAULT, H5P_DEFAULT),
-                fmt::format("cannot copy snapshot {}", part.string()));
-      }
-    });
+    std::size_t expected = index_size();
+    for (std::size_t i = 0; i < snapshots.size(); ++i) {
+      std::error_code ec;
+      if (i == 0 || snapshots[i].file != snapshots[i - 1].file)
+        expected += fs::file_size(dir / snapshots[i].file, ec);
+    }
+    write_file_atomically(
+        index_path(),
+        [&](hid_t file, const fs::path& p) {
+          const H5Writer w{p};
+          write_common(w, file, "self-contained");
+          const Handle snaps = w.create_group(file, "snapshots");
+          for (std::size_t i = 0; i < snapshots.size(); ++i) {
+            const fs::path part = dir / snapshots[i].file;
+            const Handle source(H5Fopen(part.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+            if (source.get() < 0) fail(part, "cannot open snapshot");
+            w.check(H5Ocopy(source.get(), snapshots[i].path.c_str(), snaps.get(),
+                            snapshot_name(i).c_str(), H5P_DEFAULT, H5P_DEFAULT),
+                    fmt::format("cannot copy snapshot {}", part.string()));
+          }
+        },
+        Sync::now, expected);
+  }
+
+  // The size of the index or of the finished file without its snapshots, roughly.
+  [[nodiscard]] std::size_t index_size() const {
+    std::size_t values = 0;
+    for (const HistoryColumn& c : columns) values += c.rows.size();
+    for (const StoredField& f : shells) values += f.data.size();
+    return 8 * values + 512 * (columns.size() + shells.size() + snapshots.size()) + config.size() +
+           (std::size_t{1} << 16);
   }
 
   // The part files of a folder (and the history segments of earlier versions).
@@ -285,18 +317,13 @@ void RunOutput::write_snapshot(double t, std::optional<double> z,
 
 void RunOutput::write_snapshot_file(const std::string& file, double t, std::optional<double> z,
                                     const std::vector<FieldGroup>& groups) const {
+  std::size_t expected = 4096;
+  for (const auto& group : groups)
+    for (const Field& f : group.second) expected += 8 * f.data.size() + 1024;
   write_file_atomically(
       impl_->dir / file,
-      [&](hid_t h5, const fs::path& p) {
-        const H5Writer w{p};
-        w.double_attribute(h5, "t", t);
-        if (z) w.double_attribute(h5, "z", *z);
-        for (const auto& [group_name, fields] : groups) {
-          const Handle group = w.create_group(h5, group_name);
-          for (const Field& f : fields) w.field(group.get(), f.name, f.data, f.unit);
-        }
-      },
-      Sync::later);
+      [&](hid_t h5, const fs::path& p) { write_snapshot_group(H5Writer{p}, h5, t, z, groups); },
+      Sync::later, expected);
 }
 
 void RunOutput::declare_history(const std::vector<std::pair<std::string, UnitOf>>& columns) {
