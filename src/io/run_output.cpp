@@ -106,7 +106,7 @@ std::string attribute_text(hid_t object, const char* name) {
 // the shells in place, and /snapshots/NNNNNN external links to one file per snapshot
 // (DIR/snapshots/NNNNNN.h5, written once). Every file is written whole under a temporary
 // name and renamed into place, so a run killed at any moment leaves a readable run.h5. The
-// index is rewritten only when that costs under 5% of the time since its last rewrite (or
+// index is rewritten only when that costs under 1% of the time since its last rewrite (or
 // the snapshots have doubled since, or one is asked for: a checkpoint, the end): it grows
 // with the run, and rewriting it at every snapshot made output quadratic in the run's length.
 // When the run ends, finish() replaces the index with one self-contained run.h5 and removes
@@ -135,7 +135,7 @@ struct RunOutput::Impl {
   Clock::time_point index_written{};
   Clock::duration index_cost{};
 
-  static constexpr double index_share = 0.05;  // of wall time, at most, spent on the index
+  static constexpr double index_share = 0.01;  // of wall time, at most, spent on the index
 
   [[nodiscard]] fs::path index_path() const { return dir / "run.h5"; }
   [[nodiscard]] static std::string snapshot_file(std::size_t i) {

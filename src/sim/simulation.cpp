@@ -406,13 +406,22 @@ RunSummary Simulation::run(const std::filesystem::path& out_dir) {
       last = step();
       check_invariants();
       note_collapse(t_before);
-      const sim::PhaseClock clock(summary_.wall_parts.output);
-      if (state_.step % opts_.output.history_every == 0) record_history(last);
-      if (state_.t >= next_snapshot_ && more_steps()) {
-        write_snapshot();
-        while (next_snapshot_ <= state_.t) next_snapshot_ += every;
+      // The output clock runs only around output done: two clock reads a step cost more
+      // than the history rows of a run with history_every > 1.
+      const bool history_due = state_.step % opts_.output.history_every == 0;
+      const bool snapshot_due = state_.t >= next_snapshot_ && more_steps();
+      if (history_due || snapshot_due) {
+        const sim::PhaseClock clock(summary_.wall_parts.output);
+        if (history_due) record_history(last);
+        if (snapshot_due) {
+          write_snapshot();
+          while (next_snapshot_ <= state_.t) next_snapshot_ += every;
+        }
       }
-      if (more_steps() && checkpoint_due()) checkpoint();
+      if (more_steps() && checkpoint_due()) {
+        const sim::PhaseClock clock(summary_.wall_parts.output);
+        checkpoint();
+      }
       progress.update(state_.t, state_.step, last.dt, limiter_name(last.limiter), redshift());
       if (const int signal = sim::stop_signal(); signal != 0 && more_steps()) {
         // A checkpoint here lets --restart (and a resumed sweep) lose nothing of the run.

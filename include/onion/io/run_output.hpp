@@ -25,7 +25,7 @@ using FieldGroup = std::pair<std::string, std::vector<Field>>;
 // DIR/run.h5 (layout in design.md §3). While the run goes on it is an index over one file
 // per snapshot (DIR/snapshots/NNNNNN.h5) that holds the history and shells itself; every file
 // is written whole under a temporary name and renamed into place, so a process killed at any
-// moment leaves a readable run.h5. The index is rewritten when that costs at most 5% of the
+// moment leaves a readable run.h5. The index is rewritten when that costs at most 1% of the
 // time since its last rewrite, when the snapshots have doubled since, and on flush_history()
 // and checkpoint_position(). finish() makes run.h5 self-contained and removes the parts.
 // All strings are variable-length UTF-8. Failures throw std::runtime_error naming the file.
