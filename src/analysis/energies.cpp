@@ -7,7 +7,7 @@
 
 namespace onion::analysis {
 
-Energies energies(const State& state, bool gravity, double p_ext, bool synchronous) {
+Energies energies(const State& state, bool gravity, double p_ext, bool synchronous, double lambda) {
   const GasState& gas = state.gas;
   const DarkShells& dark = state.dark;
   Energies e;
@@ -21,7 +21,7 @@ Energies energies(const State& state, bool gravity, double p_ext, bool synchrono
     e.kinetic += 0.5 * dark.m[j] * v * v;
   }
   for (std::size_t i = 0; i < gas.zones(); ++i) e.thermal += gas.dm[i] * gas.u[i];
-  if (gravity) e.potential = gravity::potential_energy(state);
+  if (gravity) e.potential = gravity::potential_energy(state, lambda);
   if (p_ext != 0.0 && gas.edges() > 0) {
     const double r = gas.r.back();
     e.external = p_ext * 4.0 * pi / 3.0 * r * r * r;
@@ -30,7 +30,7 @@ Energies energies(const State& state, bool gravity, double p_ext, bool synchrono
 }
 
 Energies energies(const State& state, const hydro::SchemeParams& scheme) {
-  return energies(state, scheme.gravity, scheme.p_ext, scheme.compatible);
+  return energies(state, scheme.gravity, scheme.p_ext, scheme.compatible, scheme.lambda);
 }
 
 double entropy(const GasState& gas, double gamma) {

@@ -91,7 +91,7 @@ void WallZones::book_rearrangement(double energy_before) {
   GasState& gas = state_.gas;
   hydro::edge_masses(gas.dm, gas.dm_edge);
   if (has_dark_)
-    gravity::interior_masses(state_);
+    gravity::interior_masses(state_, scheme_.lambda);
   else
     gravity::interior_mass_gas_only(state_);
   hydro::edge_acceleration(gas, scheme_, gas.accel);

@@ -180,7 +180,7 @@ std::size_t absorb_inside(State& state, double r_c) {
   return n - kept;
 }
 
-void dark_step(State& state, double dt_n, double dt_next, const DarkCentre& centre) {
+void dark_step(State& state, double dt_n, double dt_next, const DarkCentre& centre, double lambda) {
   if (centre.absorbing) {
     // No reflection: a shell that crosses r_c is absorbed instead.
     dark_kick_drift(state.dark, dt_n, dt_next, -std::numeric_limits<double>::infinity());
@@ -188,10 +188,10 @@ void dark_step(State& state, double dt_n, double dt_next, const DarkCentre& cent
   } else {
     dark_kick_drift(state.dark, dt_n, dt_next, centre.r_c);
   }
-  interior_masses(state);
+  interior_masses(state, lambda);
 }
 
-void interior_masses(State& state) {
+void interior_masses(State& state, double lambda) {
   GasState& gas = state.gas;
   DarkShells& dark = state.dark;
   sort_by_radius(dark);
@@ -222,15 +222,23 @@ void interior_masses(State& state) {
     dark_inside += md[k];
   }
   dark_accelerations(m_int, rd, dark.accel.data(), nd);
+  if (lambda != 0.0)
+    for (std::size_t j = 0; j < nd; ++j) dark.accel[j] += lambda * rd[j];
 }
 
-double potential_energy(const State& state) {
+double potential_energy(const State& state, double lambda) {
   const GasState& gas = state.gas;
   const DarkShells& dark = state.dark;
   double w = 0.0;
   for (std::size_t i = 0; i < gas.edges(); ++i)
     if (gas.r[i] > 0.0) w -= gas.dm_edge[i] * gas.m[i] / gas.r[i];
   for (std::size_t j = 0; j < dark.size(); ++j) w -= dark.m[j] * dark.m_int[j] / dark.r[j];
+  if (lambda != 0.0) {
+    double moment = 0.0;  // sum m r^2
+    for (std::size_t i = 0; i < gas.edges(); ++i) moment += gas.dm_edge[i] * gas.r[i] * gas.r[i];
+    for (std::size_t j = 0; j < dark.size(); ++j) moment += dark.m[j] * dark.r[j] * dark.r[j];
+    w -= 0.5 * lambda * moment;
+  }
   return w;
 }
 

@@ -86,12 +86,16 @@ void BlockGas::step_edge(GasState& gas, const SchemeParams& params, const BlockC
   // mass over the step, core/crossed_mass.hpp): a fixed point in r^{n+1}, a contraction by
   // about (dt / t_dyn)^2 per pass, from the midpoint's -m / r^2. The global compatible step
   // keeps the midpoint's, second order.
+  // The cosmological constant's potential -lambda r^2 / 2 the same way: lambda (r^n + r^{n+1}) / 2.
+  const double lambda = params.lambda;
   double a = pressure - mass(r0 + v0 * dt) / r2;
+  if (lambda != 0.0) a += lambda * r_half;
   double v1 = kick(a);
-  const bool pulled = crossing || m_fixed != 0.0;
+  const bool pulled = crossing || m_fixed != 0.0 || lambda != 0.0;
   for (int pass = 0; pulled && pass < 8; ++pass) {
     const double r1 = r0 + 0.5 * (v0 + v1) * dt;
-    const double next = pressure - mass(r1) / (r0 * r1);
+    double next = pressure - mass(r1) / (r0 * r1);
+    if (lambda != 0.0) next += lambda * (0.5 * (r0 + r1));
     const bool converged =
         std::abs(next - a) <= 4.0 * std::numeric_limits<double>::epsilon() * std::abs(next);
     a = next;

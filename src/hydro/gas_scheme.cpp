@@ -102,6 +102,11 @@ void zone_work_loop(const double* __restrict r, const double* __restrict v,
   }
 }
 
+// The cosmological constant's lambda r on the edges [begin, end) but the wall.
+void add_lambda(const double* r, double* accel, double lambda, std::size_t begin, std::size_t end) {
+  for (std::size_t i = std::max<std::size_t>(begin, 1); i < end; ++i) accel[i] += lambda * r[i];
+}
+
 }  // namespace
 
 // `accel` must not overlap the arrays read (the loop's __restrict): every caller passes gas.accel.
@@ -112,6 +117,7 @@ void edge_acceleration(const GasState& gas, const SchemeParams& params, std::spa
   edge_acceleration_loop(gas.r.data(), gas.m.data(), gas.dm_edge.data(), gas.p.data(), gas.q.data(),
                          accel.data(), gas.zones(), params.gravity ? 1.0 : 0.0, params.p_ext,
                          e.begin, e.end);
+  if (params.lambda != 0.0) add_lambda(gas.r.data(), accel.data(), params.lambda, e.begin, e.end);
 }
 
 void kick(GasState& gas, double dt_n, double t_relax, Range edges) {
@@ -217,6 +223,8 @@ void compatible_correct(GasState& gas, const SchemeParams& params, double dt, Zo
   edge_acceleration_loop(gas.r.data(), gas.m.data(), gas.dm_edge.data(), s.p_half.data(),
                          gas.q.data(), gas.accel.data(), n, params.gravity ? 1.0 : 0.0,
                          params.p_ext, 0, gas.edges());  // eq (9) at t^{n+1/2}
+  if (params.lambda != 0.0)
+    add_lambda(gas.r.data(), gas.accel.data(), params.lambda, 0, gas.edges());
   s.r_half.assign(gas.r.begin(), gas.r.end());
   s.v_bar.resize(gas.edges());
   kick_average_drift_loop(gas.accel.data(), s.r0.data(), gas.v.data(), s.v_bar.data(), gas.r.data(),

@@ -85,6 +85,10 @@ hydro::SchemeParams scheme_params(const Options& opts) {
   p.p_ext = opts.boundary.outer == OuterBoundary::pressure ? opts.boundary.p_ext : 0.0;
   p.gravity = opts.run.gravity;
   p.compatible = opts.scheme.energy_update == EnergyUpdate::compatible;
+  if (has_redshift(opts) && opts.run.gravity) {
+    const std::unique_ptr<Cosmology> c = run_cosmology(opts);
+    p.lambda = c->omega_lambda() * c->hubble0() * c->hubble0();
+  }
   return p;
 }
 
@@ -115,7 +119,7 @@ void complete_state(State& state, const hydro::SchemeParams& params) {
   // With dark shells the interior masses come from the merge of both components (which also
   // gives the dark accelerations of t^0); without, from the gas alone.
   if (state.dark.size() > 0)
-    gravity::interior_masses(state);
+    gravity::interior_masses(state, params.lambda);
   else
     gravity::interior_mass_gas_only(state);
   hydro::equation_of_state(params.gamma, gas.rho, gas.u, gas.p);

@@ -165,7 +165,8 @@ hydro::Timestep Simulation::step() {
   if (has_dark_ && !scheme_.compatible) {
     // The dark kick and drift (eqs 16-17) on the same dt^n and dt^{n+1/2}, then the interior
     // masses of both components from one merge (gravity/shells.hpp).
-    gravity::dark_step(state_, 0.5 * (state_.dt_prev + dt.dt), dt.dt, centre_);  // eq (12)
+    gravity::dark_step(state_, 0.5 * (state_.dt_prev + dt.dt), dt.dt, centre_,
+                       scheme_.lambda);  // eq (12)
     if (!scheme_.gravity) std::fill(state_.dark.accel.begin(), state_.dark.accel.end(), 0.0);
   } else if (!has_dark_) {
     gravity::interior_mass_gas_only(state_);
@@ -193,13 +194,13 @@ void Simulation::compatible_motion(double dt) {
       copy_dark_shells(state_.dark, dark_before_);
       core_before_ = state_.core_mass;
     }
-    gravity::dark_step(state_, 0.0, 0.5 * dt, centre_);
+    gravity::dark_step(state_, 0.0, 0.5 * dt, centre_, scheme_.lambda);
     if (!scheme_.gravity) std::fill(state_.dark.accel.begin(), state_.dark.accel.end(), 0.0);
   }
   if (crossings) crossing_kicks_.correct(state_);
   hydro::compatible_correct(gas, scheme_, dt, work_, compatible_);
   if (has_dark_) {
-    gravity::dark_step(state_, dt, 0.5 * dt, centre_);
+    gravity::dark_step(state_, dt, 0.5 * dt, centre_, scheme_.lambda);
     if (!scheme_.gravity) std::fill(state_.dark.accel.begin(), state_.dark.accel.end(), 0.0);
   }
 }
@@ -259,7 +260,7 @@ void Simulation::advance_energy(GasState& gas, const hydro::ZoneWork& work, doub
         if (has_dark_) {
           copy_dark_shells(dark_before_, state_.dark);
           state_.core_mass = core_before_;
-          gravity::interior_masses(state_);
+          gravity::interior_masses(state_, scheme_.lambda);
         }
       } else {
         hydro::undo_kick_drift(gas, 0.5 * (state_.dt_prev + dt), dt, scheme_.t_relax);

@@ -285,6 +285,8 @@ hydro::Timestep Simulation::block_step() {
   double delta =
       std::min(std::ldexp(opts_.scheme.block_safety * dt.dt, span), opts_.run.t_end - state_.t);
   if (next_snapshot_ > state_.t) delta = std::min(delta, next_snapshot_ - state_.t);
+  // And at the collapse time, where the summary records the virial sphere.
+  if (t_collapse_ && *t_collapse_ > state_.t) delta = std::min(delta, *t_collapse_ - state_.t);
   b.clock = hydro::BlockClock(state_.t, delta, 0);
   b.now = 0;
   b.energy_seconds = 0.0;

@@ -23,7 +23,8 @@ struct Energies {
 // is conserved, and `external` holds p_ext V (zero for a free surface, p_ext = 0).
 // With `synchronous` the velocities of gas and dark shells are already at t^n (the compatible
 // update, hydro::compatible_predict).
-Energies energies(const State& state, bool gravity, double p_ext = 0.0, bool synchronous = false);
+Energies energies(const State& state, bool gravity, double p_ext = 0.0, bool synchronous = false,
+                  double lambda = 0.0);
 // The same for a run of these parameters.
 Energies energies(const State& state, const hydro::SchemeParams& scheme);
 

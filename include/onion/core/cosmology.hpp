@@ -35,6 +35,9 @@ class Cosmology {
   // f = dln D / dln a, the growing mode's velocity factor: its peculiar velocity is
   // -f H r deltabar / 3 (1 in Einstein-de Sitter).
   [[nodiscard]] virtual double growth_rate(double z) const = 0;
+  // Omega_Lambda today: with H0, the acceleration Omega_Lambda H0^2 r of the cosmological
+  // constant on every shell.
+  [[nodiscard]] virtual double omega_lambda() const = 0;
   // Omega_m(z), the matter density over the critical density 3 H^2 / (8 pi G).
   [[nodiscard]] virtual double matter_fraction(double z) const = 0;
   // The virial overdensity Delta_vir over the critical density at z: Bryan & Norman (1998),
@@ -68,6 +71,7 @@ class EinsteinDeSitter final : public Cosmology {
   [[nodiscard]] double redshift_of_growth(double d) const override;
   [[nodiscard]] double growth_rate(double /*z*/) const override { return 1.0; }
   [[nodiscard]] double matter_fraction(double /*z*/) const override { return 1.0; }
+  [[nodiscard]] double omega_lambda() const override { return 0.0; }
 
  private:
   [[nodiscard]] bool lambda_free() const override { return true; }
@@ -100,7 +104,7 @@ class Friedmann final : public Cosmology {
   [[nodiscard]] double matter_fraction(double z) const override;
 
   [[nodiscard]] double omega_m() const { return omega_m_; }
-  [[nodiscard]] double omega_lambda() const { return omega_lambda_; }
+  [[nodiscard]] double omega_lambda() const override { return omega_lambda_; }
 
  private:
   [[nodiscard]] bool lambda_free() const override { return omega_lambda_ == 0.0; }

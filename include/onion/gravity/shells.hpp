@@ -55,14 +55,18 @@ std::size_t absorb_inside(State& state, double r_c);
 // (r^{n+1} = r^n + vbar dt is the drift of v^{n+1} over the second half): dark_step(state, 0,
 // dt/2) with the gas at t^{n+1/2}, for the interior masses there, and dark_step(state, dt,
 // dt/2) with the gas at t^{n+1}.
-void dark_step(State& state, double dt_n, double dt_next, const DarkCentre& centre);
+void dark_step(State& state, double dt_n, double dt_next, const DarkCentre& centre,
+               double lambda = 0.0);
 
 // Interior masses of every gas edge (gas.m) and every dark shell (dark.m_int) by one merge of
 // the sorted gas edges with the sorted dark shells, then the dark accelerations. Sorts the
 // dark shells first (sort_by_radius).
-void interior_masses(State& state);
+// `lambda` (hydro::SchemeParams) adds the cosmological constant's lambda r to the dark
+// accelerations.
+void interior_masses(State& state, double lambda = 0.0);
 
 // The potential energy of the whole system, consistent with the forces (see above).
-double potential_energy(const State& state);
+// With the cosmological constant's -lambda r^2 / 2 per unit mass of every edge and shell.
+double potential_energy(const State& state, double lambda = 0.0);
 
 }  // namespace onion::gravity

@@ -16,6 +16,9 @@ struct SchemeParams {
   double c_q = 4.0;    // eq (15)
   double p_ext = 0.0;  // pressure outside the outermost edge; 0 is a free surface
   bool gravity = true;
+  // Lambda / 3 = Omega_Lambda H0^2 in code units (G = 1): the cosmological constant's outward
+  // acceleration lambda r on every shell, beside gravity (0 outside a Lambda background).
+  double lambda = 0.0;
   double t_relax = 0.0;     // > 0 adds the damping -v/t_relax to eq (9) (polytrope relaxation)
   bool compatible = false;  // [scheme] energy_update = "compatible": compatible_predict and
                             // compatible_correct, not eq (14)
