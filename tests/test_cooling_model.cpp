@@ -210,3 +210,38 @@ TEST_CASE("[cooling] keys: checked ranges and consistency, one-line errors") {
   const auto model = make_cooling_model(o.cooling, o.gas.gamma);
   CHECK(model->name() == "direct");
 }
+
+TEST_CASE("uvb_effect: the background's heating alone, or its ionization alone") {
+  const UVBackground uvb = power_law();
+  const PrimordialGas both = gas_with(uvb);
+  CoolingPhysics heating_only, ionization_only;
+  heating_only.uvb_effect = UvbEffect::heating;
+  ionization_only.uvb_effect = UvbEffect::ionization;
+  const PrimordialGas heated(heating_only, uvb), ionized(ionization_only, uvb);
+  PrimordialGas with = both;
+  with.set_redshift(3.0);
+  const PhotoRates photo = with.photo_rates();
+  const PrimordialGas dark = gas_with(UVBackground{});
+  REQUIRE(photo.heat_HI > 0.0);
+  for (const double n_H : {1e-4, 1e-2, 1.0}) {
+    for (const double T : {5e3, 2e4, 1e5, 1e6}) {
+      INFO("n_H ", n_H, ", T ", T);
+      const ThermalState b = both.state(n_H, T, photo, std::nan(""));
+      const ThermalState h = heated.state(n_H, T, photo, std::nan(""));
+      const ThermalState i = ionized.state(n_H, T, photo, std::nan(""));
+      const ThermalState d = dark.state(n_H, T, PhotoRates{}, std::nan(""));
+      // heating alone: the abundances (and so mu, u and the cooling) of no background ...
+      CHECK(h.x.HI == d.x.HI);
+      CHECK(h.mu == d.mu);
+      CHECK(h.rates.cooling() == d.rates.cooling());
+      // ... photoheated at the background's rates per atom
+      CHECK(h.rates.heat_HI == doctest::Approx(d.x.HI * n_H * photo.heat_HI).epsilon(1e-15));
+      CHECK(h.rates.heat_HeII == doctest::Approx(d.x.HeII * n_H * photo.heat_HeII).epsilon(1e-15));
+      // ionization alone: the background's abundances and cooling, no heating
+      CHECK(i.x.HI == b.x.HI);
+      CHECK(i.rates.cooling() == b.rates.cooling());
+      CHECK(i.rates.heating() == 0.0);
+      CHECK(b.rates.heating() > 0.0);
+    }
+  }
+}

@@ -22,6 +22,7 @@ PrimordialGas make_gas(const CoolingOptions& o, double gamma) {
   physics.compton = o.compton;
   physics.t_cmb0 = o.t_cmb;
   physics.he_excitation = o.he_excitation;
+  physics.uvb_effect = o.uvb_effect;
   UVBackground uvb;
   if (o.uvb == UvbKind::power_law && !o.j21_file.empty()) {
     try {

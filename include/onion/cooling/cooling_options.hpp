@@ -16,6 +16,12 @@ inline constexpr EnumNames<CoolingMethod, 2> cooling_method_names{{"table", "dir
 enum class UvbKind { none, power_law, table, spectrum };
 inline constexpr EnumNames<UvbKind, 4> uvb_kind_names{{"none", "powerlaw", "table", "spectrum"}};
 
+// What the UV background does to the gas: both its photoionization (the abundances, and so
+// which line cooling there is) and its photoheating; or one of them alone, the other taken as
+// without a background (Thoul & Weinberg 1996, §4: which of the two suppresses the cooling).
+enum class UvbEffect { both, heating, ionization };
+inline constexpr EnumNames<UvbEffect, 3> uvb_effect_names{{"both", "heating", "ionization"}};
+
 // The [cooling] keys: radiative cooling and heating of primordial gas (§2.2). Here rather than
 // in input/options.hpp, which gathers every section, so that the cooling layer needs nothing
 // above it.
@@ -32,6 +38,7 @@ struct CoolingOptions {
   double alpha = 1.0;    // power law: J ~ nu^-alpha
   double z_reion = 6.0;  // power law: zero at z > z_reion
   std::string j21_file;  // power law: a table J_21(z) instead of j21 and z_reion
+  UvbEffect uvb_effect = UvbEffect::both;
   cooling::CrossSections cross_sections = cooling::CrossSections::osterbrock;
   double table_t_min = 10.0;           // K
   double table_t_max = 1e9;            // K
