@@ -68,7 +68,7 @@ TEST_CASE("the registry is consistent with Options") {
     CHECK_FALSE(key.unit.empty());
     CHECK_FALSE(key.meaning.empty());
   }
-  CHECK(names.size() == 116);
+  CHECK(names.size() == 117);
   CHECK(find_key("scheme", "c_qq") == nullptr);
   // The defaults satisfy their own ranges and each other.
   CHECK_NOTHROW(validate_options(Options{}));

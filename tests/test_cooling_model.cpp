@@ -212,6 +212,8 @@ TEST_CASE("[cooling] keys: checked ranges and consistency, one-line errors") {
 }
 
 TEST_CASE("uvb_effect: the background's heating alone, or its ionization alone") {
+  // heating: its heating with the cooling of collisional equilibrium; ionization: its
+  // abundances and cooling without its heating.
   const UVBackground uvb = power_law();
   const PrimordialGas both = gas_with(uvb);
   CoolingPhysics heating_only, ionization_only;
@@ -230,13 +232,13 @@ TEST_CASE("uvb_effect: the background's heating alone, or its ionization alone")
       const ThermalState h = heated.state(n_H, T, photo, std::nan(""));
       const ThermalState i = ionized.state(n_H, T, photo, std::nan(""));
       const ThermalState d = dark.state(n_H, T, PhotoRates{}, std::nan(""));
-      // heating alone: the abundances (and so mu, u and the cooling) of no background ...
-      CHECK(h.x.HI == d.x.HI);
-      CHECK(h.mu == d.mu);
+      // heating alone: the background's abundances, mu and photoheating ...
+      CHECK(h.x.HI == b.x.HI);
+      CHECK(h.mu == b.mu);
+      CHECK(h.rates.heating() == b.rates.heating());
+      // ... with the cooling of no background
       CHECK(h.rates.cooling() == d.rates.cooling());
-      // ... photoheated at the background's rates per atom
-      CHECK(h.rates.heat_HI == doctest::Approx(d.x.HI * n_H * photo.heat_HI).epsilon(1e-15));
-      CHECK(h.rates.heat_HeII == doctest::Approx(d.x.HeII * n_H * photo.heat_HeII).epsilon(1e-15));
+      CHECK(h.rates.cooling() != b.rates.cooling());
       // ionization alone: the background's abundances and cooling, no heating
       CHECK(i.x.HI == b.x.HI);
       CHECK(i.rates.cooling() == b.rates.cooling());

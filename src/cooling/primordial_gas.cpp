@@ -44,11 +44,6 @@ double PrimordialGas::mu_ionized() const {
   return 1.0 / (c.hydrogen_fraction * (2.0 + 3.0 * c.helium_per_hydrogen()));
 }
 
-const PhotoRates& PrimordialGas::ionizing(const PhotoRates& photo) const {
-  static const PhotoRates none{};
-  return physics_.uvb_effect == UvbEffect::heating ? none : photo;
-}
-
 ThermalState PrimordialGas::state(double n_H, double T, const PhotoRates& photo,
                                   double compton_z) const {
   const Composition& comp = physics_.composition;
@@ -57,13 +52,18 @@ ThermalState PrimordialGas::state(double n_H, double T, const PhotoRates& photo,
   s.n_H = n_H;
   s.T = T;
   s.rho = n_H * cgs::m_p / comp.hydrogen_fraction;
-  s.x = ionization_equilibrium(n_H, k, ionizing(photo), comp);
+  s.x = ionization_equilibrium(n_H, k, photo, comp);
   s.mu = mean_molecular_weight(s.x, comp);
   s.u = cgs::k_B * T / ((physics_.gamma - 1.0) * s.mu * cgs::m_p);  // eq (4) with p = n k T
 
-  const double ne = s.x.e * n_H;
-  const double n_HI = s.x.HI * n_H, n_HII = s.x.HII * n_H;
-  const double n_HeI = s.x.HeI * n_H, n_HeII = s.x.HeII * n_H, n_HeIII = s.x.HeIII * n_H;
+  // The cooling processes' abundances: the background's, or with uvb_effect = "heating" those
+  // of collisional equilibrium, as if it had not ionized the gas.
+  const Abundances x = physics_.uvb_effect == UvbEffect::heating
+                           ? ionization_equilibrium(n_H, k, PhotoRates{}, comp)
+                           : s.x;
+  const double ne = x.e * n_H;
+  const double n_HI = x.HI * n_H, n_HII = x.HII * n_H;
+  const double n_HeI = x.HeI * n_H, n_HeII = x.HeII * n_H, n_HeIII = x.HeIII * n_H;
   ProcessRates& r = s.rates;
   r.ci_HI = k.ci_HI * ne * n_HI;
   r.ci_HeI = k.ci_HeI * ne * n_HeI;
@@ -79,10 +79,10 @@ ThermalState PrimordialGas::state(double n_H, double T, const PhotoRates& photo,
   r.compton = physics_.compton && !std::isnan(compton_z)
                   ? compton_cooling_per_electron(T, compton_z, physics_.t_cmb0) * ne
                   : 0.0;
-  if (physics_.uvb_effect != UvbEffect::ionization) {
-    r.heat_HI = n_HI * photo.heat_HI;  // KWH eq 31
-    r.heat_HeI = n_HeI * photo.heat_HeI;
-    r.heat_HeII = n_HeII * photo.heat_HeII;
+  if (physics_.uvb_effect != UvbEffect::ionization) {  // of the background's abundances
+    r.heat_HI = s.x.HI * n_H * photo.heat_HI;          // KWH eq 31
+    r.heat_HeI = s.x.HeI * n_H * photo.heat_HeI;
+    r.heat_HeII = s.x.HeII * n_H * photo.heat_HeII;
   }
   return s;
 }
@@ -90,7 +90,7 @@ ThermalState PrimordialGas::state(double n_H, double T, const PhotoRates& photo,
 double PrimordialGas::log_specific_energy(double n_H, double T, const PhotoRates& photo,
                                           Abundances* x) const {
   const Abundances a =
-      ionization_equilibrium(n_H, rate_coefficients(T), ionizing(photo), physics_.composition);
+      ionization_equilibrium(n_H, rate_coefficients(T), photo, physics_.composition);
   if (x) *x = a;
   const double mu = mean_molecular_weight(a, physics_.composition);
   return std::log(cgs::k_B * T / ((physics_.gamma - 1.0) * mu * cgs::m_p));

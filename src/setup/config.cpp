@@ -118,7 +118,7 @@ std::vector<KeySpec> make_registry() {
     cooling.key(&C::alpha, "alpha", above(-1), "-", "alpha", "power-law background: spectral index, J ~ nu^-alpha"),
     cooling.key(&C::z_reion, "z_reion", at_least(0), "-", "", "power-law background: zero above this redshift"),
     cooling.path(&C::j21_file, "j21_file", "power-law background: table of z and J_21(z) replacing j21 and z_reion (zero above its last z); empty: j21 up to z_reion; relative to the input file"),
-    cooling.choice(&C::uvb_effect, "uvb_effect", uvb_effect_names, "-", "", "what the UV background does: both its photoionization (the abundances, and with them the line cooling) and its photoheating; or heating alone (the abundances of no background, photoheated) or ionization alone (its abundances, no photoheating): which of the two suppresses cooling (Thoul & Weinberg 1996)"),
+    cooling.choice(&C::uvb_effect, "uvb_effect", uvb_effect_names, "-", "", "what the UV background does: both its photoionization (the abundances, and with them the line cooling) and its photoheating; or heating alone (its photoheating, with the cooling of collisional equilibrium) or ionization alone (its abundances and cooling, no photoheating): which of the two suppresses cooling (Thoul & Weinberg 1996)"),
     cooling.choice(&C::cross_sections, "cross_sections", cooling::cross_sections_names, "-", "", "photoionization cross-sections: Osterbrock 1989 (as KWH) or Verner et al. 1996 fits"),
     cooling.key(&C::table_t_min, "table_t_min", above(0), "K", "", "cooling table: lowest temperature (of neutral gas)"),
     cooling.key(&C::table_t_max, "table_t_max", above(0), "K", "", "cooling table: highest temperature (of ionized gas)"),

@@ -23,8 +23,9 @@ struct CoolingPhysics {
   bool compton = false;        // Compton cooling off the CMB
   double t_cmb0 = 2.726;       // K, CMB temperature at z = 0
   bool he_excitation = false;  // collisional excitation of He (Cen 1992), not in KWH Table 2
-  // heating: the abundances of no background, heated by the background's photoheating of
-  // them; ionization: the background's abundances without its heating.
+  // heating: the background's abundances, mu and photoheating, but the cooling of collisional
+  // equilibrium (no background); ionization: the background's abundances and cooling without
+  // its photoheating.
   UvbEffect uvb_effect = UvbEffect::both;
 };
 
@@ -127,8 +128,6 @@ class PrimordialGas : public CoolingModel {
   [[nodiscard]] double mu_ionized() const;
 
  private:
-  // The rates the abundances see: none where [cooling] uvb_effect = "heating".
-  [[nodiscard]] const PhotoRates& ionizing(const PhotoRates& photo) const;
   CoolingPhysics physics_;
   UVBackground uvb_;
   double z_ = 0.0;
