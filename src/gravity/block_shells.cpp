@@ -190,20 +190,32 @@ namespace {
 // v0 dt, is the larger root of r1^2 - c r1 + m dt^2 / (2 r0) = 0: no iteration (a fixed point
 // from the midpoint's -m / r^2 contracts by only about (dt / t_dyn)^2 a pass, and took most of a
 // step's time). Where shells crossed, m depends on r1 (core/crossed_mass.hpp): a fixed point from
-// that root.
+// that root. The cosmological constant's lambda (r0 + r1) / 2, the difference quotient of its
+// potential -lambda r^2 / 2, keeps the equation a quadratic: (1 - lambda dt^2 / 4) r1^2 - (c +
+// lambda dt^2 r0 / 4) r1 + m dt^2 / (2 r0) = 0.
 template <class Mass>
-DarkStepEnd straight_step(double r0, double v0, double dt, Mass&& m_of, bool fixed_mass) {
+DarkStepEnd straight_step(double r0, double v0, double dt, Mass&& m_of, bool fixed_mass,
+                          double lambda) {
   const double c = r0 + v0 * dt;
   auto root = [&](double m) {
+    if (lambda != 0.0) {
+      const double a2 = 1.0 - 0.25 * lambda * dt * dt, b = c + 0.25 * lambda * dt * dt * r0;
+      const double d = b * b - 2.0 * a2 * m * dt * dt / r0;
+      return b > 0.0 && d > 0.0 ? 0.5 * (b + std::sqrt(d)) / a2 : c;
+    }
     const double d = c * c - 2.0 * m * dt * dt / r0;
     return c > 0.0 && d > 0.0 ? 0.5 * (c + std::sqrt(d)) : c;  // else: through the centre
   };
+  auto accel = [&](double r1) {
+    const double a = -m_of(r1) / (r0 * r1);
+    return lambda != 0.0 ? a + lambda * (0.5 * (r0 + r1)) : a;
+  };
   double r1 = root(m_of(c));
-  double a = -m_of(r1) / (r0 * r1);
+  double a = accel(r1);
   for (int pass = 0; !fixed_mass && pass < 8; ++pass) {
     const double v1 = v0 + a * dt;
     r1 = r0 + 0.5 * (v0 + v1) * dt;
-    const double next = -m_of(r1) / (r0 * r1);
+    const double next = accel(r1);
     const bool converged =
         std::abs(next - a) <= 4.0 * std::numeric_limits<double>::epsilon() * std::abs(next);
     a = next;
@@ -216,14 +228,14 @@ DarkStepEnd straight_step(double r0, double v0, double dt, Mass&& m_of, bool fix
 }  // namespace
 
 DarkStepEnd dark_block_step(double r0, double v0, double dt, const CrossedMass& mass, double r_c,
-                            bool gravity) {
+                            bool gravity, double lambda) {
   if (!gravity) {  // gravity::dark_kick_drift with no kick: a straight drift, folded at r_c
     const double r1 = r0 + v0 * dt;
     return r1 < r_c ? DarkStepEnd{2.0 * r_c - r1, -v0, 0.0} : DarkStepEnd{r1, v0, 0.0};
   }
   const CrossedMass::OverPath path = mass.over_path(r0, r0 + v0 * dt);
   const DarkStepEnd straight = straight_step(
-      r0, v0, dt, [&](double r1) { return path.at(r1); }, path.fixed_mass());
+      r0, v0, dt, [&](double r1) { return path.at(r1); }, path.fixed_mass(), lambda);
   if (!(straight.r < r_c)) return straight;
   // The path reaches r_c within the step: the step is two straight paths, in to r_c and out
   // again, the speed kept at the bounce, each leg's kinetic energy the potential energy it
@@ -237,6 +249,7 @@ DarkStepEnd dark_block_step(double r0, double v0, double dt, const CrossedMass& 
   double m_bounce = 0.0;
   auto speed_in = [&](double t_bounce) {
     double m = mass.start, work = mass.start * (1.0 / r_c - 1.0 / r0);
+    if (lambda != 0.0) work += 0.5 * lambda * (r_c * r_c - r0 * r0);
     for (const MassJump& j : mass.jumps)
       if (j.at < t_bounce) {
         m += j.dm;
@@ -256,7 +269,8 @@ DarkStepEnd dark_block_step(double r0, double v0, double dt, const CrossedMass& 
       .start = m_bounce, .t0 = t_bounce, .length = t_end - t_bounce, .jumps = mass.jumps};
   const CrossedMass::OverPath out_path = after.over_path(r_c, r_c - v_in * (dt - tau), t_bounce);
   const DarkStepEnd out = straight_step(
-      r_c, -v_in, dt - tau, [&](double r1) { return out_path.at(r1); }, out_path.fixed_mass());
+      r_c, -v_in, dt - tau, [&](double r1) { return out_path.at(r1); }, out_path.fixed_mass(),
+      lambda);
   return out.r < r_c ? folded : out;  // a second bounce within the step: not resolved
 }
 

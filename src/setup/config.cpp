@@ -609,10 +609,6 @@ void check_block_timesteps(const Options& options, const std::string& origin) {
     fail(origin +
          ": [scheme] timesteps = \"block\" needs [scheme] energy_update = \"compatible\", not "
          "\"paper\": its edges and zones book the same work on their own steps");
-  if (options.dark.n_shells > 0 && options.cosmology.model == "lcdm")
-    fail(origin +
-         ": [scheme] timesteps = \"block\" with dark shells needs a background without Lambda "
-         "(eds or open), not \"lcdm\": the dark shells' block step has no Lambda term yet");
 }
 
 void check_consistency(const Options& options, const std::string& origin) {

@@ -60,7 +60,7 @@ void Simulation::step_dark_shells() {
                                                static_cast<double>(b.dark_ticks[j]));
     const gravity::DarkStepEnd end =
         gravity::dark_block_step(dark.r[j], dark.v[j], b.clock.duration(b.dark_ticks[j]), mass,
-                                 fold_radius(centre_), scheme_.gravity);
+                                 fold_radius(centre_), scheme_.gravity, scheme_.lambda);
     dark.r[j] = end.r;
     dark.v[j] = end.v;
     dark.accel[j] = end.a;

@@ -47,9 +47,6 @@ CASES = [
     (["cosmology", "--set", "cosmology.omega_m=0.3"], "needs omega_m = 1 and omega_lambda = 0"),
     (["cosmology", "--set", "cosmology.model=lcdm", "--set", "cosmology.omega_b=0.5"],
      "[cosmology] omega_b = 0.5 must be <= omega_m = 0.3111"),
-    (["run", "--check", COLLAPSE, "--set", "cosmology.model=lcdm", "--set", "dark.n_shells=100",
-      "--set", "cosmology.omega_b=0.05", "--set", "scheme.energy_update=compatible", "--set",
-      "scheme.timesteps=block"], "with dark shells needs a background without Lambda"),
     (["run", "--check", POLYTROPE, "--set", "cosmology.model=lcdm"],
      "[cosmology] model = \"lcdm\" needs [initial] profile = \"peak\""),
     # Values the commands could not compute with (issue 22, item 10): a hang, overflows.

@@ -82,12 +82,14 @@ class ShellOrder {
 // with the mass it felt over the step: the compatible update's drift-kick-drift (r^{n+1} = r^n +
 // vbar dt), gravity as the difference quotient -m / (r^n r^{n+1}) of the potential along the
 // path (as an edge's, hydro/block_scheme.cpp), so that without crossings the kinetic energy it
-// gains is the potential energy lost to round-off. A shell that reflects off r_c within the
-// step has no straight path: its kick is the midpoint's -m / r^2, m weighted by time.
+// gains is the potential energy lost to round-off. A shell that reaches r_c within the step
+// takes two straight legs, in to r_c and out again with the speed it had there. `lambda`
+// (hydro::SchemeParams) adds the cosmological constant's pull, its potential's difference
+// quotient lambda (r^n + r^{n+1}) / 2.
 struct DarkStepEnd {
   double r, v, a;
 };
 [[nodiscard]] DarkStepEnd dark_block_step(double r0, double v0, double dt, const CrossedMass& mass,
-                                          double r_c, bool gravity);
+                                          double r_c, bool gravity, double lambda = 0.0);
 
 }  // namespace onion::gravity
