@@ -129,7 +129,7 @@ double Friedmann::e_squared(double a) const {
 double Friedmann::time_of_scale(double a) const {
   const double integral = integrate_from_zero(std::sqrt(a), [&](double s) {
     const double s2 = s * s;
-    return 2.0 * s2 / std::sqrt(omega_m_ + omega_k_ * s2 + omega_lambda_ * s2 * s2 * s2);
+    return 2.0 * s2 / std::sqrt(cubed_e_squared(s2));
   });
   return integral / h0_;
 }
@@ -173,7 +173,7 @@ double Friedmann::background_density(double t) const {
 double Friedmann::growth_integral(double a) const {
   return integrate_from_zero(std::sqrt(a), [&](double s) {
     const double s2 = s * s;
-    const double p = omega_m_ + omega_k_ * s2 + omega_lambda_ * s2 * s2 * s2;
+    const double p = cubed_e_squared(s2);
     return 2.0 * s2 * s2 / (p * std::sqrt(p));
   });
 }

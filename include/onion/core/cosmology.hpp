@@ -103,12 +103,15 @@ class Friedmann final : public Cosmology {
   [[nodiscard]] double growth_rate(double z) const override;
   [[nodiscard]] double matter_fraction(double z) const override;
 
-  [[nodiscard]] double omega_m() const { return omega_m_; }
   [[nodiscard]] double omega_lambda() const override { return omega_lambda_; }
 
  private:
   [[nodiscard]] bool lambda_free() const override { return omega_lambda_ == 0.0; }
   [[nodiscard]] double e_squared(double a) const;
+  // a^3 E^2 at a = s^2: Omega_m + Omega_k s^2 + Omega_Lambda s^6, the quadratures' polynomial.
+  [[nodiscard]] double cubed_e_squared(double s2) const {
+    return omega_m_ + omega_k_ * s2 + omega_lambda_ * s2 * s2 * s2;
+  }
   [[nodiscard]] double time_of_scale(double a) const;
   [[nodiscard]] double scale_of_time(double t) const;
   [[nodiscard]] double growth_integral(double a) const;  // integral_0^a da' / (a' E)^3
